@@ -1,0 +1,50 @@
+cmake_minimum_required(VERSION 3.21)
+project(pointmass VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Header-only C++17 integrators of Newton's equation for point masses in games")
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(pointmass INTERFACE)
+add_library(pointmass::pointmass ALIAS pointmass)
+target_compile_features(pointmass INTERFACE cxx_std_17)
+target_include_directories(pointmass INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(pointmass INTERFACE Eigen3::Eigen)
+
+option(POINTMASS_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(POINTMASS_BUILD_EXAMPLES "Build the examples (the jelly cube needs OSMesa and libpng)" ${PROJECT_IS_TOP_LEVEL})
+option(POINTMASS_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(POINTMASS_WARNINGS_AS_ERRORS "Treat warnings as errors in the project's own targets" OFF)
+option(POINTMASS_INSTALL "Generate the install target" ${PROJECT_IS_TOP_LEVEL})
+
+if(PROJECT_IS_TOP_LEVEL OR POINTMASS_BUILD_TESTS OR POINTMASS_BUILD_EXAMPLES OR POINTMASS_BUILD_BENCHMARKS)
+  include(cmake/PointmassWarnings.cmake)
+endif()
+
+if(POINTMASS_INSTALL)
+  install(TARGETS pointmass EXPORT pointmassTargets)
+  install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set(config_dir ${CMAKE_INSTALL_DATADIR}/pointmass/cmake)
+  install(EXPORT pointmassTargets NAMESPACE pointmass:: DESTINATION ${config_dir})
+  configure_package_config_file(cmake/pointmassConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/pointmassConfig.cmake INSTALL_DESTINATION ${config_dir})
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pointmassConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pointmassConfig.cmake
+                ${CMAKE_CURRENT_BINARY_DIR}/pointmassConfigVersion.cmake DESTINATION ${config_dir})
+endif()
+
+if(POINTMASS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(POINTMASS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(POINTMASS_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
