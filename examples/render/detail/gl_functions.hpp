@@ -1,0 +1,93 @@
+#pragma once
+// Internal: not for users of the renderer. The OpenGL 3.3 core entry points the renderer uses,
+// as function pointers taken from OSMesaGetProcAddress.
+//
+// Why pointers rather than calling the exported gl* symbols: if anything in the process also
+// links libGL (GLVND), the dynamic linker may bind gl* to its dispatcher, which has no current
+// context under OSMesa and silently draws nothing. Pointers from OSMesa always reach OSMesa.
+
+#include <GL/glcorearb.h>
+
+#define POINTMASS_RENDER_GL_FUNCTIONS(X)                                                 \
+  X(PFNGLACTIVETEXTUREPROC, ActiveTexture)                                               \
+  X(PFNGLATTACHSHADERPROC, AttachShader)                                                 \
+  X(PFNGLBINDBUFFERPROC, BindBuffer)                                                     \
+  X(PFNGLBINDBUFFERBASEPROC, BindBufferBase)                                             \
+  X(PFNGLBINDFRAMEBUFFERPROC, BindFramebuffer)                                           \
+  X(PFNGLBINDRENDERBUFFERPROC, BindRenderbuffer)                                         \
+  X(PFNGLBINDTEXTUREPROC, BindTexture)                                                   \
+  X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                                           \
+  X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                                           \
+  X(PFNGLBUFFERDATAPROC, BufferData)                                                     \
+  X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                             \
+  X(PFNGLCLEARPROC, Clear)                                                               \
+  X(PFNGLCLEARDEPTHPROC, ClearDepth)                                                     \
+  X(PFNGLCOMPILESHADERPROC, CompileShader)                                               \
+  X(PFNGLCREATEPROGRAMPROC, CreateProgram)                                               \
+  X(PFNGLCREATESHADERPROC, CreateShader)                                                 \
+  X(PFNGLCULLFACEPROC, CullFace)                                                         \
+  X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                               \
+  X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                                     \
+  X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                               \
+  X(PFNGLDELETERENDERBUFFERSPROC, DeleteRenderbuffers)                                   \
+  X(PFNGLDELETESHADERPROC, DeleteShader)                                                 \
+  X(PFNGLDELETETEXTURESPROC, DeleteTextures)                                             \
+  X(PFNGLDELETEVERTEXARRAYSPROC, DeleteVertexArrays)                                     \
+  X(PFNGLDEPTHFUNCPROC, DepthFunc)                                                       \
+  X(PFNGLDEPTHMASKPROC, DepthMask)                                                       \
+  X(PFNGLDISABLEPROC, Disable)                                                           \
+  X(PFNGLDRAWARRAYSPROC, DrawArrays)                                                     \
+  X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                                   \
+  X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                                     \
+  X(PFNGLDRAWELEMENTSINSTANCEDPROC, DrawElementsInstanced)                               \
+  X(PFNGLENABLEPROC, Enable)                                                             \
+  X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)                           \
+  X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)                           \
+  X(PFNGLFRAMEBUFFERTEXTURE2DPROC, FramebufferTexture2D)                                 \
+  X(PFNGLGENBUFFERSPROC, GenBuffers)                                                     \
+  X(PFNGLGENFRAMEBUFFERSPROC, GenFramebuffers)                                           \
+  X(PFNGLGENRENDERBUFFERSPROC, GenRenderbuffers)                                         \
+  X(PFNGLGENTEXTURESPROC, GenTextures)                                                   \
+  X(PFNGLGENVERTEXARRAYSPROC, GenVertexArrays)                                           \
+  X(PFNGLGETERRORPROC, GetError)                                                         \
+  X(PFNGLGETINTEGERVPROC, GetIntegerv)                                                   \
+  X(PFNGLGETPROGRAMINFOLOGPROC, GetProgramInfoLog)                                       \
+  X(PFNGLGETPROGRAMIVPROC, GetProgramiv)                                                 \
+  X(PFNGLGETSHADERINFOLOGPROC, GetShaderInfoLog)                                         \
+  X(PFNGLGETSHADERIVPROC, GetShaderiv)                                                   \
+  X(PFNGLGETSTRINGPROC, GetString)                                                       \
+  X(PFNGLGETUNIFORMBLOCKINDEXPROC, GetUniformBlockIndex)                                 \
+  X(PFNGLGETUNIFORMLOCATIONPROC, GetUniformLocation)                                     \
+  X(PFNGLLINKPROGRAMPROC, LinkProgram)                                                   \
+  X(PFNGLPIXELSTOREIPROC, PixelStorei)                                                   \
+  X(PFNGLPOLYGONOFFSETPROC, PolygonOffset)                                               \
+  X(PFNGLREADBUFFERPROC, ReadBuffer)                                                     \
+  X(PFNGLREADPIXELSPROC, ReadPixels)                                                     \
+  X(PFNGLRENDERBUFFERSTORAGEMULTISAMPLEPROC, RenderbufferStorageMultisample)             \
+  X(PFNGLSHADERSOURCEPROC, ShaderSource)                                                 \
+  X(PFNGLTEXIMAGE2DPROC, TexImage2D)                                                     \
+  X(PFNGLTEXPARAMETERIPROC, TexParameteri)                                               \
+  X(PFNGLUNIFORM1IPROC, Uniform1i)                                                       \
+  X(PFNGLUNIFORMBLOCKBINDINGPROC, UniformBlockBinding)                                   \
+  X(PFNGLUSEPROGRAMPROC, UseProgram)                                                     \
+  X(PFNGLVERTEXATTRIBDIVISORPROC, VertexAttribDivisor)                                   \
+  X(PFNGLVERTEXATTRIBPOINTERPROC, VertexAttribPointer)                                   \
+  X(PFNGLVIEWPORTPROC, Viewport)
+
+namespace render::detail::gl {
+
+#define POINTMASS_RENDER_DECLARE_GL(type, name) extern type name;
+POINTMASS_RENDER_GL_FUNCTIONS(POINTMASS_RENDER_DECLARE_GL)
+#undef POINTMASS_RENDER_DECLARE_GL
+
+/// Signature of OSMesaGetProcAddress, passed in so this file needs no OSMesa header.
+using ProcLoader = void (*(*)(const char*))();
+
+/// Fills every pointer above; idempotent, since the pointers do not depend on the context.
+/// Throws std::runtime_error naming the first entry point the driver lacks.
+void Load(ProcLoader loader);
+
+/// Throws std::runtime_error "OpenGL error <name> after <where>" if GL has recorded an error.
+void ThrowOnError(const char* where);
+
+}  // namespace render::detail::gl

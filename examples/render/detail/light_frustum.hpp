@@ -1,0 +1,20 @@
+#pragma once
+// Internal: not for users of the renderer. Fitting the shadow map's orthographic frustum.
+
+#include "renderer.hpp"
+
+#include <Eigen/Core>
+
+namespace render::detail {
+
+struct LightFrustum {
+  Eigen::Matrix4f viewProj = Eigen::Matrix4f::Identity();  ///< World to shadow clip space.
+  float texelSize = 0.f;  ///< Edge of one shadow-map texel in the world [m].
+  bool valid = false;     ///< False when nothing casts a shadow; then no map is drawn.
+};
+
+/// The tightest light-aligned box holding every sphere and the spheres' shadow on the floor,
+/// padded by the penumbra, so the map's texels are spent only where a shadow can fall.
+LightFrustum FitLightFrustum(const Scene& scene, int mapSize);
+
+}  // namespace render::detail

@@ -1,0 +1,57 @@
+// FrameBox: the one camera helper of the public interface.
+#include "renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace render {
+namespace {
+
+constexpr float kDegrees = 3.14159265358979f / 180.f;
+constexpr float kMargin = 1.1f;  // The box fills at most 1 / 1.1 of the view each way.
+
+void Require(bool ok, const char* parameter, float value) {
+  if (!ok) {
+    throw std::invalid_argument(std::string("render::FrameBox: bad ") + parameter + " = " +
+                                std::to_string(value));
+  }
+}
+
+}  // namespace
+
+Camera FrameBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float azimuthDeg,
+                float elevationDeg, float aspect, float fovYDegrees) {
+  Require(std::isfinite(aspect) && aspect > 0.f, "aspect", aspect);
+  Require(fovYDegrees > 0.f && fovYDegrees < 180.f, "fovYDegrees", fovYDegrees);
+  Require(std::isfinite(azimuthDeg), "azimuthDeg", azimuthDeg);
+  Require(std::abs(elevationDeg) <= 90.f, "elevationDeg", elevationDeg);
+  const float az = azimuthDeg * kDegrees, el = elevationDeg * kDegrees;
+  // Camera basis: back points from the box towards the eye; right stays horizontal, which also
+  // holds when looking straight down, where up x back would vanish.
+  const Eigen::Vector3f back(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  const Eigen::Vector3f right(std::cos(az), 0.f, -std::sin(az));
+  const Eigen::Vector3f up = back.cross(right);
+  const float tanY = std::tan(0.5f * fovYDegrees * kDegrees) / kMargin;
+  const float tanX = aspect * tanY;
+  const Eigen::Vector3f center = 0.5f * (lo + hi);
+  // A corner at (x, y, z) in this basis fits when |x| <= tanX (d - z) and |y| <= tanY (d - z).
+  float distance = 1e-3f + 0.5f * (hi - lo).norm();
+  for (int corner = 0; corner < 8; ++corner) {
+    const Eigen::Vector3f p((corner & 1) ? hi.x() : lo.x(), (corner & 2) ? hi.y() : lo.y(),
+                            (corner & 4) ? hi.z() : lo.z());
+    const Eigen::Vector3f q = p - center;
+    const float z = q.dot(back);
+    distance = std::max({distance, z + std::abs(q.dot(right)) / tanX,
+                         z + std::abs(q.dot(up)) / tanY});
+  }
+  Camera camera;
+  camera.target = center;
+  camera.eye = center + distance * back;
+  camera.up = up;
+  camera.fovYDegrees = fovYDegrees;
+  return camera;
+}
+
+}  // namespace render

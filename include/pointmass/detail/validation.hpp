@@ -1,0 +1,94 @@
+#pragma once
+/// \file
+/// Checks at the library's boundary. Each returns true when the value is acceptable and otherwise
+/// reports a message naming the call, the parameter and its value, then returns false.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <cmath>
+#include <cstddef>
+#include <sstream>
+#include <string>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "../algorithm.hpp"
+#include "../error.hpp"
+
+namespace pointmass::detail {
+
+template <typename Value>
+void ZapiszWartosc(std::ostringstream& out, const Value& wartosc) {
+  if constexpr (std::is_arithmetic_v<Value>) {
+    out << wartosc;
+  } else {
+    out << '(';
+    for (Eigen::Index i = 0; i < wartosc.size(); ++i) out << (i ? ", " : "") << wartosc(i);
+    out << ')';
+  }
+}
+
+template <typename Value>
+bool Odrzucono(const char* gdzie, const char* nazwa, const Value& wartosc, const char* wymaganie) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "pointmass: " << gdzie << ": " << nazwa << " = ";
+  ZapiszWartosc(out, wartosc);
+  out << ' ' << wymaganie;
+  Odrzuc(out.str());
+  return false;
+}
+
+template <typename Value>
+bool CzySkonczona(const Value& wartosc) {
+  if constexpr (std::is_arithmetic_v<Value>) {
+    return std::isfinite(wartosc);
+  } else {
+    return wartosc.allFinite();
+  }
+}
+
+template <typename Value>
+bool WymagajSkonczonej(const char* gdzie, const char* nazwa, const Value& wartosc) {
+  return CzySkonczona(wartosc) || Odrzucono(gdzie, nazwa, wartosc, "must be finite");
+}
+
+template <typename T>
+bool WymagajDodatniej(const char* gdzie, const char* nazwa, T wartosc) {
+  return (std::isfinite(wartosc) && wartosc > T(0)) ||
+         Odrzucono(gdzie, nazwa, wartosc, "must be finite and > 0");
+}
+
+template <typename T>
+bool WymagajNieujemnej(const char* gdzie, const char* nazwa, T wartosc) {
+  return (std::isfinite(wartosc) && wartosc >= T(0)) ||
+         Odrzucono(gdzie, nazwa, wartosc, "must be finite and >= 0");
+}
+
+template <typename T>
+bool WymagajPrzedzialu(const char* gdzie, const char* nazwa, T wartosc, T od, T doWlacznie) {
+  if (std::isfinite(wartosc) && wartosc >= od && wartosc <= doWlacznie) return true;
+  std::ostringstream wymaganie;
+  wymaganie << "must be in [" << od << ", " << doWlacznie << "]";
+  return Odrzucono(gdzie, nazwa, wartosc, wymaganie.str().c_str());
+}
+
+inline bool WymagajIndeksu(const char* gdzie, const char* nazwa, std::size_t indeks,
+                           std::size_t liczba) {
+  if (indeks < liczba) return true;
+  std::ostringstream wymaganie;
+  wymaganie << "is out of range (the set has " << liczba << " points)";
+  return Odrzucono(gdzie, nazwa, indeks, wymaganie.str().c_str());
+}
+
+inline bool WymagajAlgorytmu(const char* gdzie, Algorytm algorytm) {
+  for (Algorytm znany : WszystkieAlgorytmy) {
+    if (algorytm == znany) return true;
+  }
+  return Odrzucono(gdzie, "algorytm", static_cast<int>(algorytm), "is not an Algorytm");
+}
+
+}  // namespace pointmass::detail

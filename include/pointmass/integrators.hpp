@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// The stepping formulas, written once over Eigen expressions. Each serves one point (a D-vector)
+/// and a whole set (a D x N matrix, one column per point) alike, as Odeint keeps its steppers apart
+/// from state and algebra. Units: r [m], v [m/s], a [m/s^2], dt [s].
+///
+/// Outputs are taken by non-const reference to a plain Eigen object; inputs may be any expression
+/// (for a set, a = F .* (1/m) is passed unevaluated and fused into the same loop).
+
+#include <Eigen/Core>
+
+namespace pointmass::calkowanie {
+
+/// Explicit Euler, the article's eqs. (11) and (13):
+/// v(t+dt) = v(t) + a(t) dt,  r(t+dt) = r(t) + v(t) dt.
+/// Always divergent on oscillations: energy grows by (1 + w^2 dt^2) every step. Do not use it in a
+/// game; it is here because the article teaches it.
+template <typename R, typename V, typename A, typename RN, typename VN, typename T>
+void Euler(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v,
+           const Eigen::MatrixBase<A>& a, T dt, Eigen::MatrixBase<RN>& rNext,
+           Eigen::MatrixBase<VN>& vNext) {
+  rNext = r + v * dt;
+  vNext = v + a * dt;
+}
+
+/// Euler-Cromer, the article's eqs. (11) and (14): the position update takes the new velocity,
+/// v(t+dt) = v(t) + a(t) dt,  r(t+dt) = r(t) + v(t+dt) dt.
+template <typename R, typename V, typename A, typename RN, typename VN, typename T>
+void EulerCromer(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v,
+                 const Eigen::MatrixBase<A>& a, T dt, Eigen::MatrixBase<RN>& rNext,
+                 Eigen::MatrixBase<VN>& vNext) {
+  vNext = v + a * dt;
+  rNext = r + vNext * dt;
+}
+
+/// Stormer-Verlet, the article's eq. (15), time-corrected for a step dt that follows a step dtPrev:
+/// r(t+dt) = r(t) + (r(t) - r(t-dtPrev)) dt/dtPrev + a(t) dt (dt + dtPrev)/2.
+/// With dt == dtPrev it is exactly 2 r(t) - r(t-dt) + a(t) dt^2. The correction follows from the
+/// Taylor expansions (16)-(17) taken with unequal steps; it keeps second order when dt changes.
+template <typename R, typename RP, typename A, typename RN, typename T>
+void VerletPolozenie(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RP>& rPrev,
+                     const Eigen::MatrixBase<A>& a, T dt, T dtPrev, Eigen::MatrixBase<RN>& rNext) {
+  rNext = r + (r - rPrev) * (dt / dtPrev) + a * (dt * (dt + dtPrev) / T(2));
+}
+
+/// Second-order start of Verlet: the position one step dt back, from the Taylor expansion (17),
+/// r(t-dt) = r(t) - v(t) dt + a(t) dt^2/2. The article starts with an Euler step instead, which
+/// leaves Verlet off by g t dt/2 even in free fall; this start reproduces free fall exactly.
+template <typename R, typename V, typename A, typename RP, typename T>
+void VerletPoczatek(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v,
+                    const Eigen::MatrixBase<A>& a, T dt, Eigen::MatrixBase<RP>& rPrev) {
+  rPrev = r - v * dt + a * (dt * dt / T(2));
+}
+
+/// Velocity of Verlet at the instant of r, second order:
+/// v(t) = (r(t) - r(t-dtPrev))/dtPrev + a(t) dtPrev/2.
+/// For equal steps this is the article's central difference (r(t+dt) - r(t-dt))/(2 dt) with
+/// r(t+dt) eliminated through eq. (15), so it is known as soon as a(t) is, one step earlier.
+template <typename R, typename RP, typename A, typename VOut, typename T>
+void VerletPredkosc(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RP>& rPrev,
+                    const Eigen::MatrixBase<A>& a, T dtPrev, Eigen::MatrixBase<VOut>& v) {
+  v = (r - rPrev) / dtPrev + a * (dtPrev / T(2));
+}
+
+/// Half kick of velocity Verlet: v(t + dt/2) = v(t) + a(t) dt/2 (and the closing half kick
+/// v(t+dt) = v(t + dt/2) + a(t+dt) dt/2).
+template <typename V, typename A, typename VOut, typename T>
+void PolKopniecie(const Eigen::MatrixBase<V>& v, const Eigen::MatrixBase<A>& a, T dt,
+                  Eigen::MatrixBase<VOut>& vOut) {
+  vOut = v + a * (dt / T(2));
+}
+
+/// Drift of velocity Verlet: r(t+dt) = r(t) + v(t + dt/2) dt.
+template <typename R, typename V, typename RN, typename T>
+void Dryf(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& vHalf, T dt,
+          Eigen::MatrixBase<RN>& rNext) {
+  rNext = r + vHalf * dt;
+}
+
+}  // namespace pointmass::calkowanie

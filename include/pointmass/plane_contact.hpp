@@ -1,0 +1,43 @@
+#pragma once
+/// \file
+/// Point-plane contact (a floor, a wall) with restitution and Coulomb friction, resolved on the
+/// state a step has just produced, for any algorithm.
+
+#include <algorithm>
+#include <cmath>
+
+#include "types.hpp"
+
+namespace pointmass {
+
+/// A one-sided plane {x : (x - punkt) . normalna = 0}; points live on the side normalna points to.
+template <typename T, int D = 3>
+struct TPlaszczyzna {
+  TWektor<T, D> punkt = TWektor<T, D>::Zero();  ///< Any point of the plane [m].
+  TWektor<T, D> normalna = TWektor<T, D>::UnitY();  ///< Unit normal towards the free side.
+  T restytucja = T(0.3);  ///< Coefficient of restitution e in [0, 1]: -v_n after / v_n before.
+  T tarcie = T(0.5);      ///< Coulomb friction coefficient mu >= 0.
+};
+
+/// Resolves one point against the plane; returns true when it touched.
+/// Position: a point below the plane is moved onto it along the normal, so no committed point lies
+/// below it by more than rounding (a few ulps of |r|). Velocity: an approaching normal velocity
+/// v_n < 0 becomes -e v_n (impulse dv_n = -(1 + e) v_n per unit mass), and the tangential velocity
+/// loses at most mu dv_n (Coulomb's law for the impulse), stopping rather than reversing.
+template <typename T, int D>
+bool RozwiazKontakt(const TPlaszczyzna<T, D>& plaszczyzna, TWektor<T, D>& r, TWektor<T, D>& v) {
+  const T glebokosc = (r - plaszczyzna.punkt).dot(plaszczyzna.normalna);
+  if (glebokosc >= T(0)) return false;
+  r -= glebokosc * plaszczyzna.normalna;
+  const T vn = v.dot(plaszczyzna.normalna);
+  if (vn >= T(0)) return true;
+  const TWektor<T, D> vt = v - vn * plaszczyzna.normalna;
+  const T impuls = -(T(1) + plaszczyzna.restytucja) * vn;
+  const T vtDlugosc = vt.norm();
+  const T zostaje =
+      vtDlugosc > T(0) ? std::max(T(0), T(1) - plaszczyzna.tarcie * impuls / vtDlugosc) : T(0);
+  v = vt * zostaje - plaszczyzna.restytucja * vn * plaszczyzna.normalna;
+  return true;
+}
+
+}  // namespace pointmass

@@ -1,0 +1,15 @@
+#pragma once
+/// \file
+/// pointmass: integrators of Newton's equation m r'' = F(r, v, t) for point masses in games,
+/// after J. Matulewski, "Podstawy mechaniki klasycznej dla programistow gier" (Programista).
+/// Include this header; it includes every concept.
+
+#include "algorithm.hpp"        // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet
+#include "error.hpp"            // rejected calls: exceptions or a handler
+#include "integrators.hpp"      // the stepping formulas, once
+#include "plane_contact.hpp"    // floors and walls
+#include "point_mass.hpp"       // TPunktMaterialny: one point, caller's force
+#include "point_set.hpp"        // TZbiorPunktowMaterialnych: a set joined by springs
+#include "scenes.hpp"           // oscillator, jelly cube, rope, cloth
+#include "spring.hpp"           // the damped spring
+#include "types.hpp"            // TWektor, TMacierz

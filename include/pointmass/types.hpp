@@ -1,0 +1,41 @@
+#pragma once
+/// \file
+/// The Eigen types every concept shares: TWektor (the article's vector template) for one point,
+/// TMacierz (structure of arrays, one column per point) for a set.
+
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+namespace pointmass {
+
+/// The article's TWektor<T>: a D-dimensional vector [SI unit of the quantity it holds].
+/// DontAlign keeps 2-D double and 4-D members free of Eigen's alignment trap.
+template <typename T, int D = 3>
+using TWektor = Eigen::Matrix<T, D, 1, Eigen::DontAlign>;
+
+/// One column per point, structure of arrays: row d holds coordinate d of every point.
+template <typename T, int D = 3>
+using TMacierz = Eigen::Matrix<T, D, Eigen::Dynamic>;
+
+/// One value per point (masses, inverse masses).
+template <typename T>
+using TWiersz = Eigen::Array<T, 1, Eigen::Dynamic>;
+
+/// Angular momentum: a vector in 3-D, the z component (a scalar) in 2-D [kg m^2/s].
+template <typename T, int D>
+using TMomentPedu = Eigen::Matrix<T, D == 3 ? 3 : 1, 1, Eigen::DontAlign>;
+
+/// r x v in 3-D, its z component in 2-D.
+template <typename T, int D, typename A, typename B>
+TMomentPedu<T, D> Iloczyn(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
+  static_assert(D == 2 || D == 3, "pointmass supports 2-D and 3-D");
+  if constexpr (D == 3) {
+    return a.cross(b);
+  } else {
+    return TMomentPedu<T, D>(a(0) * b(1) - a(1) * b(0));
+  }
+}
+
+}  // namespace pointmass
