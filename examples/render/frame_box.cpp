@@ -1,10 +1,11 @@
 // FrameBox: the one camera helper of the public interface.
-#include "renderer.hpp"
-
+#include <Eigen/Geometry>  // cross(): declared by Core, defined only here.
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
+
+#include "renderer.hpp"
 
 namespace render {
 namespace {
@@ -30,7 +31,8 @@ Camera FrameBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float azim
   const float az = azimuthDeg * kDegrees, el = elevationDeg * kDegrees;
   // Camera basis: back points from the box towards the eye; right stays horizontal, which also
   // holds when looking straight down, where up x back would vanish.
-  const Eigen::Vector3f back(std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az));
+  const Eigen::Vector3f back(std::cos(el) * std::sin(az), std::sin(el),
+                             std::cos(el) * std::cos(az));
   const Eigen::Vector3f right(std::cos(az), 0.f, -std::sin(az));
   const Eigen::Vector3f up = back.cross(right);
   const float tanY = std::tan(0.5f * fovYDegrees * kDegrees) / kMargin;
@@ -43,8 +45,8 @@ Camera FrameBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float azim
                             (corner & 4) ? hi.z() : lo.z());
     const Eigen::Vector3f q = p - center;
     const float z = q.dot(back);
-    distance = std::max({distance, z + std::abs(q.dot(right)) / tanX,
-                         z + std::abs(q.dot(up)) / tanY});
+    distance =
+        std::max({distance, z + std::abs(q.dot(right)) / tanX, z + std::abs(q.dot(up)) / tanY});
   }
   Camera camera;
   camera.target = center;

@@ -5,7 +5,6 @@
 /// Drawing runs on OSMesa (software OpenGL 3.3 core, llvmpipe), so it needs no display or GPU.
 
 #include <Eigen/Core>
-
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -15,33 +14,34 @@ namespace render {
 
 /// A lit, shadow-casting ball, e.g. one point mass.
 struct Sphere {
-  Eigen::Vector3f center{0.f, 0.f, 0.f};  ///< World position [m].
-  float radius = 0.05f;                   ///< [m]; must be positive to be drawn.
+  Eigen::Vector3f center{0.f, 0.f, 0.f};    ///< World position [m].
+  float radius = 0.05f;                     ///< [m]; must be positive to be drawn.
   Eigen::Vector3f color{0.8f, 0.3f, 0.2f};  ///< Albedo, linear RGB in [0, 1].
 };
 
-/// An unlit segment of constant screen width, e.g. one spring; colour blends from end a to end b.
+/// An unlit segment of constant width on the image (Scene::lineWidthPixels), e.g. one spring;
+/// its colour blends from colorA at end a to colorB at end b.
 struct Line {
-  Eigen::Vector3f a{0.f, 0.f, 0.f}, b{0.f, 0.f, 0.f};  ///< End points [m].
+  Eigen::Vector3f a{0.f, 0.f, 0.f}, b{0.f, 0.f, 0.f};            ///< End points [m].
   Eigen::Vector3f colorA{1.f, 1.f, 1.f}, colorB{1.f, 1.f, 1.f};  ///< Linear RGB in [0, 1].
 };
 
 /// A perspective pin-hole camera; the image aspect ratio comes from the renderer's size.
 struct Camera {
-  Eigen::Vector3f eye{2.5f, 2.0f, 4.0f};     ///< Position of the eye [m].
-  Eigen::Vector3f target{0.f, 0.5f, 0.f};    ///< Point shown at the image centre [m].
-  Eigen::Vector3f up{0.f, 1.f, 0.f};         ///< Roughly "up" in the image; need not be unit.
-  float fovYDegrees = 40.f;                  ///< Vertical field of view, in (0, 180) degrees.
+  Eigen::Vector3f eye{2.5f, 2.0f, 4.0f};   ///< Position of the eye [m].
+  Eigen::Vector3f target{0.f, 0.5f, 0.f};  ///< Point shown at the image centre [m].
+  Eigen::Vector3f up{0.f, 1.f, 0.f};       ///< Roughly "up" in the image; need not be unit.
+  float fovYDegrees = 40.f;                ///< Vertical field of view, in (0, 180) degrees.
 };
 
 /// Everything one frame shows. The world is y-up.
 struct Scene {
   std::vector<Sphere> spheres;
   std::vector<Line> lines;
-  bool drawFloor = true;           ///< A checkered plane y = floorHeight that fades with distance.
-  float floorHeight = 0.f;         ///< [m]
-  float floorTileSize = 0.25f;     ///< Edge of one checker square [m].
-  float lineWidthPixels = 2.f;     ///< Width of every line on the image [px].
+  bool drawFloor = true;        ///< A checkered plane y = floorHeight that fades with distance.
+  float floorHeight = 0.f;      ///< [m]
+  float floorTileSize = 0.5f;   ///< Edge of one checker square [m].
+  float lineWidthPixels = 2.f;  ///< Width of every line on the image [px].
   /// Direction towards the (directional) light; need not be unit, must point above the horizon
   /// for the floor to be lit and to receive shadows.
   Eigen::Vector3f lightDirection{-0.45f, 1.0f, 0.55f};
@@ -66,8 +66,9 @@ Camera FrameBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float azim
 class Renderer {
  public:
   /// Creates the context and framebuffers; msaaSamples 0 or 1 turns anti-aliasing off.
-  /// Throws std::runtime_error with a clear message on a bad size or sample count, when no
-  /// OpenGL 3.3 core context can be made, or on any GL or shader error.
+  /// Throws std::runtime_error with a clear message on a bad size, on more samples than the
+  /// driver offers (llvmpipe: 4), when no OpenGL 3.3 core context can be made, or on any GL or
+  /// shader error.
   Renderer(int width, int height, int msaaSamples = 4);
   ~Renderer();
   Renderer(const Renderer&) = delete;

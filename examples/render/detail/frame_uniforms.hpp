@@ -18,10 +18,23 @@ struct FrameUniforms {
   Vec4 light;          ///< xyz: unit direction towards the light.
   Vec4 floor;          ///< x: floor height [m], y: checker tile size [m], zw: quad centre xz [m].
   Vec4 floorExtent;    ///< x: quad half size [m], y, z: distance where fading starts, ends [m].
-  Vec4 viewport;       ///< xy: image size [px], z: line width [px].
-  Vec4 shadow;         ///< x: shadow texel [uv], y: normal offset [m], z: 1 if a map was drawn.
+  Vec4 viewport;       ///< xy: image size [px], z: line width [px], w: pixel size per depth.
+  Vec4 shadow;         ///< x: shadow texel [uv], y: normal offset [m], z: 1 if a map was drawn,
+                       ///< w: LightFrustum::depthPerSide.
 };
 
 static_assert(sizeof(FrameUniforms) == 3 * 64 + 6 * 16, "FrameUniforms must match std140");
+
+}  // namespace render::detail
+
+#include "detail/light_frustum.hpp"
+#include "renderer.hpp"
+
+namespace render::detail {
+
+/// Everything the shaders need for one frame of scene on a width x height image, including
+/// the camera's clip range and the floor's extent and fade, derived from the scene's size.
+FrameUniforms ComputeFrameUniforms(const Scene& scene, int width, int height,
+                                   const LightFrustum& light, int shadowMapSize);
 
 }  // namespace render::detail

@@ -55,8 +55,8 @@ void ThrowOnError(const char* where) {
   if (error != GL_NO_ERROR) {
     while (GetError() != GL_NO_ERROR) {
     }  // Clear the rest so that the next frame starts clean.
-    throw std::runtime_error(std::string("render: OpenGL error ") + ErrorName(error) +
-                             " after " + where);
+    throw std::runtime_error(std::string("render: OpenGL error ") + ErrorName(error) + " after " +
+                             where);
   }
 }
 

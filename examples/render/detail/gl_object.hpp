@@ -1,9 +1,9 @@
 #pragma once
 // Internal: not for users of the renderer. Move-only ownership of one OpenGL object name.
 
-#include "detail/gl_functions.hpp"
-
 #include <utility>
+
+#include "detail/gl_functions.hpp"
 
 namespace render::detail {
 
@@ -69,6 +69,12 @@ inline GlObject MakeTexture() {
   GLuint name = 0;
   gl::GenTextures(1, &name);
   return {name, [](GLuint n) { gl::DeleteTextures(1, &n); }};
+}
+
+inline GlObject MakeSampler() {
+  GLuint name = 0;
+  gl::GenSamplers(1, &name);
+  return {name, [](GLuint n) { gl::DeleteSamplers(1, &n); }};
 }
 
 }  // namespace render::detail

@@ -1,17 +1,17 @@
 #include "detail/light_frustum.hpp"
 
-#include "detail/view_math.hpp"
-
 #include <algorithm>
 #include <vector>
+
+#include "detail/view_math.hpp"
 
 namespace render::detail {
 namespace {
 
 // Below this height of the light direction the floor shadow would stretch to infinity.
 constexpr float kMinLightHeight = 0.15f;
-// Pad the box by the penumbra (3 texels in glsl_common.cpp) plus the 2x2 filter footprint.
-constexpr float kPadTexels = 5.f;
+// Pad the box by the widest penumbra (24 texels in glsl_common.cpp) plus the 2x2 filter.
+constexpr float kPadTexels = 26.f;
 
 Eigen::AlignedBox3f CasterBox(const std::vector<Sphere>& spheres) {
   Eigen::AlignedBox3f box;
@@ -24,8 +24,7 @@ Eigen::AlignedBox3f CasterBox(const std::vector<Sphere>& spheres) {
 }
 
 // The caster box's corners and, when there is a floor to receive it, their shadows on it.
-std::vector<Eigen::Vector3f> ShadowVolumeCorners(const Eigen::AlignedBox3f& box,
-                                                 const Scene& scene,
+std::vector<Eigen::Vector3f> ShadowVolumeCorners(const Eigen::AlignedBox3f& box, const Scene& scene,
                                                  const Eigen::Vector3f& toLight) {
   std::vector<Eigen::Vector3f> points;
   const bool floorShadow = scene.drawFloor && toLight.y() > kMinLightHeight;
@@ -68,6 +67,7 @@ LightFrustum FitLightFrustum(const Scene& scene, int mapSize) {
   viewProj(2, 3) = 2.f * center.z() / depth;
   frustum.viewProj = viewProj;
   frustum.texelSize = side / mapSize;
+  frustum.depthPerSide = depth / side;
   frustum.valid = true;
   return frustum;
 }

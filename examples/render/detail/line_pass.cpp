@@ -64,7 +64,8 @@ void Copy(const Eigen::Vector3f& from, float (&to)[3]) {
 }  // namespace
 
 LinePass::LinePass()
-    : program_(MakeProgram("line", kVertex, kFragment)), instances_(MakeBuffer()),
+    : program_(MakeProgram("line", kVertex, kFragment)),
+      instances_(MakeBuffer()),
       vertexArray_(MakeVertexArray()) {
   gl::BindVertexArray(vertexArray_.Get());
   gl::BindBuffer(GL_ARRAY_BUFFER, instances_.Get());

@@ -1,10 +1,10 @@
 #pragma once
 // Internal: not for users of the renderer. Lines, drawn as screen-aligned quads.
 
+#include <vector>
+
 #include "detail/gl_object.hpp"
 #include "renderer.hpp"
-
-#include <vector>
 
 namespace render::detail {
 

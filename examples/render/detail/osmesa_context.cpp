@@ -8,14 +8,21 @@
 namespace render::detail {
 
 OsMesaContext::OsMesaContext(int width, int height)
-    : width_(width), height_(height),
+    : width_(width),
+      height_(height),
       buffer_(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 4u) {
-  const int attributes[] = {OSMESA_FORMAT, OSMESA_RGBA,
-                            OSMESA_DEPTH_BITS, 24,
-                            OSMESA_STENCIL_BITS, 8,
-                            OSMESA_PROFILE, OSMESA_CORE_PROFILE,
-                            OSMESA_CONTEXT_MAJOR_VERSION, 3,
-                            OSMESA_CONTEXT_MINOR_VERSION, 3,
+  const int attributes[] = {OSMESA_FORMAT,
+                            OSMESA_RGBA,
+                            OSMESA_DEPTH_BITS,
+                            24,
+                            OSMESA_STENCIL_BITS,
+                            8,
+                            OSMESA_PROFILE,
+                            OSMESA_CORE_PROFILE,
+                            OSMESA_CONTEXT_MAJOR_VERSION,
+                            3,
+                            OSMESA_CONTEXT_MINOR_VERSION,
+                            3,
                             0};
   context_ = OSMesaCreateContextAttribs(attributes, nullptr);
   if (context_ == nullptr) {
@@ -31,9 +38,7 @@ OsMesaContext::OsMesaContext(int width, int height)
   }
 }
 
-OsMesaContext::~OsMesaContext() {
-  OSMesaDestroyContext(context_);
-}
+OsMesaContext::~OsMesaContext() { OSMesaDestroyContext(context_); }
 
 void OsMesaContext::MakeCurrent() {
   if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
@@ -42,8 +47,6 @@ void OsMesaContext::MakeCurrent() {
   }
 }
 
-void (*OsMesaContext::GetProcAddress(const char* name))() {
-  return OSMesaGetProcAddress(name);
-}
+void (*OsMesaContext::GetProcAddress(const char* name))() { return OSMesaGetProcAddress(name); }
 
 }  // namespace render::detail

@@ -1,9 +1,9 @@
 #include "detail/shader_program.hpp"
 
-#include "detail/glsl_common.hpp"
-
 #include <stdexcept>
 #include <vector>
+
+#include "detail/glsl_common.hpp"
 
 namespace render::detail {
 namespace {
@@ -26,7 +26,8 @@ std::string ProgramLog(GLuint program) {
 
 GlObject Compile(const char* name, GLenum stage, const std::string& body) {
   GlObject shader(gl::CreateShader(stage), gl::DeleteShader);
-  const std::string source = std::string(kGlslCommon) + body;
+  const std::string source =
+      std::string(kGlslCommon) + (stage == GL_FRAGMENT_SHADER ? kGlslFragmentCommon : "") + body;
   const char* text = source.c_str();
   gl::ShaderSource(shader.Get(), 1, &text, nullptr);
   gl::CompileShader(shader.Get());
@@ -40,16 +41,19 @@ GlObject Compile(const char* name, GLenum stage, const std::string& body) {
   return shader;
 }
 
-// Binds the optional frame block and shadow sampler; a program may use neither.
+void SetSamplerUnit(GLuint program, const char* name, GLint unit) {
+  const GLint location = gl::GetUniformLocation(program, name);
+  if (location >= 0) gl::Uniform1i(location, unit);
+}
+
+// Binds the frame block and shadow samplers; unused ones are compiled away, hence the checks.
 void WireResources(GLuint program) {
   const GLuint block = gl::GetUniformBlockIndex(program, "Frame");
   if (block != GL_INVALID_INDEX) gl::UniformBlockBinding(program, block, kFrameBlockBinding);
-  const GLint shadowMap = gl::GetUniformLocation(program, "uShadowMap");
-  if (shadowMap >= 0) {
-    gl::UseProgram(program);
-    gl::Uniform1i(shadowMap, kShadowMapUnit);
-    gl::UseProgram(0);
-  }
+  gl::UseProgram(program);
+  SetSamplerUnit(program, "uShadowMap", kShadowMapUnit);
+  SetSamplerUnit(program, "uShadowDepth", kShadowDepthUnit);
+  gl::UseProgram(0);
 }
 
 }  // namespace

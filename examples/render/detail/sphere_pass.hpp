@@ -1,16 +1,21 @@
 #pragma once
-// Internal: not for users of the renderer. Spheres, drawn as instances of one icosphere.
+// Internal: not for users of the renderer. Spheres, drawn as ray-cast impostors.
+
+#include <vector>
 
 #include "detail/gl_object.hpp"
 #include "renderer.hpp"
 
-#include <vector>
-
 namespace render::detail {
 
+/// Each sphere is one quad facing the eye (or the light) whose fragment shader intersects the
+/// view ray with the exact sphere and writes its depth. Against a tessellated mesh this keeps
+/// silhouettes round at any size and costs two triangles per sphere instead of a thousand,
+/// which on llvmpipe is the difference between a jelly cube and a cloth at interactive speed.
+/// Edges are anti-aliased by writing the analytic pixel coverage as alpha-to-coverage.
 class SpherePass {
  public:
-  SpherePass();  ///< Compiles the programs and uploads the mesh; throws std::runtime_error.
+  SpherePass();  ///< Compiles the programs; throws std::runtime_error.
 
   /// Copies the spheres' centres, radii and colours to the instance buffer for this frame.
   void Upload(const std::vector<Sphere>& spheres);
@@ -23,8 +28,8 @@ class SpherePass {
   void Draw(GLuint program) const;
 
   GlObject litProgram_, depthProgram_;
-  GlObject meshVertices_, meshIndices_, instances_, vertexArray_;
-  GLsizei indexCount_ = 0, instanceCount_ = 0;
+  GlObject instances_, vertexArray_;
+  GLsizei instanceCount_ = 0;
 };
 
 }  // namespace render::detail

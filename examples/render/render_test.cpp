@@ -1,0 +1,341 @@
+// Tests of the off-screen renderer. No pixel hashes (Mesa builds differ): each check compares
+// the image with an independent oracle, mostly where the camera's projection puts the spheres.
+#include <gtest/gtest.h>
+#include <png.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "renderer.hpp"
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 180;
+constexpr float kAspect = static_cast<float>(kWidth) / kHeight;
+const Eigen::Vector3f kSphereRed(0.9f, 0.04f, 0.04f);
+
+std::string TempPath(const std::string& name) {
+  return testing::TempDir() + "pointmass_render_test_" + name;
+}
+
+// A 3x3x3 grid of red spheres, the lowest layer resting on the floor, seen from above the
+// horizon; green lines join neighbours along x (lines never count as sphere pixels).
+render::Scene GridScene(float radius = 0.08f, Eigen::Vector3f offset = Eigen::Vector3f::Zero()) {
+  render::Scene scene;
+  const float spacing = 0.3f;
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j)
+      for (int k = 0; k < 3; ++k) {
+        const Eigen::Vector3f p =
+            offset + Eigen::Vector3f((i - 1) * spacing, radius + j * spacing, (k - 1) * spacing);
+        scene.spheres.push_back({p, radius, kSphereRed});
+        if (i > 0) {
+          const Eigen::Vector3f q = p - Eigen::Vector3f(spacing, 0.f, 0.f);
+          scene.lines.push_back({q, p, {0.1f, 0.8f, 0.1f}, {0.1f, 0.3f, 0.9f}});
+        }
+      }
+  scene.camera = render::FrameBox({-0.5f, 0.f, -0.5f}, {0.5f, 0.8f, 0.5f}, 30.f, 25.f, kAspect);
+  return scene;
+}
+
+render::Renderer& SharedRenderer() {
+  static render::Renderer renderer(kWidth, kHeight, 4);
+  return renderer;
+}
+
+const std::uint8_t* Pixel(const render::Image& image, int x, int y) {
+  return &image.rgba[(static_cast<std::size_t>(y) * image.width + x) * 4];
+}
+
+// A lit or shaded sphere pixel: clearly red, whatever the lighting does to its brightness.
+bool IsSphereRed(const std::uint8_t* p) {
+  return p[0] > 90 && p[0] > p[1] + 40 && p[0] > p[2] + 40;
+}
+
+std::vector<bool> RedMask(const render::Image& image) {
+  std::vector<bool> mask(static_cast<std::size_t>(image.width) * image.height);
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      mask[y * image.width + x] = IsSphereRed(Pixel(image, x, y));
+  return mask;
+}
+
+// The oracle: each sphere projected as a disc of radius r f / depth around its projected centre,
+// computed here from the camera alone (pin-hole model, rows top-down), not with renderer code.
+std::vector<bool> ProjectedDiscMask(const render::Scene& scene, int width, int height) {
+  const render::Camera& c = scene.camera;
+  const Eigen::Vector3f forward = (c.target - c.eye).normalized();
+  const Eigen::Vector3f side = forward.cross(c.up).normalized();
+  const Eigen::Vector3f up = side.cross(forward);
+  const float focal = 0.5f * height / std::tan(0.5f * c.fovYDegrees * 3.14159265f / 180.f);
+  std::vector<bool> mask(static_cast<std::size_t>(width) * height, false);
+  for (const render::Sphere& s : scene.spheres) {
+    const Eigen::Vector3f d = s.center - c.eye;
+    const float depth = d.dot(forward);
+    const float cx = 0.5f * width + focal * d.dot(side) / depth;
+    const float cy = 0.5f * height - focal * d.dot(up) / depth;
+    const float r = focal * s.radius / depth;
+    for (int y = 0; y < height; ++y)
+      for (int x = 0; x < width; ++x) {
+        const float dx = x + 0.5f - cx, dy = y + 0.5f - cy;
+        if (dx * dx + dy * dy <= r * r) mask[y * width + x] = true;
+      }
+  }
+  return mask;
+}
+
+double Share(const std::vector<bool>& mask) {
+  double count = 0;
+  for (bool b : mask) count += b;
+  return count / static_cast<double>(mask.size());
+}
+
+double IntersectionOverUnion(const std::vector<bool>& a, const std::vector<bool>& b) {
+  double both = 0, either = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    both += a[i] && b[i];
+    either += a[i] || b[i];
+  }
+  return either > 0 ? both / either : 0.0;
+}
+
+// Fraction of pixels whose colour differs by more than `tolerance` in any channel.
+double DifferingShare(const render::Image& a, const render::Image& b, int tolerance = 8) {
+  double count = 0;
+  for (std::size_t i = 0; i < a.rgba.size(); i += 4)
+    for (int c = 0; c < 3; ++c)
+      if (std::abs(a.rgba[i + c] - b.rgba[i + c]) > tolerance) {
+        ++count;
+        break;
+      }
+  return count / (a.rgba.size() / 4);
+}
+
+// Mean over rows of the standard deviation of luminance along each row.
+double RowVariation(const render::Image& image, int firstRow, int lastRow) {
+  double sum = 0;
+  for (int y = firstRow; y < lastRow; ++y) {
+    double mean = 0, square = 0;
+    for (int x = 0; x < image.width; ++x) {
+      const std::uint8_t* p = Pixel(image, x, y);
+      const double l = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+      mean += l;
+      square += l * l;
+    }
+    mean /= image.width;
+    sum += std::sqrt(std::max(0.0, square / image.width - mean * mean));
+  }
+  return sum / (lastRow - firstRow);
+}
+
+render::Image ReadPng(const std::string& path) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) throw std::runtime_error(png.message);
+  png.format = PNG_FORMAT_RGBA;
+  render::Image image;
+  image.width = static_cast<int>(png.width);
+  image.height = static_cast<int>(png.height);
+  image.rgba.resize(PNG_IMAGE_SIZE(png));
+  if (!png_image_finish_read(&png, nullptr, image.rgba.data(), 0, nullptr)) {
+    throw std::runtime_error(png.message);
+  }
+  return image;
+}
+
+TEST(Render, PngRoundTripKeepsSizeAndPixels) {
+  const render::Image image = SharedRenderer().Render(GridScene());
+  ASSERT_EQ(image.width, kWidth);
+  ASSERT_EQ(image.height, kHeight);
+  ASSERT_EQ(image.rgba.size(), static_cast<std::size_t>(kWidth) * kHeight * 4);
+  const std::string path = TempPath("roundtrip.png");
+  render::WritePng(image, path);
+  const render::Image decoded = ReadPng(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(decoded.width, kWidth);
+  EXPECT_EQ(decoded.height, kHeight);
+  EXPECT_TRUE(decoded.rgba == image.rgba) << "PNG is lossless: the bytes must come back";
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) ASSERT_EQ(image.rgba[i], 255);
+}
+
+TEST(Render, SpheresCoverWhereTheProjectionPutsThem) {
+  const render::Scene scene = GridScene();
+  const std::vector<bool> red = RedMask(SharedRenderer().Render(scene));
+  const std::vector<bool> oracle = ProjectedDiscMask(scene, kWidth, kHeight);
+  EXPECT_GT(Share(red), 0.02);
+  EXPECT_LT(Share(red), 0.60);
+  // Discs stand in for the slightly larger off-axis ellipses, and lit rims and highlights are
+  // not "red", so agreement is close but not exact; an upside-down image would score ~0.2.
+  EXPECT_NEAR(Share(red) / Share(oracle), 1.0, 0.15);
+  EXPECT_GT(IntersectionOverUnion(red, oracle), 0.8);
+}
+
+TEST(Render, CoverageFollowsTheSpheresSize) {
+  const render::Scene big = GridScene(0.08f), small = GridScene(0.04f);
+  const double measured =
+      Share(RedMask(SharedRenderer().Render(small))) / Share(RedMask(SharedRenderer().Render(big)));
+  const double expected = Share(ProjectedDiscMask(small, kWidth, kHeight)) /
+                          Share(ProjectedDiscMask(big, kWidth, kHeight));
+  EXPECT_NEAR(measured, expected, 0.2 * expected);  // About 1/4, less the occlusion of big ones.
+}
+
+TEST(Render, MovedSpheresGiveADifferentImageAtTheirNewPlace) {
+  const render::Scene moved = GridScene(0.08f, {0.25f, 0.f, -0.1f});
+  const render::Image before = SharedRenderer().Render(GridScene());
+  const render::Image after = SharedRenderer().Render(moved);
+  EXPECT_GT(DifferingShare(before, after), 0.02);
+  EXPECT_GT(IntersectionOverUnion(RedMask(after), ProjectedDiscMask(moved, kWidth, kHeight)), 0.8);
+}
+
+TEST(Render, FloorFillsTheBottomRowsAndSkyTheTop) {
+  render::Scene scene = GridScene();
+  scene.camera = render::FrameBox({-0.5f, 0.f, -0.5f}, {0.5f, 0.8f, 0.5f}, 30.f, 8.f, kAspect);
+  const render::Image withFloor = SharedRenderer().Render(scene);
+  scene.drawFloor = false;
+  const render::Image withoutFloor = SharedRenderer().Render(scene);
+  const int band = kHeight / 10;
+  // The top rows look above the horizon: sky only, the floor cannot change them.
+  render::Image topWith = withFloor, topWithout = withoutFloor;
+  topWith.rgba.resize(static_cast<std::size_t>(band) * kWidth * 4);
+  topWithout.rgba.resize(topWith.rgba.size());
+  EXPECT_EQ(DifferingShare(topWith, topWithout, 2), 0.0);
+  // The bottom rows look down at the floor, whose checker makes them vary along each row,
+  // where the background's gradient is smooth across.
+  const double floorVariation = RowVariation(withFloor, kHeight - band, kHeight);
+  EXPECT_GT(floorVariation, 4.0);
+  EXPECT_GT(floorVariation, 4.0 * RowVariation(withoutFloor, kHeight - band, kHeight));
+  EXPECT_GT(DifferingShare(withFloor, withoutFloor, 2), 0.3);
+}
+
+TEST(Render, SpheresShadowTheFloor) {
+  render::Scene scene = GridScene();
+  scene.lines.clear();
+  const render::Image lit = SharedRenderer().Render(scene);
+  const std::vector<bool> red = RedMask(lit);
+  scene.spheres.clear();
+  const render::Image bare = SharedRenderer().Render(scene);
+  // Outside the spheres themselves, every pixel that changed is floor in their shadow.
+  double darker = 0, brighter = 0;
+  for (int i = 0; i < kWidth * kHeight; ++i) {
+    if (red[i]) continue;
+    const int delta = lit.rgba[i * 4 + 1] - bare.rgba[i * 4 + 1];
+    darker += delta < -20;
+    brighter += delta > 20;
+  }
+  EXPECT_GT(darker / (kWidth * kHeight), 0.01);
+  EXPECT_LT(brighter, 0.25 * darker);  // Only the spheres' anti-aliased rims may brighten.
+}
+
+// Where the pin-hole camera puts world point p on a width x height image, rows top-down.
+Eigen::Vector2f Project(const render::Camera& c, const Eigen::Vector3f& p, int width, int height) {
+  const Eigen::Vector3f forward = (c.target - c.eye).normalized();
+  const Eigen::Vector3f side = forward.cross(c.up).normalized();
+  const Eigen::Vector3f up = side.cross(forward);
+  const float focal = 0.5f * height / std::tan(0.5f * c.fovYDegrees * 3.14159265f / 180.f);
+  const Eigen::Vector3f d = p - c.eye;
+  return {0.5f * width + focal * d.dot(side) / d.dot(forward),
+          0.5f * height - focal * d.dot(up) / d.dot(forward)};
+}
+
+TEST(Render, LinesCoverTheirLengthTimesTheirWidth) {
+  render::Scene scene;
+  scene.drawFloor = false;
+  scene.lineWidthPixels = 3.f;
+  scene.camera = render::FrameBox({-1.f, 0.f, -1.f}, {1.f, 1.f, 1.f}, 20.f, 20.f, kAspect);
+  const Eigen::Vector3f a(-0.8f, 0.5f, 0.2f), b(0.8f, 0.7f, -0.2f), green(0.05f, 0.9f, 0.05f);
+  scene.lines.push_back({a, b, green, green});
+  const render::Image image = SharedRenderer().Render(scene);
+  double covered = 0;  // Anti-aliased edge pixels count by how green they are.
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    const double excess = image.rgba[i + 1] - 0.5 * (image.rgba[i] + image.rgba[i + 2]);
+    covered += std::clamp(excess / 150.0, 0.0, 1.0);
+  }
+  const float length = (Project(scene.camera, b, kWidth, kHeight) -
+                        Project(scene.camera, a, kWidth, kHeight)).norm();
+  EXPECT_NEAR(covered / (length * scene.lineWidthPixels), 1.0, 0.3);
+}
+
+TEST(Render, MultisamplingSmoothsOnlyTheSpheresEdges) {
+  render::Renderer aliased(kWidth, kHeight, 0);
+  render::Scene scene = GridScene();
+  scene.lines.clear();
+  const double changed = DifferingShare(aliased.Render(scene), SharedRenderer().Render(scene), 12);
+  // The spheres' outlines are ~2 % of the pixels here; interiors, floor and sky stay the same.
+  EXPECT_GT(changed, 0.005);
+  EXPECT_LT(changed, 0.08);
+}
+
+TEST(Render, RepeatedAndInterleavedRendersAreIdentical) {
+  const render::Scene scene = GridScene();
+  const render::Image first = SharedRenderer().Render(scene);
+  render::Renderer other(64, 48, 4);  // A second context, made current in between.
+  const render::Image small = other.Render(scene);
+  EXPECT_EQ(small.width, 64);
+  EXPECT_EQ(small.height, 48);
+  const render::Image second = SharedRenderer().Render(scene);
+  EXPECT_TRUE(first.rgba == second.rgba);
+}
+
+TEST(Render, FrameBoxFitsAllCornersWithAMargin) {
+  const Eigen::Vector3f lo(-1.f, 0.f, -0.5f), hi(2.f, 1.f, 0.5f);
+  for (float azimuth : {0.f, 45.f, 120.f}) {
+    for (float elevation : {0.f, 30.f, 90.f}) {
+      const render::Camera c = render::FrameBox(lo, hi, azimuth, elevation, kAspect);
+      // Project the corners: all inside, and the outermost at the 1/1.1 margin.
+      float extent = 0.f;
+      const Eigen::Vector3f f = (c.target - c.eye).normalized();
+      const Eigen::Vector3f s = f.cross(c.up).normalized(), u = s.cross(f);
+      const float t = std::tan(0.5f * c.fovYDegrees * 3.14159265f / 180.f);
+      for (int i = 0; i < 8; ++i) {
+        const Eigen::Vector3f corner((i & 1) ? hi.x() : lo.x(), (i & 2) ? hi.y() : lo.y(),
+                                     (i & 4) ? hi.z() : lo.z());
+        const Eigen::Vector3f d = corner - c.eye;
+        extent = std::max({extent, std::abs(d.dot(s) / d.dot(f)) / (t * kAspect),
+                           std::abs(d.dot(u) / d.dot(f)) / t});
+      }
+      EXPECT_LE(extent, 1.f / 1.1f + 1e-4f) << azimuth << " " << elevation;
+      EXPECT_GT(extent, 0.85f) << azimuth << " " << elevation;
+    }
+  }
+}
+
+TEST(Render, WritePngToAnUnwritablePathThrowsAndLeavesNoFile) {
+  const render::Image image = SharedRenderer().Render(GridScene());
+  const std::string missingDir = TempPath("no_such_dir") + "/frame.png";
+  try {
+    render::WritePng(image, missingDir);
+    FAIL() << "WritePng into a missing directory must throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(missingDir), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(std::filesystem::exists(missingDir));
+  // A directory in the way: the temporary file is written, the rename fails, both must go.
+  const std::string directory = TempPath("a_directory.png");
+  std::filesystem::create_directories(directory);
+  EXPECT_THROW(render::WritePng(image, directory), std::runtime_error);
+  EXPECT_TRUE(std::filesystem::is_directory(directory));
+  EXPECT_FALSE(std::filesystem::exists(directory + ".tmp"));
+  std::filesystem::remove(directory);
+}
+
+TEST(Render, RejectsBadArguments) {
+  EXPECT_THROW(render::Renderer(0, 180), std::runtime_error);
+  EXPECT_THROW(render::Renderer(320, -1), std::runtime_error);
+  EXPECT_THROW(render::Renderer(320, 180, 1000), std::runtime_error);
+  render::Scene scene = GridScene();
+  scene.camera.target = scene.camera.eye;
+  EXPECT_THROW(SharedRenderer().Render(scene), std::invalid_argument);
+  render::Image broken{4, 4, std::vector<std::uint8_t>(10)};
+  const std::string path = TempPath("broken.png");
+  EXPECT_THROW(render::WritePng(broken, path), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+}  // namespace
