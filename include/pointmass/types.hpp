@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products of angular momentum
 
 namespace pointmass {
 

@@ -1,0 +1,26 @@
+# Unit tests: one GoogleTest executable per file, each registered with ctest.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(pointmass_test_support INTERFACE)
+target_include_directories(pointmass_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pointmass_test_support INTERFACE pointmass::pointmass GTest::gtest GTest::gtest_main)
+
+# pointmass_add_test(name): builds tests/<name>.cpp and registers its tests.
+function(pointmass_add_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE pointmass_test_support)
+  pointmass_strict_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+pointmass_add_test(integrators_test)
+pointmass_add_test(point_mass_test)
+pointmass_add_test(point_set_test)
+pointmass_add_test(conservation_test)
+pointmass_add_test(validation_test)
+pointmass_add_test(scenes_test)
+
+add_subdirectory(package)
+pointmass_add_test(allocation_test)
+pointmass_add_test(energy_ledger_test)

@@ -1,0 +1,184 @@
+// No heap allocation inside a step once the set is built (issue 5), on one thread and on two,
+// and the two-thread step gives the same bits as the one-thread step.
+//
+// Every allocation is counted at malloc, which Eigen (aligned_malloc) and operator new both reach:
+// under AddressSanitizer through its malloc hook, otherwise by interposing glibc's malloc.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <cstring>
+#include <vector>
+
+#include <limits>
+
+#include <pointmass/pointmass.hpp>
+
+namespace {
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+#if defined(__SANITIZE_ADDRESS__)
+// GCC ships the runtime's hook but not its header (sanitizer/allocator_interface.h).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(
+    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+namespace {
+void CountMalloc(const volatile void*, std::size_t) { g_allocations.fetch_add(1); }
+void IgnoreFree(const volatile void*) {}
+[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(&CountMalloc, &IgnoreFree);
+}  // namespace
+#else
+extern "C" void* __libc_malloc(std::size_t);
+extern "C" void* __libc_calloc(std::size_t, std::size_t);
+extern "C" void* __libc_realloc(void*, std::size_t);
+extern "C" void* __libc_memalign(std::size_t, std::size_t);
+extern "C" void* malloc(std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(n);
+}
+extern "C" void* calloc(std::size_t n, std::size_t s) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, s);
+}
+extern "C" void* realloc(void* p, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, n);
+}
+extern "C" int posix_memalign(void** p, std::size_t a, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *p = __libc_memalign(a, n);
+  return *p ? 0 : 12;
+}
+extern "C" void* aligned_alloc(std::size_t a, std::size_t n) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(a, n);
+}
+#endif
+
+namespace {
+
+using pointmass::Algorytm;
+
+template <typename T>
+using Set = pointmass::TZbiorPunktowMaterialnych<T, 3>;
+template <typename T>
+using V = pointmass::TWektor<T, 3>;
+
+/// The jelly cube with every force and constraint the set has: gravity, drag, an anchor, a grab,
+/// a pinned point, a floor it lands on, a spin so the springs work.
+template <typename T>
+Set<T> BusyCube(std::size_t n) {
+  pointmass::sceny::UstawieniaKostki<T> settings;
+  settings.liczbaNaKrawedz = n;
+  settings.srodek = V<T>(T(0), T(0.52), T(0));
+  Set<T> set = pointmass::sceny::Kostka(settings);
+  set.UstawGrawitacje(V<T>(T(0), T(-9.81), T(0)));
+  set.UstawOporLiniowy(T(0.001));
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+    set.UstawPredkosc(i, V<T>(T(0.5) * set.Polozenie(i).y(), T(-1), T(-0.5) * set.Polozenie(i).x()));
+  set.DodajKotwice(1, T(10), set.Polozenie(1));
+  set.ChwycPunkt(2, set.Polozenie(2) + V<T>(T(0), T(0.1), T(0)), T(50), T(1));
+  set.PrzypnijPunkt(set.LiczbaPunktow() - 1);
+  pointmass::TPlaszczyzna<T, 3> floor;
+  set.DodajPlaszczyzne(floor);
+  return set;
+}
+
+template <typename T>
+T SafeStep(const Set<T>& set) {
+  return set.MaksymalnyStabilnyKrok() / T(4);
+}
+
+template <typename T>
+class AllocationTest : public ::testing::Test {};
+using Scalars = ::testing::Types<float, double>;
+TYPED_TEST_SUITE(AllocationTest, Scalars);
+
+TEST(AllocationCounter, CountsEigenAndStdAllocations) {
+  // The counter itself must see both kinds of allocation, or the tests below prove nothing.
+  const long before = g_allocations.load();
+  Eigen::MatrixXd m(7, 9);
+  m.setZero();
+  std::vector<int> v(5, 1);
+  EXPECT_GE(g_allocations.load() - before, 2) << m.sum() + v[0];
+}
+
+TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
+  using T = TypeParam;
+  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
+    Set<T> set = BusyCube<T>(5);
+    const T dt = SafeStep(set);
+    const long before = g_allocations.load();
+    // From the very first step: the spring layout is built in storage reserved while building.
+    for (int s = 0; s < 40; ++s) {
+      set.DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
+      set.PrzesunCelChwytu(set.Polozenie(2) + V<T>(T(0), T(0.05), T(0)));
+      set.Krok(dt, algorithm);
+    }
+    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  }
+}
+
+TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
+  using T = TypeParam;
+  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
+    // 16^3 points and 50k springs: above the size where the set starts using its threads.
+    Set<T> one = BusyCube<T>(16);
+    Set<T> two = one;
+    Set<T> three = one;
+    two.UstawLiczbeWatkow(2);
+    three.UstawLiczbeWatkow(3);
+    EXPECT_EQ(two.LiczbaWatkow(), 2u);
+    const T dt = SafeStep(one);
+    long allocations = 0;
+    for (int s = 0; s < 25; ++s) {
+      for (Set<T>* set : {&one, &two, &three}) {
+        set->DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
+        const long before = g_allocations.load();
+        set->Krok(dt, algorithm);
+        allocations += g_allocations.load() - before;
+      }
+    }
+    EXPECT_EQ(allocations, 0);
+    const std::size_t bytes = sizeof(T) * std::size_t(one.Polozenia().size());
+    for (const Set<T>* other : {&two, &three}) {
+      EXPECT_EQ(std::memcmp(one.Polozenia().data(), other->Polozenia().data(), bytes), 0);
+      EXPECT_EQ(std::memcmp(one.Predkosci().data(), other->Predkosci().data(), bytes), 0);
+    }
+    EXPECT_TRUE(one.Diagnoza().stanSkonczony);
+  }
+}
+
+TYPED_TEST(AllocationTest, ForcesOfTheOneRoutineMatchAPlainLoopOverTheSprings) {
+  // The sweep's reordered springs compute the same forces as the obvious loop, to rounding.
+  using T = TypeParam;
+  Set<T> set = BusyCube<T>(6);
+  set.PuscPunkt();
+  // A stretched and spinning state (ObliczSily takes any state), so that every spring pulls.
+  const typename Set<T>::Macierz r = set.Polozenia() * T(1.05);
+  const typename Set<T>::Macierz v = set.Predkosci();
+  typename Set<T>::Macierz sila, plain;
+  set.ObliczSily(r, v, T(0), sila);
+  plain = set.Grawitacja() * set.Masy().matrix() - T(0.001) * v;
+  plain.col(1) -= T(10) * (r.col(1) - set.Polozenie(1));
+  T rounding = T(0);  // the scale of the rounding: k L of the springs on a point
+  for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
+    const pointmass::TOpisSprezyny<T> d = set.Sprezyna(s);
+    const V<T> f = pointmass::SilaSprezyny(V<T>(r.col(d.b) - r.col(d.a)), V<T>(v.col(d.b) - v.col(d.a)),
+                                           d.material);
+    plain.col(d.a) += f;
+    plain.col(d.b) -= f;
+    rounding = std::max(rounding, d.material.sztywnosc * d.material.dlugoscSwobodna);
+  }
+  const T tolerance = T(26 * 16) * std::numeric_limits<T>::epsilon() * rounding;
+  EXPECT_LE((sila - plain).cwiseAbs().maxCoeff(), tolerance);
+  EXPECT_GT(plain.cwiseAbs().maxCoeff(), T(1000) * tolerance);  // the forces are far above it
+}
+
+}  // namespace

@@ -1,0 +1,235 @@
+// The energy ledger (energy_ledger.hpp): K + U + D - W stays E0 to the integrator's own error.
+// Oracles: the damped oscillator's closed form (dissipated = E0 - E(t) exactly), the convergence
+// order of the residual over a dt sweep, and the exact work of a one-step kick.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+
+#include <pointmass/pointmass.hpp>
+
+namespace {
+
+using pointmass::Algorytm;
+using pointmass::TBilansEnergii;
+using pointmass::TZbiorPunktowMaterialnych;
+template <typename T>
+using Vec = pointmass::TWektor<T, 3>;
+
+/// m x'' + gamma x' + k x = 0 from x(0) = 1, v(0) = 0 (underdamped): E(t) = m v^2/2 + k x^2/2.
+double DampedOscillatorEnergy(double m, double k, double gamma, double t) {
+  const double beta = gamma / (2 * m), w0 = std::sqrt(k / m), wd = std::sqrt(w0 * w0 - beta * beta);
+  const double e = std::exp(-beta * t);
+  const double x = e * (std::cos(wd * t) + beta / wd * std::sin(wd * t));
+  const double v = -e * (w0 * w0 / wd) * std::sin(wd * t);
+  return m * v * v / 2 + k * x * x / 2;
+}
+
+/// The ledger's dissipated energy against the closed form E0 - E(t), over [0, tEnd].
+template <typename T>
+double DissipationError(Algorytm a, double dt, bool dashpot, double tEnd) {
+  const double m = 1, k = 1, c = 0.2;
+  TZbiorPunktowMaterialnych<T, 3> set;
+  if (dashpot) {
+    // Two free 2 kg points on a damped spring of rest length 1 m, 2 m apart: the stretch x is the
+    // damped oscillator of the reduced mass m = 1 kg, and the centre of mass stays at rest.
+    set.DodajPunkt(T(2 * m), Vec<T>(T(-1), T(0), T(0)));
+    set.DodajPunkt(T(2 * m), Vec<T>(T(1), T(0), T(0)));
+    set.DodajSprezyne(0, 1, T(k), T(c), T(1));
+  } else {
+    set.DodajPunkt(T(m), Vec<T>(T(1), T(0), T(0)));
+    set.DodajKotwice(0, T(k), Vec<T>::Zero());
+    set.UstawOporLiniowy(T(c));
+  }
+  TBilansEnergii<T, 3> ledger(set);
+  const double e0 = DampedOscillatorEnergy(m, k, c, 0);
+  double worst = 0;
+  const int steps = int(std::lround(tEnd / dt));
+  for (int n = 0; n < steps; ++n) {
+    set.Krok(T(dt), a);
+    ledger.Aktualizuj(set);
+    const auto& s = ledger.Skladniki();
+    const double dissipated = double(dashpot ? s.rozproszonaSprezyny : s.rozproszonaOporem);
+    const double exact = e0 - DampedOscillatorEnergy(m, k, c, double(set.Czas()));
+    worst = std::max(worst, std::abs(dissipated - exact));
+  }
+  return worst;
+}
+
+double Order(double coarse, double fine) { return std::log2(coarse / fine); }
+
+int ExpectedOrder(Algorytm a) { return pointmass::CzyDrugiegoRzedu(a) ? 2 : 1; }
+
+TEST(EnergyLedger, DampedOscillatorDissipationMatchesClosedForm) {
+  for (bool dashpot : {false, true}) {
+    for (Algorytm a : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet}) {
+      SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(a)) + (dashpot ? " dashpot" : " drag"));
+      const double coarse = DissipationError<double>(a, 0.01, dashpot, 20);
+      const double fine = DissipationError<double>(a, 0.005, dashpot, 20);
+      // E0 = 0.5 J; the dissipated energy over 20 s is about 0.49 J.
+      EXPECT_LT(fine, a == Algorytm::EulerCromer ? 5e-3 : 1e-5);
+      EXPECT_NEAR(Order(coarse, fine), ExpectedOrder(a), 0.2);
+    }
+  }
+}
+
+/// Max |residual| of the ledger over a damped cube under gravity and drag, held by the mouse
+/// whose target moves every step, with optional extras.
+struct Extras {
+  bool floor = false, movingPin = false, fixedPin = false, kick = false, damped = true;
+};
+
+template <typename T>
+double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out = nullptr) {
+  pointmass::sceny::UstawieniaKostki<T> u;
+  u.liczbaNaKrawedz = 3;
+  u.srodek = Vec<T>(T(0), T(0.8), T(0));
+  if (!x.damped) u.zeta = T(0);
+  auto set = pointmass::sceny::Kostka(u);
+  set.UstawGrawitacje(Vec<T>(T(0), T(-9.81), T(0)));
+  set.UstawOporLiniowy(T(0.02));
+  if (x.floor) set.DodajPlaszczyzne(pointmass::TPlaszczyzna<T, 3>{});
+  const std::size_t corner = set.LiczbaPunktow() - 1;
+  const Vec<T> start = set.Polozenie(corner);
+  set.ChwycPunkt(corner, start, T(100), T(1));
+  if (x.movingPin)
+    set.PrzypnijPunkt(0, [](T t) { return Vec<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
+  if (x.fixedPin) set.PrzypnijPunkt(1);
+  TBilansEnergii<T, 3> ledger(set);
+  double worst = 0;
+  const int steps = int(std::lround(1.0 / dt));
+  for (int n = 0; n < steps; ++n) {
+    const double t = n * dt;
+    const T lift = T(0.3 * std::sin(2 * t)), speed = T(0.6 * std::cos(2 * t));
+    set.PrzesunCelChwytu(Vec<T>(start + Vec<T>(T(0), lift, T(0))), Vec<T>(T(0), speed, T(0)));
+    if (x.kick && n == steps / 2) set.DodajSileZewnetrzna(2, Vec<T>(T(0.05 / dt), T(0), T(0)));
+    set.Krok(T(dt), a);
+    ledger.Aktualizuj(set);
+    worst = std::max(worst, std::abs(double(ledger.Niedomkniecie())));
+  }
+  EXPECT_TRUE(ledger.CzyCiagly());
+  if (out) *out = ledger;
+  return worst;
+}
+
+void ExpectClosesAtOrder(Algorytm a, Extras x, double minimumOrder, double fineBound) {
+  SCOPED_TRACE(pointmass::NazwaAlgorytmu(a));
+  const double coarse = CubeResidual<double>(a, 1e-3, x);
+  const double fine = CubeResidual<double>(a, 5e-4, x);
+  const double finer = CubeResidual<double>(a, 2.5e-4, x);
+  EXPECT_LT(finer, fineBound);  // E0 is about 7 J
+  EXPECT_GE(Order(coarse, fine), minimumOrder) << coarse << " " << fine;
+  EXPECT_GE(Order(fine, finer), minimumOrder) << fine << " " << finer;
+}
+
+TEST(EnergyLedger, GrabDragAndDampingCloseAtTheAlgorithmsOrder) {
+  for (Algorytm a : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
+    ExpectClosesAtOrder(a, Extras{}, ExpectedOrder(a) - 0.3, a == Algorytm::EulerCromer ? 0.05 : 3e-4);
+}
+
+TEST(EnergyLedger, MovingPinOnUndampedSpringsClosesAtSecondOrder) {
+  Extras x;
+  x.movingPin = true;
+  x.damped = false;
+  ExpectClosesAtOrder(Algorytm::VelocityVerlet, x, 1.7, 3e-4);
+}
+
+TEST(EnergyLedger, ContactsCloseAtFirstOrderOrBetter) {
+  Extras x;
+  x.floor = true;
+  for (Algorytm a : {Algorytm::EulerCromer, Algorytm::VelocityVerlet})
+    ExpectClosesAtOrder(a, x, 0.8, a == Algorytm::EulerCromer ? 0.5 : 5e-3);
+}
+
+TEST(EnergyLedger, ContactDissipationIsPositiveAndBooked) {
+  Extras x;
+  x.floor = true;
+  TBilansEnergii<double, 3> ledger = [] {
+    TZbiorPunktowMaterialnych<double, 3> s;
+    s.DodajPunkt(1.0, Vec<double>::Zero());
+    return TBilansEnergii<double, 3>(s);
+  }();
+  CubeResidual<double>(Algorytm::VelocityVerlet, 2.5e-4, x, &ledger);
+  EXPECT_GT(ledger.Skladniki().rozproszonaKontaktami, 0.1);
+  EXPECT_GT(ledger.Skladniki().rozproszonaSprezyny, 0.0);
+  EXPECT_GT(ledger.Skladniki().rozproszonaOporem, 0.0);
+  EXPECT_NE(ledger.Skladniki().pracaChwytu, 0.0);
+}
+
+TEST(EnergyLedger, KickWorkIsExactForVelocityVerletAndOffByHalfJSquaredForFirstOrder) {
+  // A free unit mass at rest, one step of force J/dt: K gains J^2/2m. Velocity Verlet moves it
+  // by J dt/2m, so the work F . dr = J^2/2m exactly; Euler-Cromer moves it by J dt/m (work
+  // J^2/m), Euler not at all (work 0): the ledger shows their own error, -+J^2/2m.
+  for (Algorytm a : {Algorytm::Euler, Algorytm::EulerCromer, Algorytm::VelocityVerlet}) {
+    SCOPED_TRACE(pointmass::NazwaAlgorytmu(a));
+    TZbiorPunktowMaterialnych<double, 3> set;
+    set.DodajPunkt(1.0, Vec<double>::Zero());
+    TBilansEnergii<double, 3> ledger(set);
+    const double dt = 0.01, impulse = 2.0;
+    set.DodajSileZewnetrzna(0, Vec<double>(impulse / dt, 0, 0));
+    set.Krok(dt, a);
+    ledger.Aktualizuj(set);
+    const double half = impulse * impulse / 2;
+    EXPECT_NEAR(ledger.Skladniki().kinetyczna, half, 1e-12);
+    const double expected = a == Algorytm::Euler ? half : a == Algorytm::EulerCromer ? -half : 0.0;
+    EXPECT_NEAR(ledger.Niedomkniecie(), expected, 1e-12);
+  }
+}
+
+TEST(EnergyLedger, KickOnTheCubeClosesForVelocityVerlet) {
+  Extras x;
+  x.kick = true;
+  ExpectClosesAtOrder(Algorytm::VelocityVerlet, x, 1.7, 1e-4);
+}
+
+TEST(EnergyLedger, FloatSumsStayClose) {
+  // The running sums are double for float sets: the float ledger tracks the double one.
+  const double d = CubeResidual<double>(Algorytm::VelocityVerlet, 5e-4, Extras{});
+  const double f = CubeResidual<float>(Algorytm::VelocityVerlet, 5e-4, Extras{});
+  EXPECT_LT(d, 1e-3);
+  EXPECT_NEAR(f, d, 0.2 * d);
+}
+
+TEST(EnergyLedger, EditsAreBookedByUwzglednijZmiane) {
+  TZbiorPunktowMaterialnych<double, 3> set;
+  set.DodajPunkt(2.0, Vec<double>::Zero(), Vec<double>(1, 0, 0));
+  TBilansEnergii<double, 3> ledger(set);
+  set.Krok(0.01, Algorytm::VelocityVerlet);
+  ledger.Aktualizuj(set);
+  EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-14);
+  set.UstawPredkosc(0, Vec<double>(3, 0, 0));  // K: 1 J -> 9 J
+  ledger.UwzglednijZmiane(set);
+  EXPECT_NEAR(ledger.Skladniki().pracaZmian, 8.0, 1e-12);
+  EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-12);
+  set.Krok(0.01, Algorytm::VelocityVerlet);
+  set.Krok(0.01, Algorytm::VelocityVerlet);  // a step the ledger does not see
+  ledger.Aktualizuj(set);
+  EXPECT_FALSE(ledger.CzyCiagly());
+}
+
+// Known defects of the set that the ledger exposes (enable when fixed):
+//  - a fixed or moving pin with damped springs: in second-order steps the closing force sees the
+//    pinned point with velocity v + a dt (a from the forces the pin overrides), not its path
+//    velocity, so velocity Verlet drops to first order;
+//  - Verlet delivers 1.5 J for a one-step impulse J (the position takes a dt^2, the closing half
+//    kick adds the external force again).
+TEST(EnergyLedger, DISABLED_PinWithDampedSpringsClosesAtSecondOrder) {
+  Extras x;
+  x.fixedPin = true;
+  ExpectClosesAtOrder(Algorytm::VelocityVerlet, x, 1.7, 1e-4);
+}
+
+TEST(EnergyLedger, DISABLED_VerletKickIsExact) {
+  TZbiorPunktowMaterialnych<double, 3> set;
+  set.DodajPunkt(1.0, Vec<double>::Zero());
+  TBilansEnergii<double, 3> ledger(set);
+  set.DodajSileZewnetrzna(0, Vec<double>(200, 0, 0));
+  set.Krok(0.01, Algorytm::Verlet);
+  ledger.Aktualizuj(set);
+  EXPECT_NEAR(ledger.Skladniki().kinetyczna, 2.0, 1e-12);
+  EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-12);
+}
+
+}  // namespace

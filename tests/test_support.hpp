@@ -1,0 +1,94 @@
+// Shared by the tests: the scalar/dimension grid, tolerances, and a check of rejected calls that
+// works with exceptions on and off.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <pointmass/pointmass.hpp>
+
+namespace pointmass_test {
+
+/// A scalar type and a dimension, the axes of every TYPED_TEST.
+template <typename T, int D>
+struct Config {
+  using Scalar = T;
+  static constexpr int kDim = D;
+};
+
+using AllConfigs = ::testing::Types<Config<float, 2>, Config<float, 3>, Config<double, 2>,
+                                    Config<double, 3>>;
+
+/// Relative tolerance for results of ~n operations each rounding by eps.
+template <typename T>
+T Rounding(double operations) {
+  return T(operations) * std::numeric_limits<T>::epsilon();
+}
+
+/// EXPECT that `call` is rejected with a message mentioning every fragment.
+#define EXPECT_REJECTED(call, ...)                                                        \
+  do {                                                                                    \
+    const std::string message_ = ::pointmass_test::RejectionMessage([&] { call; });      \
+    EXPECT_FALSE(message_.empty()) << #call " was accepted";                             \
+    for (const char* fragment_ : {__VA_ARGS__})                                           \
+      EXPECT_NE(message_.find(fragment_), std::string::npos)                              \
+          << "message \"" << message_ << "\" lacks \"" << fragment_ << "\"";              \
+  } while (0)
+
+inline std::string& RecordedMessage() {
+  static std::string message;
+  return message;
+}
+
+/// Rounding of position Verlet after n steps at positions of size |r|: each step's rounding of r
+/// acts as a velocity error eps |r| / dt, so position errors grow as n^2 eps |r| (the price of
+/// storing two positions instead of a position and a velocity; velocity Verlet has no such term).
+template <typename T>
+T VerletRounding(double steps, T positionScale) {
+  return T(steps * steps) * std::numeric_limits<T>::epsilon() * positionScale;
+}
+
+/// Calls `call`, which the library must reject, and returns the message it reported.
+/// With exceptions: catches std::invalid_argument. Without: a recording handler that returns.
+inline std::string RejectionMessage(const std::function<void()>& call) {
+  RecordedMessage().clear();
+#if POINTMASS_HAS_EXCEPTIONS
+  try {
+    call();
+  } catch (const std::invalid_argument& e) {
+    RecordedMessage() = e.what();
+  }
+#else
+  const auto previous =
+      pointmass::UstawObslugeBledu([](const char* message) { RecordedMessage() = message; });
+  call();
+  pointmass::UstawObslugeBledu(previous);
+#endif
+  return RecordedMessage();
+}
+
+/// A D-vector from the first D of (x, y, z).
+template <typename T, int D>
+pointmass::TWektor<T, D> Vec(double x, double y, double z = 0) {
+  const double all[3] = {x, y, z};
+  pointmass::TWektor<T, D> v;
+  for (int i = 0; i < D; ++i) v(i) = T(all[i]);
+  return v;
+}
+
+/// Least-squares slope of log(y) against log(x): the convergence order of an error sweep.
+template <typename Container>
+double LogLogSlope(const Container& x, const Container& y) {
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  const double n = double(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double lx = std::log(double(x[i])), ly = std::log(double(y[i]));
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+}  // namespace pointmass_test
