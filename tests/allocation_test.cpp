@@ -26,7 +26,13 @@ std::atomic<long> g_allocations{0};
 extern "C" int __sanitizer_install_malloc_and_free_hooks(
     void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
 namespace {
-void CountMalloc(const volatile void*, std::size_t) { g_allocations.fetch_add(1); }
+// Only the test's own thread is counted here: the sanitizer runtime allocates bookkeeping for each
+// new thread through these hooks. (The build without sanitizers counts every thread.)
+thread_local bool t_counted = false;
+[[maybe_unused]] const bool g_mainCounted = (t_counted = true);
+void CountMalloc(const volatile void*, std::size_t) {
+  if (t_counted) g_allocations.fetch_add(1);
+}
 void IgnoreFree(const volatile void*) {}
 [[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(&CountMalloc, &IgnoreFree);
 }  // namespace

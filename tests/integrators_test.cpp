@@ -32,7 +32,7 @@ TEST(Integrators, VerletVelocityEqualsTheCentralDifference) {
   const double dt = 0.05;
   V rn, v;
   calkowanie::VerletPolozenie(r, rPrev, a, dt, dt, rn);
-  calkowanie::VerletPredkosc(r, rPrev, a, dt, v);
+  calkowanie::PolKopniecie(V((r - rPrev) / dt), a, dt, v);  // the half-step velocity, closed
   EXPECT_TRUE(v.isApprox(V((rn - rPrev) / (2 * dt)), 1e-13));
 }
 

@@ -119,6 +119,7 @@ TYPED_TEST(PointSetTest, ExternalForceActsForOneStepOnly) {
   for (Algorytm algorithm : WszystkieAlgorytmy) {
     SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
     set.UstawPredkosc(0, V::Zero());
+    set.Krok(this->dt, algorithm);  // so that Verlet kicks with a history of its own
     set.DodajSileZewnetrzna(0, force);
     set.Krok(this->dt, algorithm);
     const V impulse = force * (this->dt / T(2));  // F dt / m
@@ -266,6 +267,36 @@ TYPED_TEST(PointSetTest, PredictedStabilityLimitIsExactForOneSpring) {
   set.Krok(T(0.5), Algorytm::EulerCromer);
   EXPECT_FALSE(set.Diagnoza().krokWGranicyStabilnosci);
   EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+}
+
+TYPED_TEST(PointSetTest, DampedStabilityLimitIsExactForOneDampedAnchor) {
+  // One anchored point is the test oscillator itself: at the predicted dt the step's spectral
+  // radius is 1; 2% above it the energy grows, 2% below it it does not.
+  using T = typename TypeParam::Scalar;
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
+    auto set = sceny::Oscylator<T, TestFixture::D>(T(1), T(100), Vec<T, TestFixture::D>(1, 0, 0));
+    set.UstawOporLiniowy(T(4));  // zeta = 0.2
+    const T limit = set.MaksymalnyStabilnyKrok(algorithm);
+    ASSERT_GT(limit, T(0));
+    if (algorithm == Algorytm::EulerCromer) {
+      // Jury's criterion on its step map: (w dt)^2 + 2 (gamma/w) (w dt) < 4.
+      EXPECT_NEAR(limit, (std::sqrt(T(0.16) + T(4)) - T(0.4)) / T(10), T(1e-5));
+    } else if (algorithm == Algorytm::Euler) {
+      EXPECT_NEAR(limit, T(0.04), T(1e-4));  // dt < gamma / w^2
+    } else {
+      EXPECT_LT(limit, T(0.2));  // damping lowers the Verlets' limit
+    }
+    for (const auto& [factor, grows] : {std::pair{T(0.98), false}, std::pair{T(1.02), true}}) {
+      auto run = set;
+      for (int i = 0; i < 3000; ++i) run.Krok(limit * factor, algorithm);
+      EXPECT_EQ(!(std::abs(run.Polozenie(0)(0)) <= T(1)), grows) << "at " << factor << " of the limit";
+    }
+  }
+  sceny::UstawieniaKostki<T> cube;
+  cube.zeta = T(0.3);
+  const auto jelly = sceny::Kostka(cube);
+  EXPECT_LT(jelly.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), jelly.MaksymalnyStabilnyKrok());
 }
 
 TYPED_TEST(PointSetTest, CoincidentSpringEndsGiveZeroForceNotNaN) {

@@ -52,18 +52,11 @@ void VerletPoczatek(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v
   rPrev = r - v * dt + a * (dt * dt / T(2));
 }
 
-/// Velocity of Verlet at the instant of r, second order:
-/// v(t) = (r(t) - r(t-dtPrev))/dtPrev + a(t) dtPrev/2.
-/// For equal steps this is the article's central difference (r(t+dt) - r(t-dt))/(2 dt) with
-/// r(t+dt) eliminated through eq. (15), so it is known as soon as a(t) is, one step earlier.
-template <typename R, typename RP, typename A, typename VOut, typename T>
-void VerletPredkosc(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RP>& rPrev,
-                    const Eigen::MatrixBase<A>& a, T dtPrev, Eigen::MatrixBase<VOut>& v) {
-  v = (r - rPrev) / dtPrev + a * (dtPrev / T(2));
-}
-
 /// Half kick of velocity Verlet: v(t + dt/2) = v(t) + a(t) dt/2 (and the closing half kick
 /// v(t+dt) = v(t + dt/2) + a(t+dt) dt/2).
+/// It also gives Verlet's velocity at the instant of r: with v(t - dt/2) = (r(t) - r(t-dt))/dt,
+/// v(t) = v(t - dt/2) + a(t) dt/2 is the article's central difference (r(t+dt) - r(t-dt))/(2 dt)
+/// with r(t+dt) eliminated through eq. (15), known as soon as a(t) is, one step earlier.
 template <typename V, typename A, typename VOut, typename T>
 void PolKopniecie(const Eigen::MatrixBase<V>& v, const Eigen::MatrixBase<A>& a, T dt,
                   Eigen::MatrixBase<VOut>& vOut) {

@@ -4,6 +4,8 @@
 /// cube), stored as structure-of-arrays Eigen matrices and stepped with whole-array expressions of
 /// the same formulas that TPunktMaterialny uses.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,6 +24,8 @@
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/validation.hpp"
+#include "detail/stability.hpp"
+#include "detail/parallel.hpp"
 
 namespace pointmass {
 
@@ -33,10 +37,37 @@ struct TOpisSprezyny {
   TMaterialSprezyny<T> material;  ///< k [N/m], c [N s/m], L [m].
 };
 
+/// Description of the grab spring, as returned by TZbiorPunktowMaterialnych::OpisChwytu.
+template <typename T, int D = 3>
+struct TOpisChwytu {
+  std::size_t indeks = 0;                           ///< Grabbed point.
+  TWektor<T, D> cel = TWektor<T, D>::Zero();          ///< Target [m].
+  TWektor<T, D> predkoscCelu = TWektor<T, D>::Zero();  ///< Target velocity [m/s].
+  T sztywnosc = T(0);                               ///< k [N/m].
+  T tlumienie = T(0);                               ///< c [N s/m].
+};
+
+/// Description of one anchor, F = -k (r - r0), as returned by TZbiorPunktowMaterialnych::OpisKotwicy.
+template <typename T, int D = 3>
+struct TOpisKotwicy {
+  std::size_t indeks = 0;                         ///< Anchored point.
+  T sztywnosc = T(0);                             ///< k [N/m].
+  TWektor<T, D> polozenie = TWektor<T, D>::Zero();  ///< Anchor r0 [m].
+};
+
+/// What the contact resolution of the last step did to one point (recorded only when asked by
+/// UstawZapisKontaktow, for the energy ledger): position and velocity after minus before [m, m/s].
+template <typename T, int D = 3>
+struct TSkokKontaktu {
+  std::size_t indeks = 0;
+  TWektor<T, D> skokPolozenia = TWektor<T, D>::Zero();
+  TWektor<T, D> skokPredkosci = TWektor<T, D>::Zero();
+};
+
 /// What the set can tell about its own health without throwing (MuJoCo-style warnings).
 struct TDiagnoza {
   bool stanSkonczony = true;         ///< Every position and velocity is finite.
-  bool krokWGranicyStabilnosci = true;  ///< The last dt is below MaksymalnyStabilnyKrok().
+  bool krokWGranicyStabilnosci = true;  ///< The last dt is within MaksymalnyStabilnyKrok(its algorithm).
 };
 
 /// A set of point masses (the article's TZbiorPunktowMaterialnych<T>) in D dimensions.
@@ -93,6 +124,46 @@ class TZbiorPunktowMaterialnych {
                        &predkoscPrzewidywana_})
       m->resize(D, n + 1);
     kontakt_.push_back(0);
+    if (pierwszaSprezyna_.empty()) pierwszaSprezyna_.push_back(0);
+    pierwszaSprezyna_.push_back(0);  // capacity for the spring layout, so a step never allocates
+    ulozone_ = false;
+    Zmieniono();
+    return static_cast<std::size_t>(n);
+  }
+
+  /// Adds many points at once: masy [kg] > 0, one column of polozenia [m] and of predkosci [m/s]
+  /// per point. The same as DodajPunkt for each column in turn, but with one allocation per array
+  /// instead of one per point (adding N points one by one copies O(N^2) bytes). All or none are
+  /// added; returns the index of the first.
+  std::size_t DodajPunkty(const TWiersz<T>& masy, const Macierz& polozenia, const Macierz& predkosci) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajPunkty";
+    if (polozenia.cols() != masy.size() || predkosci.cols() != masy.size()) {
+      detail::Odrzucono(gdzie, "polozenia.cols(), predkosci.cols()", polozenia.cols() + predkosci.cols(),
+                        "must both equal masy.size()");
+      return NiepoprawnyIndeks;
+    }
+    for (Eigen::Index i = 0; i < masy.size(); ++i)
+      if (!detail::WymagajDodatniej(gdzie, "masy(i)", masy(i))) return NiepoprawnyIndeks;
+    if (!detail::WymagajSkonczonej(gdzie, "polozenia", polozenia) ||
+        !detail::WymagajSkonczonej(gdzie, "predkosci", predkosci))
+      return NiepoprawnyIndeks;
+    const Eigen::Index n = polozenie_.cols(), k = masy.size();
+    for (Macierz* m : {&polozenie_, &predkosc_, &poprzedniePolozenie_, &silaZewnetrzna_})
+      m->conservativeResize(D, n + k);
+    polozenie_.rightCols(k) = polozenia;
+    predkosc_.rightCols(k) = predkosci;
+    poprzedniePolozenie_.rightCols(k) = polozenia;
+    silaZewnetrzna_.rightCols(k).setZero();
+    masa_.conservativeResize(n + k);
+    odwrotnaMasa_.conservativeResize(n + k);
+    masa_.tail(k) = masy;
+    odwrotnaMasa_.tail(k) = masy.inverse();
+    for (Macierz* m : {&sila_, &nastepnaSila_, &silaKroku_, &nastepnePolozenie_, &nastepnaPredkosc_,
+                       &predkoscPrzewidywana_})
+      m->resize(D, n + k);
+    kontakt_.resize(std::size_t(n + k), 0);
+    pierwszaSprezyna_.resize(std::size_t(n + k) + 1, 0);
+    ulozone_ = false;
     Zmieniono();
     return static_cast<std::size_t>(n);
   }
@@ -116,6 +187,13 @@ class TZbiorPunktowMaterialnych {
     auto [pozycja, nowy] = indeksMaterialu_.try_emplace(klucz, std::uint32_t(materialy_.size()));
     if (nowy) materialy_.push_back({sztywnosc, tlumienie, dlugoscSwobodna});
     sprezyny_.push_back({std::uint32_t(a), std::uint32_t(b), pozycja->second});
+    drugiKoniec_.push_back(0);  // capacity for the spring layout (see UlozSprezyny)
+    if (materialy_.size() <= kMaterialyWaskie) {
+      materialWaski_.push_back(0);
+    } else {
+      materialSzeroki_.resize(sprezyny_.size());
+    }
+    ulozone_ = false;
     Zmieniono();
     return sprezyny_.size() - 1;
   }
@@ -288,6 +366,7 @@ class TZbiorPunktowMaterialnych {
       detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call PrzygotujRuch after the last change)");
       return;
     }
+    pracaZewnetrznaKroku_ = maSileZewnetrzna_ ? PracaZewnetrznaPrzygotowana() : T(0);
     poprzedniePolozenie_.swap(polozenie_);
     polozenie_.swap(nastepnePolozenie_);
     predkosc_.swap(nastepnaPredkosc_);
@@ -295,10 +374,11 @@ class TZbiorPunktowMaterialnych {
     if (drugiegoRzedu) sila_.swap(nastepnaSila_);
     silaAktualna_ = drugiegoRzedu;
     historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet;
-    if (historiaVerleta_ && liczbaKontaktow_ > 0) OdnowHistorieKontaktow();
+    if (historiaVerleta_ && (liczbaKontaktow_ > 0 || maSileZewnetrzna_)) OdnowHistorieVerleta();
     if (maSileZewnetrzna_) silaZewnetrzna_.setZero();
     maSileZewnetrzna_ = false;
     krokPoprzedni_ = przygotowanyKrok_;
+    ostatniAlgorytm_ = przygotowanyAlgorytm_;
     czas_ += przygotowanyKrok_;
     ++numerKroku_;
     przygotowany_ = false;
@@ -309,6 +389,21 @@ class TZbiorPunktowMaterialnych {
     PrzygotujRuch(krokCzasowy, algorytm);
     if (przygotowany_) WykonajRuch();
   }
+
+  /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;
+  /// at most 64). The result is bit-identical for every thread count: each thread owns a
+  /// contiguous range of points and adds onto them the forces of every spring touching them, in
+  /// the set's one fixed spring order, computing a spring that crosses two ranges on both sides
+  /// (docs/performance.md). Sets with a user force (the function may not be thread-safe) and small
+  /// sets (fewer than about 30,000 springs and points, where waking a thread costs more than it
+  /// saves) step on the caller's thread. Starts or stops the threads here, never during a step.
+  void UstawLiczbeWatkow(std::size_t liczba) {
+    if (!detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
+                                   double(liczba), 1.0, double(kMaksymalnieWatkow)))
+      return;
+    pula_.Ustaw(liczba);
+  }
+  std::size_t LiczbaWatkow() const { return pula_.Liczba(); }  ///< Set by UstawLiczbeWatkow.
 
   // ---- State ----------------------------------------------------------------------------------
 
@@ -324,6 +419,43 @@ class TZbiorPunktowMaterialnych {
   std::size_t NumerKroku() const { return numerKroku_; }
   const Wektor& Grawitacja() const { return grawitacja_; }
   std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }  ///< Points that touched a plane in the last step.
+
+  // Read-only views of the forces, for diagnostics such as the energy ledger (energy_ledger.hpp).
+  T OporLiniowy() const { return opor_; }  ///< Drag coefficient gamma [N s/m].
+  const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return silaUzytkownika_; }
+  /// The grab spring, or nullopt when nothing is grabbed.
+  std::optional<TOpisChwytu<T, D>> OpisChwytu() const {
+    if (!chwyt_) return std::nullopt;
+    return TOpisChwytu<T, D>{chwyt_->indeks, chwyt_->cel, chwyt_->predkoscCelu, chwyt_->sztywnosc,
+                             chwyt_->tlumienie};
+  }
+  std::size_t LiczbaKotwic() const { return kotwice_.size(); }
+  TOpisKotwicy<T, D> OpisKotwicy(std::size_t k) const {
+    if (k >= kotwice_.size()) {
+      detail::Odrzucono("TZbiorPunktowMaterialnych::OpisKotwicy", "k", k, "is out of range");
+      return {};
+    }
+    return {kotwice_[k].indeks, kotwice_[k].sztywnosc, kotwice_[k].polozenie};
+  }
+  /// Indices of the pinned points (fixed or on a path).
+  std::vector<std::size_t> PunktyPrzypiete() const {
+    std::vector<std::size_t> indeksy;
+    for (const Przypiecie& p : przypiecia_) indeksy.push_back(p.indeks);
+    return indeksy;
+  }
+  /// Work [J] of the one-step external forces (DodajSileZewnetrzna) on the free points over the
+  /// last committed step, F . (r(t+dt) - r(t)) (exact for a force constant over the step). A force
+  /// on a pinned point does no work on the set: its pin takes it.
+  T PracaSilZewnetrznychKroku() const { return pracaZewnetrznaKroku_; }
+  /// Turns on (or off) the record of what contact resolution does to each touching point, read by
+  /// SkokiKontaktow(). Off by default: then a step does no extra work.
+  void UstawZapisKontaktow(bool zapisuj) {
+    zapisKontaktow_ = zapisuj;
+    skokiKontaktow_.clear();
+  }
+  /// Contact jumps of the last prepared step (empty unless UstawZapisKontaktow(true)); entries of
+  /// points that a pin then moved are included and must be ignored by the reader.
+  const std::vector<TSkokKontaktu<T, D>>& SkokiKontaktow() const { return skokiKontaktow_; }
 
   TOpisSprezyny<T> Sprezyna(std::size_t s) const {
     if (s >= sprezyny_.size()) {
@@ -390,49 +522,50 @@ class TZbiorPunktowMaterialnych {
 
   /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded on the
   /// undamped springs and anchors: dt < 2 / w_max, with the Gershgorin bound on M^-1 K,
-  /// w_max^2 <= max_i (2 sum_springs k + sum_anchors k + k_grab) / m_i. Conservative: the true
-  /// limit is at or above it. Infinite for a set without stiffness.
+  /// w_max^2 <= max_i (2 sum_springs k + sum_anchors k + k_grab) / m_i. Conservative without
+  /// damping (exact for one spring or one anchor); damping lowers the Verlets' limit, which the
+  /// overload with an Algorytm takes into account. Infinite for a set without stiffness.
   T MaksymalnyStabilnyKrok() const {
-    TWiersz<T> sumaSztywnosci = TWiersz<T>::Zero(masa_.size());
-    for (const Sprezyna_& s : sprezyny_) {
-      sumaSztywnosci(s.a) += T(2) * materialy_[s.material].sztywnosc;
-      sumaSztywnosci(s.b) += T(2) * materialy_[s.material].sztywnosc;
-    }
-    for (const Kotwica& k : kotwice_) sumaSztywnosci(k.indeks) += k.sztywnosc;
-    if (chwyt_) sumaSztywnosci(chwyt_->indeks) += chwyt_->sztywnosc;
-    const T omega2 = masa_.size() ? (sumaSztywnosci * odwrotnaMasa_).maxCoeff() : T(0);
+    const T omega2 = GershgorinNaPunkt(SumaNaPunktach(true));
     return omega2 > T(0) ? T(2) / std::sqrt(omega2) : std::numeric_limits<T>::infinity();
+  }
+
+  /// Largest stable time step [s] of `algorytm` with damping: the exact limit of the damped
+  /// oscillator x'' = -w^2 x - gamma x' (detail/stability.hpp) for w^2 as above and gamma the same
+  /// Gershgorin bound on M^-1 C, max_i (2 sum_springs c + c_grab + gamma_drag) / m_i. The stiffest
+  /// point's stiffness and damping are taken as one mode: exact for one damped spring or anchor, a
+  /// lower bound for Euler-Cromer and the Verlets, whose limit falls as either grows. Explicit
+  /// Euler's limit grows with damping (dt < gamma / w^2), so for it this is an estimate; without
+  /// damping it is 0.
+  T MaksymalnyStabilnyKrok(Algorytm algorytm) const {
+    if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::MaksymalnyStabilnyKrok", algorytm))
+      return T(0);
+    TWiersz<T> tlumienie = SumaNaPunktach(false);
+    if (masa_.size()) tlumienie += opor_;
+    return detail::KrokStabilnyOscylatora(algorytm, GershgorinNaPunkt(SumaNaPunktach(true)),
+                                          GershgorinNaPunkt(tlumienie));
   }
 
   /// Health of the state and of the last step (computed on request, never during a step).
   TDiagnoza Diagnoza() const {
     TDiagnoza d;
     d.stanSkonczony = polozenie_.allFinite() && predkosc_.allFinite();
-    d.krokWGranicyStabilnosci = krokPoprzedni_ <= MaksymalnyStabilnyKrok();
+    d.krokWGranicyStabilnosci = krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
     return d;
   }
 
   /// All forces [N] on every point at state (r, v, t), without the one-step external forces.
   /// The set's only force routine: stepping, tests and benchmarks all call it.
+  /// Per point, in this order: gravity m g, drag -gamma v, anchors, the springs (spring.hpp's
+  /// force, each spring once, in the set's fixed spring order: by lower end, then as added), the
+  /// grab, the user force. Stepping evaluates exactly this, fused with the integrator, so that each
+  /// point is finished while it is still in cache. The first call after springs or points were
+  /// added builds the spring layout (UlozSprezyny), so do not call it from two threads at once
+  /// before the set has stepped or computed forces once.
   void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
-    sila.noalias() = grawitacja_ * masa_.matrix();
-    if (opor_ > T(0)) sila -= opor_ * v;
-    for (const Kotwica& k : kotwice_) sila.col(k.indeks) -= k.sztywnosc * (r.col(k.indeks) - k.polozenie);
-    for (const Sprezyna_& s : sprezyny_) {
-      const Wektor f = SilaSprezyny(Wektor(r.col(s.b) - r.col(s.a)),
-                                    Wektor(v.col(s.b) - v.col(s.a)), materialy_[s.material]);
-      sila.col(s.a) += f;
-      sila.col(s.b) -= f;
-    }
-    if (chwyt_) {
-      const Chwyt& c = *chwyt_;
-      sila.col(c.indeks) -= c.sztywnosc * (r.col(c.indeks) - c.cel) +
-                            c.tlumienie * (v.col(c.indeks) - c.predkoscCelu);
-    }
-    if (silaUzytkownika_) {
-      for (Eigen::Index i = 0; i < r.cols(); ++i)
-        sila.col(i) += silaUzytkownika_(std::size_t(i), r.col(i), v.col(i), t);
-    }
+    UlozSprezyny();
+    sila.resize(D, r.cols());
+    Przemiataj(r, v, t, sila, 0, LiczbaPunktow(), [](Eigen::Index, Eigen::Index) {});
   }
 
  private:
@@ -463,8 +596,37 @@ class TZbiorPunktowMaterialnych {
     return a != b || detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
   }
 
+  /// Per point: 2 sum of the springs' k (or c), plus the anchors' k and the grab's k (or c).
+  TWiersz<T> SumaNaPunktach(bool sztywnosc) const {
+    TWiersz<T> suma = TWiersz<T>::Zero(masa_.size());
+    for (const Sprezyna_& s : sprezyny_) {
+      const TMaterialSprezyny<T>& m = materialy_[s.material];
+      const T wartosc = T(2) * (sztywnosc ? m.sztywnosc : m.tlumienie);
+      suma(s.a) += wartosc;
+      suma(s.b) += wartosc;
+    }
+    if (sztywnosc)
+      for (const Kotwica& k : kotwice_) suma(k.indeks) += k.sztywnosc;
+    if (chwyt_) suma(chwyt_->indeks) += sztywnosc ? chwyt_->sztywnosc : chwyt_->tlumienie;
+    return suma;
+  }
+
+  /// Gershgorin's bound on the largest eigenvalue of M^-1 X from the per-point sums of X [1/s^2, 1/s].
+  T GershgorinNaPunkt(const TWiersz<T>& suma) const {
+    return masa_.size() ? (suma * odwrotnaMasa_).maxCoeff() : T(0);
+  }
+
   std::size_t Sprawdzony(std::size_t i) const {
     return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i : 0;
+  }
+
+  /// Energy-ledger hook: work of this step's external forces on the free points over the
+  /// prepared displacement, sum F . (r(t+dt) - r(t)) [J]; called only when there are any.
+  T PracaZewnetrznaPrzygotowana() const {
+    T praca = (silaZewnetrzna_.array() * (nastepnePolozenie_ - polozenie_).array()).sum();
+    for (const Przypiecie& p : przypiecia_)
+      praca -= silaZewnetrzna_.col(p.indeks).dot(nastepnePolozenie_.col(p.indeks) - polozenie_.col(p.indeks));
+    return praca;
   }
 
   void Przypnij(std::size_t indeks, Sciezka sciezka) {
@@ -498,53 +660,316 @@ class TZbiorPunktowMaterialnych {
     return (sila.array().rowwise() * odwrotnaMasa_).matrix();
   }
 
-  void PrzygotujPierwszegoRzedu(T dt, Algorytm algorytm) {
-    ObliczSily(polozenie_, predkosc_, czas_, sila_);
-    const auto a = Przyspieszenie(SilaKroku(sila_));
-    if (algorytm == Algorytm::Euler) {
-      calkowanie::Euler(polozenie_, predkosc_, a, dt, nastepnePolozenie_, nastepnaPredkosc_);
-    } else {
-      calkowanie::EulerCromer(polozenie_, predkosc_, a, dt, nastepnePolozenie_, nastepnaPredkosc_);
+  // ---- The spring sweep (the hot loop) --------------------------------------------------------
+  //
+  // Layout. The springs are kept twice: sprezyny_ as added (what Sprezyna(s) reports) and, for the
+  // sweep, grouped by their lower end like a CSR matrix: the springs of lower end p are
+  // [pierwszaSprezyna_[p], pierwszaSprezyna_[p + 1]), each storing only its higher end (32 bits)
+  // and its material (8 bits while the table has at most 256 materials, else 32). Orienting a
+  // spring from its lower end is exact (d -> -d flips f bit for bit). A sweep over points then
+  // reads the springs once, in order, and touches points in a window of zasieg_ = max(b - a)
+  // behind its front, which stays in cache for lattices numbered row by row (the jelly cube:
+  // n^2 + n + 1 points).
+  //
+  // Determinism. A part of the work is a contiguous range of points [p0, p1) on the kBlok grid.
+  // It initialises the forces of its points, then walks the springs of lower ends from
+  // p0 - zasieg_ to p1 in the one fixed order and adds each spring onto those of its ends that it
+  // owns (a spring across two ranges is computed by both). So every point receives the same terms
+  // in the same order whatever the number of parts: the same bits on 1, 2 or 64 threads.
+
+  static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit material index.
+  static constexpr Eigen::Index kBlok = 64;  ///< Points finished together; ranges lie on this grid.
+  static constexpr int kPaczka = 64;         ///< Springs evaluated together in SIMD.
+  static constexpr std::size_t kMaksymalnieWatkow = 64;
+  /// Below this many springs plus points one thread steps: waking a second one costs more.
+  static constexpr std::size_t kProgWatkow = 30000;
+
+  /// Builds the sweep's spring layout after springs or points were added: a stable counting sort
+  /// by lower end, O(springs + points), in place in storage reserved while building.
+  void UlozSprezyny() const {
+    if (ulozone_) return;
+    const std::size_t n = LiczbaPunktow();
+    pierwszaSprezyna_.assign(n + 1, 0);
+    std::uint32_t* pierwsza = pierwszaSprezyna_.data();
+    for (const Sprezyna_& s : sprezyny_) ++pierwsza[std::min(s.a, s.b)];
+    std::uint32_t suma = 0;
+    for (std::size_t p = 0; p < n; ++p) {
+      suma += pierwsza[p];
+      pierwsza[p] = suma;  // end of group p; the pass below turns it into its start
     }
+    pierwsza[n] = suma;
+    const bool waskie = materialy_.size() <= kMaterialyWaskie;
+    zasieg_ = 0;
+    for (std::size_t i = sprezyny_.size(); i-- > 0;) {
+      const Sprezyna_& s = sprezyny_[i];
+      const std::uint32_t dolny = std::min(s.a, s.b), gorny = std::max(s.a, s.b);
+      const std::uint32_t pozycja = --pierwsza[dolny];
+      drugiKoniec_[pozycja] = gorny;
+      if (waskie) {
+        materialWaski_[pozycja] = static_cast<std::uint8_t>(s.material);
+      } else {
+        materialSzeroki_[pozycja] = s.material;
+      }
+      zasieg_ = std::max<std::size_t>(zasieg_, gorny - dolny);
+    }
+    ulozone_ = true;
+  }
+
+  /// Runs praca(p0, p1) on every part of the points, on the set's threads when they pay.
+  template <typename Praca>
+  void NaWatkach(Praca&& praca) {
+    const std::size_t n = LiczbaPunktow();
+    detail::TPulaWatkow* pula = pula_.Pula();
+    if (!pula || silaUzytkownika_ || n + sprezyny_.size() < kProgWatkow) {
+      praca(std::size_t(0), n);
+      return;
+    }
+    const std::size_t czesci = pula->Liczba();
+    auto zadanie = [&](std::size_t czesc) {
+      praca(GranicaCzesci(czesc, czesci), GranicaCzesci(czesc + 1, czesci));
+    };
+    pula->Wykonaj(zadanie);
+  }
+
+  /// First point of part czesc of czesci: equal shares of springs plus points, on the kBlok grid.
+  std::size_t GranicaCzesci(std::size_t czesc, std::size_t czesci) const {
+    const std::size_t n = LiczbaPunktow();
+    if (czesc == 0) return 0;
+    if (czesc >= czesci) return n;
+    const std::size_t praca = n + sprezyny_.size();
+    const std::size_t cel = praca / czesci * czesc + praca % czesci * czesc / czesci;
+    std::size_t od = 0, doP = n;  // smallest p with p + pierwsza[p] >= cel
+    while (od < doP) {
+      const std::size_t srodek = od + (doP - od) / 2;
+      if (srodek + pierwszaSprezyna_[srodek] < cel) {
+        od = srodek + 1;
+      } else {
+        doP = srodek;
+      }
+    }
+    return std::min(n, (od + std::size_t(kBlok) / 2) / std::size_t(kBlok) * std::size_t(kBlok));
+  }
+
+  /// The forces of ObliczSily at (r, v, t) on points [p0, p1) into sila; koniec(q0, n) is called
+  /// on each block [q0, q0 + n) of those points as soon as its forces are final.
+  template <typename Koniec>
+  void Przemiataj(const Macierz& r, const Macierz& v, T t, Macierz& sila, std::size_t p0,
+                  std::size_t p1, Koniec&& koniec) const {
+    if (materialy_.size() <= kMaterialyWaskie) {
+      PrzemiatajZ(materialWaski_.data(), r, v, t, sila, p0, p1, koniec);
+    } else {
+      PrzemiatajZ(materialSzeroki_.data(), r, v, t, sila, p0, p1, koniec);
+    }
+  }
+
+  /// Springs gathered for one SIMD evaluation: end indices, d = r_b - r_a, dv = v_b - v_a and
+  /// the material of each lane; after Oblicz(), d holds the force f on the lower end.
+  struct Paczka {
+    using Tablica = Eigen::Array<T, kPaczka, 1>;
+    std::array<std::uint32_t, kPaczka> dolny, gorny;
+    Tablica d[D], dv[D], k, c, L;
+    int liczba = 0;
+
+    /// spring.hpp's force on all lanes at once (unused lanes are padded so that every spring
+    /// takes the same vector path, whatever its lane: part of the determinism):
+    /// f = (k (|d| - L) + c dv . u) u, u = d/|d|, zero for coincident ends.
+    void Oblicz() {
+      for (int j = liczba; j < kPaczka; ++j) {
+        for (int w = 0; w < D; ++w) d[w](j) = dv[w](j) = T(w == 0);
+        k(j) = c(j) = L(j) = T(0);
+      }
+      Tablica dlugosc = d[0].square();
+      for (int w = 1; w < D; ++w) dlugosc += d[w].square();
+      dlugosc = dlugosc.sqrt();
+      const Tablica dzielnik = (dlugosc > T(0)).select(dlugosc, Tablica::Ones());
+      for (int w = 0; w < D; ++w) d[w] /= dzielnik;  // now the axis u
+      Tablica rzut = dv[0] * d[0];
+      for (int w = 1; w < D; ++w) rzut += dv[w] * d[w];
+      const Tablica sila = (dlugosc > T(0)).select(k * (dlugosc - L) + c * rzut, Tablica::Zero());
+      for (int w = 0; w < D; ++w) d[w] *= sila;
+    }
+  };
+
+  template <typename M, typename Koniec>
+  void PrzemiatajZ(const M* material, const Macierz& r, const Macierz& v, T t, Macierz& sila,
+                   std::size_t p0, std::size_t p1, Koniec& koniec) const {
+    if (p0 >= p1) return;
+    const std::uint32_t* pierwsza = pierwszaSprezyna_.data();
+    const std::uint32_t* drugi = drugiKoniec_.data();
+    const TMaterialSprezyny<T>* tabela = materialy_.data();
+    const T* rd = r.data();
+    const T* vd = v.data();
+    T* fd = sila.data();
+    const std::size_t zasieg = zasieg_;
+    std::size_t zainicjowane = p0;  // forces of [p0, zainicjowane) are initialised
+    Paczka paczka;
+
+    // Adds the evaluated springs onto the ends this part owns (all of them for a single part).
+    const auto dodaj = [&](bool sprawdzaj) {
+      paczka.Oblicz();
+      for (int j = 0; j < paczka.liczba; ++j) {
+        const std::size_t a = paczka.dolny[std::size_t(j)], b = paczka.gorny[std::size_t(j)];
+        if (!sprawdzaj || a >= p0) {
+          for (int w = 0; w < D; ++w) fd[D * a + std::size_t(w)] += paczka.d[w](j);
+        }
+        if (!sprawdzaj || (b >= p0 && b < p1)) {
+          for (int w = 0; w < D; ++w) fd[D * b + std::size_t(w)] -= paczka.d[w](j);
+        }
+      }
+      paczka.liczba = 0;
+    };
+    // Gathers the springs of lower ends [q0, q1) (only those reaching p0 or beyond).
+    const auto zbierz = [&](std::size_t q0, std::size_t q1, bool sprawdzaj) {
+      for (std::size_t a = q0; a < q1; ++a) {
+        const T* ra = rd + D * a;
+        const T* va = vd + D * a;
+        for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+          const std::uint32_t b = drugi[s];
+          if (sprawdzaj && b < p0) continue;
+          const int j = paczka.liczba++;
+          paczka.dolny[std::size_t(j)] = std::uint32_t(a);
+          paczka.gorny[std::size_t(j)] = b;
+          const T* rb = rd + D * std::size_t(b);
+          const T* vb = vd + D * std::size_t(b);
+          for (int w = 0; w < D; ++w) {
+            paczka.d[w](j) = rb[w] - ra[w];
+            paczka.dv[w](j) = vb[w] - va[w];
+          }
+          const TMaterialSprezyny<T>& m = tabela[material[s]];
+          paczka.k(j) = m.sztywnosc;
+          paczka.c(j) = m.tlumienie;
+          paczka.L(j) = m.dlugoscSwobodna;
+          if (paczka.liczba == kPaczka) dodaj(sprawdzaj);
+        }
+      }
+    };
+    // Forces that come before the springs: gravity, drag, anchors.
+    const auto inicjuj = [&](std::size_t q1) {
+      if (q1 <= zainicjowane) return;
+      const Eigen::Index q0 = Eigen::Index(zainicjowane), n = Eigen::Index(q1 - zainicjowane);
+      sila.middleCols(q0, n).noalias() = grawitacja_ * masa_.segment(q0, n).matrix();
+      if (opor_ > T(0)) sila.middleCols(q0, n) -= opor_ * v.middleCols(q0, n);
+      for (const Kotwica& k : kotwice_) {
+        if (k.indeks >= zainicjowane && k.indeks < q1)
+          sila.col(k.indeks) -= k.sztywnosc * (r.col(k.indeks) - k.polozenie);
+      }
+      zainicjowane = q1;
+    };
+
+    // Lower ends below p0 whose springs reach into this part.
+    const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
+    inicjuj(std::min(p1, p0 + zasieg));
+    if (poczatek < p0) {
+      zbierz(poczatek, p0, true);
+      dodaj(true);
+    }
+    const std::size_t n = LiczbaPunktow();
+    for (std::size_t q0 = p0; q0 < p1; q0 += std::size_t(kBlok)) {
+      const std::size_t q1 = std::min(p1, q0 + std::size_t(kBlok));
+      inicjuj(std::min(p1, q1 + zasieg));
+      // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
+      const bool sprawdzaj = p1 < n && q1 + zasieg > p1;
+      zbierz(q0, q1, sprawdzaj);
+      dodaj(sprawdzaj);
+      // Forces after the springs: the grab, the user force. Then the block is final.
+      if (chwyt_ && chwyt_->indeks >= q0 && chwyt_->indeks < q1) {
+        const Chwyt& c = *chwyt_;
+        sila.col(c.indeks) -= c.sztywnosc * (r.col(c.indeks) - c.cel) +
+                              c.tlumienie * (v.col(c.indeks) - c.predkoscCelu);
+      }
+      if (silaUzytkownika_) {
+        for (std::size_t i = q0; i < q1; ++i)
+          sila.col(Eigen::Index(i)) += silaUzytkownika_(i, r.col(Eigen::Index(i)), v.col(Eigen::Index(i)), t);
+      }
+      koniec(Eigen::Index(q0), Eigen::Index(q1 - q0));
+    }
+  }
+
+  /// a = (F + this step's external forces) / m on block [q0, q0 + n), handed to formula as an
+  /// expression.
+  template <typename Formula>
+  void PrzyspieszenieBloku(const Macierz& sila, Eigen::Index q0, Eigen::Index n, Formula&& formula) {
+    if (maSileZewnetrzna_) {
+      silaKroku_.middleCols(q0, n) = sila.middleCols(q0, n) + silaZewnetrzna_.middleCols(q0, n);
+      formula((silaKroku_.middleCols(q0, n).array().rowwise() * odwrotnaMasa_.segment(q0, n)).matrix());
+    } else {
+      formula((sila.middleCols(q0, n).array().rowwise() * odwrotnaMasa_.segment(q0, n)).matrix());
+    }
+  }
+
+  void PrzygotujPierwszegoRzedu(T dt, Algorytm algorytm) {
+    UlozSprezyny();
+    const bool euler = algorytm == Algorytm::Euler;
+    // One fused sweep: the forces of a block of points, then at once its Euler (-Cromer) step.
+    NaWatkach([&](std::size_t p0, std::size_t p1) {
+      Przemiataj(polozenie_, predkosc_, czas_, sila_, p0, p1, [&](Eigen::Index q0, Eigen::Index n) {
+        PrzyspieszenieBloku(sila_, q0, n, [&](const auto& a) {
+          typename Macierz::ColsBlockXpr rN = nastepnePolozenie_.middleCols(q0, n);
+          typename Macierz::ColsBlockXpr vN = nastepnaPredkosc_.middleCols(q0, n);
+          if (euler) {
+            calkowanie::Euler(polozenie_.middleCols(q0, n), predkosc_.middleCols(q0, n), a, dt, rN, vN);
+          } else {
+            calkowanie::EulerCromer(polozenie_.middleCols(q0, n), predkosc_.middleCols(q0, n), a,
+                                    dt, rN, vN);
+          }
+        });
+      });
+    });
     RozwiazKontakty();
-    PrzypnijNastepne(dt, true);
+    PrzypnijNastepne(dt, &nastepnaPredkosc_);
   }
 
   /// Verlet and velocity Verlet: position from a(t), then a(t+dt) at the new position, closing
   /// the velocity at t+dt. a(t+dt) is kept for the next step, so one force evaluation a step.
   void PrzygotujDrugiegoRzedu(T dt, Algorytm algorytm) {
+    UlozSprezyny();
     if (!silaAktualna_) {
-      ObliczSily(polozenie_, predkosc_, czas_, sila_);
+      NaWatkach([&](std::size_t p0, std::size_t p1) {
+        Przemiataj(polozenie_, predkosc_, czas_, sila_, p0, p1, [](Eigen::Index, Eigen::Index) {});
+      });
       silaAktualna_ = true;
     }
     const Macierz& silaTeraz = SilaKroku(sila_);
     const auto a = Przyspieszenie(silaTeraz);
     if (algorytm == Algorytm::Verlet) {
+      // Verlet's history holds a(t) of the state only; a one-step external force acts over this
+      // step alone, so it moves the point by its drift (F/m) dt^2/2, not by (F/m) dt^2.
+      const auto aStanu = Przyspieszenie(sila_);
       if (historiaVerleta_) {
-        calkowanie::VerletPolozenie(polozenie_, poprzedniePolozenie_, a, dt, krokPoprzedni_,
+        calkowanie::VerletPolozenie(polozenie_, poprzedniePolozenie_, aStanu, dt, krokPoprzedni_,
                                     nastepnePolozenie_);
       } else {
-        calkowanie::VerletPoczatek(polozenie_, predkosc_, a, dt, predkoscPrzewidywana_);
-        calkowanie::VerletPolozenie(polozenie_, predkoscPrzewidywana_, a, dt, dt,
+        calkowanie::VerletPoczatek(polozenie_, predkosc_, aStanu, dt, predkoscPrzewidywana_);
+        calkowanie::VerletPolozenie(polozenie_, predkoscPrzewidywana_, aStanu, dt, dt,
                                     nastepnePolozenie_);
       }
+      if (maSileZewnetrzna_) nastepnePolozenie_ += Przyspieszenie(silaZewnetrzna_) * (dt * dt / T(2));
       nastepnaPredkosc_ = (nastepnePolozenie_ - polozenie_) / dt;  // v(t + dt/2)
     } else {
       calkowanie::PolKopniecie(predkosc_, a, dt, nastepnaPredkosc_);
       calkowanie::Dryf(polozenie_, nastepnaPredkosc_, dt, nastepnePolozenie_);
     }
     RozwiazKontakty();
-    PrzypnijNastepne(dt, false);
+    PrzypnijNastepne(dt, nullptr);
     calkowanie::PolKopniecie(nastepnaPredkosc_, a, dt, predkoscPrzewidywana_);
-    ObliczSily(nastepnePolozenie_, predkoscPrzewidywana_, czas_ + dt, nastepnaSila_);
-    calkowanie::PolKopniecie(nastepnaPredkosc_, Przyspieszenie(SilaKroku(nastepnaSila_)), dt,
-                             nastepnaPredkosc_);
-    PrzypnijNastepne(dt, true);
+    PrzypnijNastepne(dt, &predkoscPrzewidywana_);  // damping sees the pins' path velocity
+    // One fused sweep: a(t+dt) of a block of points, then at once its closing half kick.
+    NaWatkach([&](std::size_t p0, std::size_t p1) {
+      Przemiataj(nastepnePolozenie_, predkoscPrzewidywana_, czas_ + dt, nastepnaSila_, p0, p1,
+                 [&](Eigen::Index q0, Eigen::Index n) {
+                   PrzyspieszenieBloku(nastepnaSila_, q0, n, [&](const auto& aNastepne) {
+                     typename Macierz::ColsBlockXpr vN = nastepnaPredkosc_.middleCols(q0, n);
+                     calkowanie::PolKopniecie(vN, aNastepne, dt, vN);
+                   });
+                 });
+    });
+    PrzypnijNastepne(dt, &nastepnaPredkosc_);
   }
 
   /// Contact of the prepared state with every plane; marks the points that touched.
   void RozwiazKontakty() {
     liczbaKontaktow_ = 0;
+    if (zapisKontaktow_) skokiKontaktow_.clear();
     if (plaszczyzny_.empty()) return;
     for (Eigen::Index i = 0; i < nastepnePolozenie_.cols(); ++i) {
       Wektor r = nastepnePolozenie_.col(i), v = nastepnaPredkosc_.col(i);
@@ -553,26 +978,32 @@ class TZbiorPunktowMaterialnych {
       kontakt_[i] = dotyka;
       if (!dotyka) continue;
       ++liczbaKontaktow_;
+      if (zapisKontaktow_)
+        skokiKontaktow_.push_back({std::size_t(i), r - nastepnePolozenie_.col(i),
+                                   v - nastepnaPredkosc_.col(i)});
       nastepnePolozenie_.col(i) = r;
       nastepnaPredkosc_.col(i) = v;
     }
   }
 
   /// Pinned points take their path: position at t+dt, velocity its mean over the step.
-  void PrzypnijNastepne(T dt, bool predkosc) {
+  void PrzypnijNastepne(T dt, Macierz* predkosc) {
     for (const Przypiecie& p : przypiecia_) {
       const Wektor cel = p.PolozenieW(czas_ + dt);
       nastepnePolozenie_.col(p.indeks) = cel;
-      if (predkosc) nastepnaPredkosc_.col(p.indeks) = (cel - polozenie_.col(p.indeks)) / dt;
+      if (predkosc) predkosc->col(p.indeks) = (cel - polozenie_.col(p.indeks)) / dt;
+      if (kontakt_[p.indeks]) --liczbaKontaktow_;  // a pin overrides its contact
       kontakt_[p.indeks] = 0;
     }
   }
 
-  /// A contact changed position and velocity apart: rebuild Verlet's previous position of those
-  /// points from the new (r, v, a), the second-order start, so the next step carries the bounce.
-  void OdnowHistorieKontaktow() {
+  /// A contact or an external force changed velocity apart from the positions (a bounce, the
+  /// second half-kick of an impulse): rebuild Verlet's previous position of those points from the
+  /// new (r, v, a), the second-order start, so that the next step carries the change.
+  void OdnowHistorieVerleta() {
     for (Eigen::Index i = 0; i < polozenie_.cols(); ++i) {
-      if (!kontakt_[i]) continue;
+      const bool zewnetrzna = maSileZewnetrzna_ && !silaZewnetrzna_.col(i).isZero(T(0));
+      if (!kontakt_[i] && !zewnetrzna) continue;
       Wektor start;
       calkowanie::VerletPoczatek(Wektor(polozenie_.col(i)), Wektor(predkosc_.col(i)),
                                  Wektor(sila_.col(i) * odwrotnaMasa_(i)), krokPoprzedni_, start);
@@ -594,6 +1025,13 @@ class TZbiorPunktowMaterialnych {
   std::vector<Kotwica> kotwice_;
   std::vector<Przypiecie> przypiecia_;
   std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
+  // The sweep's spring layout (UlozSprezyny), rebuilt lazily after springs or points were added;
+  // its storage grows while building, so that rebuilding it never allocates.
+  mutable std::vector<std::uint32_t> pierwszaSprezyna_, drugiKoniec_, materialSzeroki_;
+  mutable std::vector<std::uint8_t> materialWaski_;
+  mutable std::size_t zasieg_ = 0;
+  mutable bool ulozone_ = true;
+  detail::TUchwytPuli pula_;  ///< Threads of UstawLiczbeWatkow (none by default).
   std::optional<Chwyt> chwyt_;
   SilaUzytkownika silaUzytkownika_;
   Wektor grawitacja_ = Wektor::Zero();
@@ -601,9 +1039,13 @@ class TZbiorPunktowMaterialnych {
   // Time and step bookkeeping.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
-  Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer;
+  Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
   bool maSileZewnetrzna_ = false;
+  // Energy-ledger hooks: read by diagnostics, never by the step itself.
+  T pracaZewnetrznaKroku_ = T(0);
+  bool zapisKontaktow_ = false;
+  std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
 };
 
 }  // namespace pointmass

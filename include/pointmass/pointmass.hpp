@@ -5,6 +5,7 @@
 /// Include this header; it includes every concept.
 
 #include "algorithm.hpp"        // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet
+#include "energy_ledger.hpp"    // TBilansEnergii: K + U + dissipated - work = E0
 #include "error.hpp"            // rejected calls: exceptions or a handler
 #include "integrators.hpp"      // the stepping formulas, once
 #include "plane_contact.hpp"    // floors and walls

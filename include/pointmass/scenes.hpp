@@ -52,10 +52,14 @@ TZbiorPunktowMaterialnych<T, 3> Kostka(const UstawieniaKostki<T>& u) {
   const T odstep = u.bok / T(n - 1);
   const T masa = u.masaCalkowita / T(n * n * n);
   const Wektor naroznik = u.srodek - Wektor::Constant(u.bok / T(2));
+  // All points in one call (DodajPunkt one by one would copy O(n^6) bytes for large cubes).
+  const Eigen::Index liczba = Eigen::Index(n * n * n);
+  TMacierz<T, 3> polozenia(3, liczba);
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i)
-        zbior.DodajPunkt(masa, naroznik + odstep * Wektor(T(i), T(j), T(k)), u.predkosc);
+        polozenia.col(Eigen::Index(IndeksKostki(n, i, j, k))) = naroznik + odstep * Wektor(T(i), T(j), T(k));
+  zbior.DodajPunkty(TWiersz<T>::Constant(liczba, masa), polozenia, u.predkosc.replicate(1, liczba));
   const T tlumienie = TlumienieWzgledne(u.sztywnosc, MasaZredukowana(masa, masa), u.zeta);
   // The 13 "forward" neighbour offsets: with their opposites, all 26 neighbours, each pair once.
   constexpr int sasiedzi[13][3] = {{1, 0, 0},  {0, 1, 0},  {0, 0, 1},  {1, 1, 0},  {1, -1, 0},
@@ -118,8 +122,8 @@ template <typename T>
 struct UstawieniaTkaniny {
   std::size_t liczbaX = 16, liczbaZ = 16;  ///< Points along x and z (each >= 2).
   T szerokosc = T(1), glebokosc = T(1);    ///< Extent along x and z [m].
-  T masaCalkowita = T(0.3);                ///< [kg].
-  T sztywnosc = T(800);                    ///< Structural and shear springs [N/m].
+  T masaCalkowita = T(0.5);                ///< [kg].
+  T sztywnosc = T(200);                    ///< Structural and shear springs [N/m].
   T sztywnoscZginania = T(10);             ///< Springs over two cells [N/m]; 0: none.
   T zeta = T(0.2);                         ///< Fraction of critical damping.
   TWektor<T, 3> naroznik = TWektor<T, 3>(T(-0.5), T(1), T(-0.5));  ///< Point (0, 0) [m].

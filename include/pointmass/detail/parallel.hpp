@@ -1,0 +1,146 @@
+#pragma once
+/// \file
+/// A small fixed pool of std::thread workers for the opt-in parallel stepping of
+/// TZbiorPunktowMaterialnych. Internal: the set owns one and users never include this header.
+///
+/// Wykonaj(zadanie) runs zadanie(i) for i = 0 .. Liczba() - 1, part 0 on the calling thread, and
+/// returns when every part is done. Dispatch allocates nothing (a function pointer and a context
+/// pointer are handed over), so a step that uses the pool stays free of heap allocation. Workers
+/// spin briefly between steps (a game steps every few milliseconds) and then sleep on a condition
+/// variable, so an idle set costs no CPU.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <atomic>
+#include <condition_variable>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace pointmass::detail {
+
+/// Busy-wait hint for spin loops.
+inline void Odpocznij() noexcept {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#elif defined(__aarch64__)
+  asm volatile("yield");
+#endif
+}
+
+class TPulaWatkow {
+ public:
+  /// liczba >= 1 threads in all, the caller included (liczba - 1 workers are started).
+  explicit TPulaWatkow(std::size_t liczba) : liczba_(liczba) {
+    watki_.reserve(liczba - 1);
+    for (std::size_t i = 1; i < liczba; ++i) watki_.emplace_back([this, i] { Pracuj(i); });
+  }
+  TPulaWatkow(const TPulaWatkow&) = delete;
+  TPulaWatkow& operator=(const TPulaWatkow&) = delete;
+  ~TPulaWatkow() {
+    {
+      std::lock_guard<std::mutex> blokada(mutex_);
+      koniec_ = true;
+      pokolenie_.fetch_add(1, std::memory_order_release);
+    }
+    budzik_.notify_all();
+    for (std::thread& w : watki_) w.join();
+  }
+
+  std::size_t Liczba() const noexcept { return liczba_; }
+
+  /// Runs zadanie(i) for every part i; part 0 on the caller. zadanie must not throw.
+  template <typename Zadanie>
+  void Wykonaj(Zadanie& zadanie) {
+    if (liczba_ == 1) {
+      zadanie(std::size_t(0));
+      return;
+    }
+    zadanie_ = [](void* kontekst, std::size_t i) { (*static_cast<Zadanie*>(kontekst))(i); };
+    kontekst_ = &zadanie;
+    pozostale_.store(liczba_ - 1, std::memory_order_relaxed);
+    {
+      std::lock_guard<std::mutex> blokada(mutex_);
+      pokolenie_.fetch_add(1, std::memory_order_release);
+    }
+    budzik_.notify_all();
+    zadanie(std::size_t(0));
+    for (int proba = 0; proba < kProbySpinu; ++proba) {
+      if (pozostale_.load(std::memory_order_acquire) == 0) return;
+      Odpocznij();
+    }
+    std::unique_lock<std::mutex> blokada(mutex_);
+    gotowe_.wait(blokada, [this] { return pozostale_.load(std::memory_order_acquire) == 0; });
+  }
+
+ private:
+  static constexpr int kProbySpinu = 4000;  // a few tens of microseconds of pause instructions
+
+  void Pracuj(std::size_t indeks) {
+    std::uint64_t widziane = 0;
+    for (;;) {
+      std::uint64_t teraz = pokolenie_.load(std::memory_order_acquire);
+      for (int proba = 0; proba < kProbySpinu && teraz == widziane; ++proba) {
+        Odpocznij();
+        teraz = pokolenie_.load(std::memory_order_acquire);
+      }
+      if (teraz == widziane) {
+        std::unique_lock<std::mutex> blokada(mutex_);
+        budzik_.wait(blokada, [&] { return pokolenie_.load(std::memory_order_acquire) != widziane; });
+        teraz = pokolenie_.load(std::memory_order_acquire);
+      }
+      widziane = teraz;
+      {
+        std::lock_guard<std::mutex> blokada(mutex_);
+        if (koniec_) return;
+      }
+      zadanie_(kontekst_, indeks);
+      if (pozostale_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        std::lock_guard<std::mutex> blokada(mutex_);
+        gotowe_.notify_one();
+      }
+    }
+  }
+
+  std::size_t liczba_;
+  std::vector<std::thread> watki_;
+  std::mutex mutex_;
+  std::condition_variable budzik_, gotowe_;
+  std::atomic<std::uint64_t> pokolenie_{0};
+  std::atomic<std::size_t> pozostale_{0};
+  void (*zadanie_)(void*, std::size_t) = nullptr;
+  void* kontekst_ = nullptr;
+  bool koniec_ = false;
+};
+
+/// Owns the pool of a set. Copying a set gives the copy its own pool of the same size (a pool is
+/// never shared, so two sets can be stepped from two threads); moving moves it.
+class TUchwytPuli {
+ public:
+  TUchwytPuli() = default;
+  TUchwytPuli(const TUchwytPuli& inny) { Ustaw(inny.Liczba()); }
+  TUchwytPuli(TUchwytPuli&&) noexcept = default;
+  TUchwytPuli& operator=(const TUchwytPuli& inny) {
+    if (this != &inny) Ustaw(inny.Liczba());
+    return *this;
+  }
+  TUchwytPuli& operator=(TUchwytPuli&&) noexcept = default;
+
+  std::size_t Liczba() const noexcept { return pula_ ? pula_->Liczba() : 1; }
+  void Ustaw(std::size_t liczba) {
+    if (liczba == Liczba()) return;
+    pula_.reset();
+    if (liczba > 1) pula_ = std::make_unique<TPulaWatkow>(liczba);
+  }
+  TPulaWatkow* Pula() const noexcept { return pula_.get(); }
+
+ private:
+  std::unique_ptr<TPulaWatkow> pula_;
+};
+
+}  // namespace pointmass::detail
