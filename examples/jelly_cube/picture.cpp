@@ -1,0 +1,112 @@
+// Frames of the jelly_cube program: the simulation's state as spheres and strain-coloured lines.
+#include "picture.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace jelly {
+namespace {
+
+const Eigen::Vector3f kNeutral(0.30f, 0.30f, 0.30f);   // a spring at rest
+const Eigen::Vector3f kStretched(0.90f, 0.04f, 0.02f);
+const Eigen::Vector3f kCompressed(0.03f, 0.16f, 0.95f);
+const Eigen::Vector3f kPinned(0.10f, 0.10f, 0.11f);
+const Eigen::Vector3f kGrab(1.00f, 0.62f, 0.05f);      // the hand and its spring
+
+Eigen::Vector3f ToFloat(const Vec& v) { return v.cast<float>(); }
+
+// The box the camera frames: the stage, or the points as they are now (with some floor below
+// them, and the grab target), unless they have left the stage far behind (a blown-up cube).
+void FramedBox(const Simulation& simulation, const View& view, Vec& lo, Vec& hi) {
+  if (view.frame == Framing::Box) {
+    lo = view.lo, hi = view.hi;
+    return;
+  }
+  const Framing framing = view.frame;
+  Vec stageLo, stageHi;
+  simulation.StageBox(stageLo, stageHi);
+  lo = stageLo, hi = stageHi;
+  if (framing == Framing::Stage) return;
+  const Set& set = simulation.Points();
+  const double r = simulation.PointRadius();
+  Vec pointsLo = set.Polozenia().rowwise().minCoeff() - Vec::Constant(r);
+  Vec pointsHi = set.Polozenia().rowwise().maxCoeff() + Vec::Constant(r);
+  if (const auto target = simulation.GrabTarget()) {
+    pointsLo = pointsLo.cwiseMin(*target);
+    pointsHi = pointsHi.cwiseMax(*target);
+  }
+  // Some floor below the points, for their shadow and contact; all of it when they are near.
+  if (simulation.Used().floor)
+    pointsLo.y() = std::max(0.0, pointsLo.y() - 0.5 * (pointsHi.y() - pointsLo.y()));
+  const Vec slack = 2.0 * (stageHi - stageLo);
+  const bool nearStage = (pointsLo.array() >= (stageLo - slack).array()).all() &&
+                         (pointsHi.array() <= (stageHi + slack).array()).all();
+  if (nearStage && pointsLo.allFinite() && pointsHi.allFinite()) lo = pointsLo, hi = pointsHi;
+}
+
+}  // namespace
+
+const std::vector<CameraPreset>& CameraPresets() {
+  static const std::vector<CameraPreset> presets = {
+      {"corner", 30.f, 15.f}, {"front", 0.f, 10.f}, {"side", 90.f, 10.f}, {"top", 0.f, 90.f}};
+  return presets;
+}
+
+Eigen::Vector3f StrainColor(double strain, double scale) {
+  const float s = static_cast<float>(std::clamp(strain / scale, -1.0, 1.0));
+  // Square root: small strains already show, large ones saturate.
+  const float w = std::sqrt(std::abs(s));
+  return (1.f - w) * kNeutral + w * (s > 0 ? kStretched : kCompressed);
+}
+
+Eigen::Vector3f PointColor(SceneKind scene) {
+  switch (scene) {
+    case SceneKind::Cube: return {0.22f, 0.62f, 0.05f};   // lime jelly
+    case SceneKind::Rope: return {0.30f, 0.10f, 0.03f};   // auburn braid
+    case SceneKind::Cloth: return {0.80f, 0.45f, 0.06f};  // ochre linen
+  }
+  return {0.5f, 0.5f, 0.5f};
+}
+
+render::Scene MakeFrame(const Simulation& simulation, const View& view) {
+  const Set& set = simulation.Points();
+  render::Scene frame;
+  const float radius = static_cast<float>(simulation.PointRadius());
+  const Eigen::Vector3f color = PointColor(simulation.Used().scene);
+  frame.spheres.reserve(set.LiczbaPunktow() + 1);
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+    frame.spheres.push_back({ToFloat(set.Polozenie(i)), radius, color});
+  for (std::size_t i : simulation.PinnedPoints()) frame.spheres[i].color = kPinned;
+
+  std::vector<std::size_t> springs;
+  if (view.springs == Springs::Main) springs = simulation.MainSprings();
+  if (view.springs == Springs::All)
+    for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) springs.push_back(s);
+  frame.lines.reserve(springs.size() + 1);
+  for (std::size_t s : springs) {
+    const pointmass::TOpisSprezyny<double> spring = set.Sprezyna(s);
+    const double rest = spring.material.dlugoscSwobodna;
+    const double strain = rest > 0 ? set.DlugoscSprezyny(s) / rest - 1.0 : 0.0;
+    const Eigen::Vector3f c = StrainColor(strain, view.strainScale);
+    frame.lines.push_back({ToFloat(set.Polozenie(spring.a)), ToFloat(set.Polozenie(spring.b)), c, c});
+  }
+  if (const auto grabbed = simulation.GrabbedPoint()) {
+    const Eigen::Vector3f target = ToFloat(*simulation.GrabTarget());
+    frame.spheres[*grabbed].color = kGrab;
+    frame.spheres.push_back({target, 0.6f * radius, kGrab});
+    frame.lines.push_back({ToFloat(set.Polozenie(*grabbed)), target, kGrab, kGrab});
+  }
+
+  frame.drawFloor = simulation.Used().floor;
+  frame.floorHeight = 0.f;
+  frame.floorTileSize = static_cast<float>(0.5 * simulation.Size());
+  // 2 px at 720 lines, thinner on small images but never below one pixel.
+  frame.lineWidthPixels = std::max(1.f, 2.f * static_cast<float>(view.height) / 720.f);
+  Vec lo, hi;
+  FramedBox(simulation, view, lo, hi);
+  frame.camera = render::FrameBox(ToFloat(lo), ToFloat(hi), view.azimuthDeg, view.elevationDeg,
+                                  static_cast<float>(view.width) / static_cast<float>(view.height));
+  return frame;
+}
+
+}  // namespace jelly

@@ -1,0 +1,139 @@
+#pragma once
+/// \file
+/// The scenes of the jelly_cube program (the jelly cube, a rope, a cloth) and their scripts: what
+/// is grabbed or moved, when and where. Physics only; picture.hpp turns a scene into a frame.
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <pointmass/pointmass.hpp>
+
+namespace jelly {
+
+using Set = pointmass::TZbiorPunktowMaterialnych<double, 3>;
+using Vec = pointmass::TWektor<double, 3>;
+
+enum class SceneKind { Cube, Rope, Cloth };
+
+/// "cube", "rope", "cloth".
+std::string_view SceneName(SceneKind scene);
+/// Inverse of SceneName; nullopt for an unknown name.
+std::optional<SceneKind> SceneFromName(std::string_view name);
+
+/// What a user may choose, SI units. DefaultSettings gives each scene's values.
+struct Settings {
+  SceneKind scene = SceneKind::Cube;
+  std::size_t points = 5;  ///< Cube: per edge; rope: along it; cloth: per side.
+  pointmass::Algorytm algorithm = pointmass::Algorytm::VelocityVerlet;
+  double stiffness = 80;  ///< k of the structural springs [N/m]; bending springs scale with it.
+  double zeta = 0.15;     ///< Fraction of critical damping of every spring.
+  double duration = 7;    ///< Simulated time [s].
+  double timeStep = 0;    ///< [s]; 0 picks AutomaticTimeStep(StableStepLimit).
+  bool gravity = true;    ///< g = 9.81 m/s^2 down (-y).
+  bool floor = true;      ///< The plane y = 0, with restitution and friction.
+  bool script = true;     ///< Grab, drag and release (cube, cloth), move the head (rope).
+};
+
+/// The defaults of one scene: the settings behind the default picture.
+Settings DefaultSettings(SceneKind scene);
+
+/// Smallest and largest accepted Settings::points of a scene.
+std::size_t MinPoints(SceneKind scene);
+std::size_t MaxPoints(SceneKind scene);
+
+/// The largest time step considered stable for an algorithm, and what sets it.
+struct StepLimit {
+  double seconds = 0;
+  std::string reason;
+};
+
+/// Stability limit of `set` (whose `pinned` points do not move) stepped with `algorithm`: the
+/// largest dt at which every normal mode x'' = -w^2 x - (c/k) w^2 x', for w up to the set's
+/// highest frequency, stays bounded under the algorithm's own one-step map. The dashpots are
+/// proportional to the springs (c/k fixed per material), so damping lowers the limit of the
+/// Verlet family below the undamped 2 / w_max; explicit Euler, which multiplies an undamped mode's
+/// energy by 1 + (w dt)^2 a step, is stable only while the dashpots outrun that (dt < c/k), and
+/// with zeta = 0 never. w_max comes from power iteration, capped by MaksymalnyStabilnyKrok()'s
+/// Gershgorin bound. The result keeps 70 % of this linear limit: contact and large strains
+/// stiffen the set (measured blow-ups came at 0.75-1.1 times the linear limit).
+StepLimit StableStepLimit(const Set& set, pointmass::Algorytm algorithm,
+                          const std::vector<std::size_t>& pinned = {});
+
+/// The step used when the user gives none: 1 ms, or 1 ms / n for the smallest n that puts it
+/// below 40 % of the limit (a margin for the grab and for contact).
+double AutomaticTimeStep(double limitSeconds);
+
+/// Kinetic, potential (springs, gravity, grab) and total energy at one instant [J].
+struct Energies {
+  double kinetic = 0, springs = 0, gravity = 0, grab = 0, total = 0;
+};
+Energies EnergiesOf(const Set& set);
+
+/// A scene being simulated: the set of points, its script, the chosen step.
+class Simulation {
+ public:
+  /// Builds the scene at t = 0. Throws std::invalid_argument naming the bad setting; a
+  /// timeStep above StableStepLimit is accepted here (the program decides whether to refuse it).
+  explicit Simulation(const Settings& settings);
+
+  /// One time step: applies the script at the current time, then steps every point. Does
+  /// nothing once the state has stopped being finite.
+  void Step();
+  /// Steps while the next step ends no later than t (within half a step). Returns false when the
+  /// state stopped being finite (BlownUpAt() says when).
+  bool AdvanceTo(double t);
+
+  const Set& Points() const { return set_; }
+  const Settings& Used() const { return settings_; }  ///< With the time step filled in.
+  double TimeStep() const { return settings_.timeStep; }
+  const StepLimit& Limit() const { return limit_; }
+  /// Time of the first step that left a non-finite state, if any [s].
+  std::optional<double> BlownUpAt() const { return blownUpAt_; }
+
+  /// The point held by the grab spring now, and the spring's target [m].
+  std::optional<std::size_t> GrabbedPoint() const;
+  std::optional<Vec> GrabTarget() const;
+  const std::vector<std::size_t>& PinnedPoints() const { return pinned_; }
+  /// The springs a picture shows by default: those lying in the cube's faces (the inner ones
+  /// would hide them), the structural springs of the rope and cloth (not the bending ones).
+  const std::vector<std::size_t>& MainSprings() const { return mainSprings_; }
+  /// Radius a point is drawn with [m]: about a quarter of the lattice spacing.
+  double PointRadius() const { return pointRadius_; }
+  /// A box the scene keeps to over its script [m], for a camera that does not move.
+  void StageBox(Vec& lo, Vec& hi) const { lo = stageLo_, hi = stageHi_; }
+  /// Total mass of the points [kg] and the length scale of the scene (cube edge, rope length) [m].
+  double TotalMass() const { return set_.Masy().sum(); }
+  double Size() const { return size_; }
+  /// One line on the scene and one on the script, for the program's report.
+  std::string Describe() const;
+  std::string DescribeScript() const;
+
+  /// The grab of the script (cube and cloth): when, which point, how far it is dragged.
+  struct Grab {
+    std::size_t point = 0;
+    double grabAt = 0, dragUntil = 0, releaseAt = 0;  ///< [s]
+    Vec offset = Vec::Zero();  ///< Target moves from the point's position by this [m].
+    double stiffness = 0, damping = 0;  ///< The article's strongly damped grab spring [N/m, N s/m].
+  };
+  const std::optional<Grab>& ScriptedGrab() const { return grab_; }
+
+ private:
+  void Build();
+  void ApplyScript(double t);
+
+  Settings settings_;
+  Set set_;
+  StepLimit limit_;
+  std::optional<Grab> grab_;
+  Vec grabStart_ = Vec::Zero();
+  bool grabbed_ = false, released_ = false, dragDone_ = false;
+  std::vector<std::size_t> pinned_, mainSprings_;
+  double pointRadius_ = 0.05, size_ = 1;
+  Vec stageLo_ = Vec::Zero(), stageHi_ = Vec::Ones();
+  std::optional<double> blownUpAt_;
+};
+
+}  // namespace jelly

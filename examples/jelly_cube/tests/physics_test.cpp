@@ -1,0 +1,218 @@
+// Physics of the jelly_cube scenes, through the program's own Simulation: the cube comes to rest
+// on the floor, never sinks through it, the grab pulls, free flight keeps momentum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include "scene.hpp"
+
+namespace jelly {
+namespace {
+
+using pointmass::Algorytm;
+
+constexpr double kG = 9.81;
+
+std::string Name(const testing::TestParamInfo<Algorytm>& info) {
+  std::string name(pointmass::NazwaAlgorytmu(info.param));
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+class EveryAlgorithm : public testing::TestWithParam<Algorytm> {};
+
+class StableAlgorithm : public testing::TestWithParam<Algorytm> {};
+
+// The default script, run on until t = 10 s: the cube must lie still on a face. Bound: what
+// resting contact leaves, each point bouncing off the floor by at most one step of gravity, so
+// K < M (g dt)^2 / 2 (measured: ~0.4 of it; with undamped springs K stays ~1e-1 J). Explicit
+// Euler is not held to it: on the floor it keeps jittering at ~2e-4 J (docs/jelly_cube.md).
+TEST_P(StableAlgorithm, CubeComesToRestOnTheFloor) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = GetParam();
+  s.duration = 10;
+  Simulation simulation(s);
+  ASSERT_TRUE(simulation.AdvanceTo(s.duration));
+  const Set& set = simulation.Points();
+  const double gdt = kG * simulation.TimeStep();
+  EXPECT_LT(set.EnergiaKinetyczna(), 0.5 * simulation.TotalMass() * gdt * gdt);
+  // On a face: the centre of mass half an edge up (less the sag), the bottom layer on the floor.
+  EXPECT_NEAR(set.SrodekMasy().y(), 0.5 * simulation.Size(), 0.03 * simulation.Size());
+  EXPECT_LT(set.Polozenia().row(1).minCoeff(), 1e-9);
+  EXPECT_LT(set.EnergiaPotencjalnaSprezyn(), 0.01 * simulation.TotalMass() * kG * simulation.Size());
+}
+
+INSTANTIATE_TEST_SUITE_P(JellyCube, StableAlgorithm,
+                         testing::Values(Algorytm::EulerCromer, Algorytm::Verlet,
+                                         Algorytm::VelocityVerlet),
+                         Name);
+
+// Every step of every algorithm: no point below the floor by more than 1e-12 m (the library
+// projects penetrating points onto the plane, exactly for a floor through the origin).
+TEST_P(EveryAlgorithm, NoPointEverBelowTheFloor) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = GetParam();
+  s.duration = 4;  // the fall, the bounce, the drag and the drop after the release
+  Simulation simulation(s);
+  double lowest = 1;
+  std::size_t contacts = 0;
+  while (simulation.Points().Czas() < s.duration) {
+    simulation.Step();
+    lowest = std::min(lowest, simulation.Points().Polozenia().row(1).minCoeff());
+    contacts += simulation.Points().LiczbaKontaktow();
+  }
+  EXPECT_GE(lowest, -1e-12);
+  EXPECT_GT(contacts, 0u);  // it did reach the floor
+}
+
+INSTANTIATE_TEST_SUITE_P(JellyCube, EveryAlgorithm, testing::ValuesIn(pointmass::WszystkieAlgorytmy), Name);
+
+// The script's grab: during the drag the point follows its moving target, and while the target
+// rests (after the drag) the distance falls to the static sag of the grab spring, at most the
+// whole weight over its stiffness, M g / k.
+TEST(JellyCube, GrabPullsThePointToItsTarget) {
+  const Settings s = DefaultSettings(SceneKind::Cube);
+  Simulation simulation(s);
+  ASSERT_TRUE(simulation.ScriptedGrab().has_value());
+  const Simulation::Grab grab = *simulation.ScriptedGrab();
+  const double sag = simulation.TotalMass() * kG / grab.stiffness;
+  auto distance = [&] {
+    return (simulation.Points().Polozenie(grab.point) - *simulation.GrabTarget()).norm();
+  };
+  simulation.AdvanceTo(grab.grabAt + 0.01);
+  ASSERT_EQ(simulation.GrabbedPoint(), grab.point);
+  const Vec start = simulation.Points().Polozenie(grab.point);
+  double farthest = 0;
+  while (simulation.Points().Czas() < grab.dragUntil) {
+    simulation.Step();
+    farthest = std::max(farthest, distance());
+  }
+  EXPECT_LT(farthest, 2 * sag);  // it kept up with a target that moved 0.84 m
+  EXPECT_GT((simulation.Points().Polozenie(grab.point) - start).norm(), grab.offset.norm() - 2 * sag);
+  simulation.AdvanceTo(grab.releaseAt - 0.01);
+  ASSERT_EQ(simulation.GrabbedPoint(), grab.point);
+  EXPECT_LT(distance(), 1.2 * sag);
+  simulation.AdvanceTo(grab.releaseAt + 0.01);
+  EXPECT_FALSE(simulation.GrabbedPoint().has_value());
+}
+
+// A grab on a cube resting on the floor, target 0.3 m straight above its top corner: the
+// distance shrinks from 0.3 m and ends within the static sag M g / k.
+TEST(JellyCube, GrabLiftsTheCornerTowardsTheTarget) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.script = false;
+  Simulation simulation(s);
+  simulation.AdvanceTo(2.0);  // fallen and settled
+  Set set = simulation.Points();
+  const std::size_t corner = set.LiczbaPunktow() - 1;
+  const Vec target = set.Polozenie(corner) + Vec(0, 0.3, 0);
+  const double k = 120, c = 2 * std::sqrt(k * set.Masa(corner));
+  set.ChwycPunkt(corner, target, k, c);
+  double previous = (set.Polozenie(corner) - target).norm();
+  EXPECT_NEAR(previous, 0.3, 0.01);
+  int decreasing = 0, steps = 0;
+  for (; set.Czas() < 4.0; ++steps) {
+    set.Krok(simulation.TimeStep(), s.algorithm);
+    const double d = (set.Polozenie(corner) - target).norm();
+    decreasing += d < previous;
+    previous = d;
+  }
+  EXPECT_LT(previous, simulation.TotalMass() * kG / k);
+  EXPECT_GT(decreasing, steps / 2);  // mostly approaching, with a little overshoot allowed
+}
+
+// The undamped cube in free flight (no gravity, no floor), thrown spinning and deformed: the
+// springs' forces cancel in pairs, so the momentum stays what it was to rounding.
+TEST_P(EveryAlgorithm, UndampedCubeInFreeFlightKeepsItsMomentum) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = GetParam();
+  s.zeta = 0, s.gravity = false, s.floor = false, s.script = false;
+  s.timeStep = 2e-4, s.duration = 1;
+  if (GetParam() == Algorytm::Euler) s.duration = 0.2;  // before undamped Euler runs away
+  Simulation simulation(s);
+  Set set = simulation.Points();
+  const Vec spin(0.3, 2.0, -1.0), drift(1.0, -0.5, 2.0);
+  const Vec centre = set.SrodekMasy();
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) {
+    const Vec r = set.Polozenie(i) - centre;
+    set.UstawPredkosc(i, Vec(drift + spin.cross(r) + 0.3 * Vec(std::sin(7.0 * i), std::cos(3.0 * i), 0)));
+  }
+  const Vec p0 = set.Ped();
+  double scale = 0;  // sum of |m v|: what rounding acts on
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) scale += set.Masa(i) * set.Predkosc(i).norm();
+  double springs = 0;
+  while (set.Czas() < s.duration) {
+    set.Krok(s.timeStep, s.algorithm);
+    springs = std::max(springs, set.EnergiaPotencjalnaSprezyn());
+  }
+  ASSERT_TRUE(set.Predkosci().allFinite());
+  EXPECT_GT(springs, 1e-3);  // the springs did work
+  const double steps = s.duration / s.timeStep;
+  EXPECT_LT((set.Ped() - p0).norm(), 1e-15 * scale * steps) << "p0 = " << p0.transpose();
+}
+
+// The stability limit: explicit Euler with no damping has none; damping lowers the limit of the
+// Verlet family; every reported limit is one the scene survives.
+TEST(StepLimit, EulerNeedsDampingAndDampingLowersVerletsLimit) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.zeta = 0;
+  s.timeStep = 1e-3;
+  s.algorithm = Algorytm::Euler;
+  EXPECT_EQ(Simulation(s).Limit().seconds, 0.0);
+  s.algorithm = Algorytm::VelocityVerlet;
+  const double undamped = Simulation(s).Limit().seconds;
+  s.zeta = 0.3;
+  const double damped = Simulation(s).Limit().seconds;
+  EXPECT_GT(undamped, 0.0);
+  EXPECT_LT(damped, 0.8 * undamped);
+}
+
+TEST_P(EveryAlgorithm, RunsAtItsReportedLimitAndBlowsUpAtThreeTimesIt) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = GetParam();
+  s.zeta = 0.05;
+  s.duration = 4;
+  const double limit = Simulation(s).Limit().seconds;
+  ASSERT_GT(limit, 0.0);
+  s.timeStep = limit;
+  EXPECT_TRUE(Simulation(s).AdvanceTo(s.duration));
+  s.timeStep = 3 * limit;
+  Simulation unstable(s);
+  EXPECT_FALSE(unstable.AdvanceTo(s.duration));
+  EXPECT_TRUE(unstable.BlownUpAt().has_value());
+}
+
+TEST(Scenes, RopeAndClothSettleWithTheirPinsInPlace) {
+  for (SceneKind scene : {SceneKind::Rope, SceneKind::Cloth}) {
+    Settings s = DefaultSettings(scene);
+    s.duration = 15;
+    Simulation simulation(s);
+    const Vec pinned = simulation.Points().Polozenie(simulation.PinnedPoints().back());
+    ASSERT_TRUE(simulation.AdvanceTo(s.duration)) << SceneName(scene);
+    const Set& set = simulation.Points();
+    EXPECT_LT(set.EnergiaKinetyczna(), 0.5 * simulation.TotalMass() * 1e-2 * 1e-2) << SceneName(scene);
+    EXPECT_LT((set.Polozenie(simulation.PinnedPoints().back()) - pinned).norm(), 1e-12);
+    EXPECT_GE(set.Polozenia().row(1).minCoeff(), -1e-12);
+  }
+}
+
+TEST(Settings, BadValuesAreRefusedWithTheirName) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.points = 1;
+  try {
+    Simulation simulation(s);
+    FAIL() << "points = 1 accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("points"), std::string::npos) << e.what();
+  }
+  s = DefaultSettings(SceneKind::Cube);
+  s.stiffness = -1;
+  EXPECT_THROW(Simulation{s}, std::invalid_argument);
+  s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = Algorytm::Euler, s.zeta = 0;  // no automatic step exists
+  EXPECT_THROW(Simulation{s}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace jelly
