@@ -23,4 +23,5 @@ pointmass_add_test(scenes_test)
 
 add_subdirectory(package)
 pointmass_add_test(allocation_test)
+target_sources(allocation_test PRIVATE support/counting_malloc.cpp)
 pointmass_add_test(energy_ledger_test)

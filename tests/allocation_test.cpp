@@ -17,52 +17,8 @@
 
 #include <pointmass/pointmass.hpp>
 
-namespace {
-std::atomic<long> g_allocations{0};
-}  // namespace
+#include "support/counting_malloc.hpp"
 
-#if defined(__SANITIZE_ADDRESS__)
-// GCC ships the runtime's hook but not its header (sanitizer/allocator_interface.h).
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
-namespace {
-// Only the test's own thread is counted here: the sanitizer runtime allocates bookkeeping for each
-// new thread through these hooks. (The build without sanitizers counts every thread.)
-thread_local bool t_counted = false;
-[[maybe_unused]] const bool g_mainCounted = (t_counted = true);
-void CountMalloc(const volatile void*, std::size_t) {
-  if (t_counted) g_allocations.fetch_add(1);
-}
-void IgnoreFree(const volatile void*) {}
-[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(&CountMalloc, &IgnoreFree);
-}  // namespace
-#else
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* __libc_memalign(std::size_t, std::size_t);
-extern "C" void* malloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t n, std::size_t s) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, s);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-extern "C" int posix_memalign(void** p, std::size_t a, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  *p = __libc_memalign(a, n);
-  return *p ? 0 : 12;
-}
-extern "C" void* aligned_alloc(std::size_t a, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(a, n);
-}
-#endif
 
 namespace {
 
@@ -105,11 +61,11 @@ TYPED_TEST_SUITE(AllocationTest, Scalars);
 
 TEST(AllocationCounter, CountsEigenAndStdAllocations) {
   // The counter itself must see both kinds of allocation, or the tests below prove nothing.
-  const long before = g_allocations.load();
+  const long before = pointmass_test::AllocationCount().load();
   Eigen::MatrixXd m(7, 9);
   m.setZero();
   std::vector<int> v(5, 1);
-  EXPECT_GE(g_allocations.load() - before, 2) << m.sum() + v[0];
+  EXPECT_GE(pointmass_test::AllocationCount().load() - before, 2) << m.sum() + v[0];
 }
 
 TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
@@ -118,14 +74,14 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
     SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
     Set<T> set = BusyCube<T>(5);
     const T dt = SafeStep(set);
-    const long before = g_allocations.load();
+    const long before = pointmass_test::AllocationCount().load();
     // From the very first step: the spring layout is built in storage reserved while building.
     for (int s = 0; s < 40; ++s) {
       set.DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
       set.PrzesunCelChwytu(set.Polozenie(2) + V<T>(T(0), T(0.05), T(0)));
       set.Krok(dt, algorithm);
     }
-    EXPECT_EQ(g_allocations.load() - before, 0);
+    EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
     EXPECT_TRUE(set.Diagnoza().stanSkonczony);
   }
 }
@@ -146,9 +102,9 @@ TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
     for (int s = 0; s < 25; ++s) {
       for (Set<T>* set : {&one, &two, &three}) {
         set->DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
-        const long before = g_allocations.load();
+        const long before = pointmass_test::AllocationCount().load();
         set->Krok(dt, algorithm);
-        allocations += g_allocations.load() - before;
+        allocations += pointmass_test::AllocationCount().load() - before;
       }
     }
     EXPECT_EQ(allocations, 0);

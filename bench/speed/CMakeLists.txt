@@ -11,7 +11,9 @@ find_package(Threads REQUIRED)
 
 option(POINTMASS_BENCH_NATIVE "Compile the speed benchmark for this machine's CPU (-march=native)" ON)
 
-add_executable(pointmass_speed speed_bench.cpp bullet_peer.cpp)
+add_executable(pointmass_speed speed_bench.cpp bullet_peer.cpp
+               ${PROJECT_SOURCE_DIR}/tests/support/counting_malloc.cpp)
+target_include_directories(pointmass_speed PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_link_libraries(pointmass_speed PRIVATE pointmass::pointmass benchmark::benchmark Boost::headers
   ${POINTMASS_BULLET_SOFTBODY} ${POINTMASS_BULLET_DYNAMICS} ${POINTMASS_BULLET_COLLISION}
   ${POINTMASS_BULLET_LINEARMATH} Threads::Threads)

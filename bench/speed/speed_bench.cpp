@@ -30,43 +30,11 @@
 #include <vector>
 
 #include "bullet_peer.hpp"
+#include "counting_malloc.hpp"
 #include "peers.hpp"
 
-// ---- Heap allocations, counted for the "no allocation inside a step" check -------------------
-// Eigen allocates with malloc, std containers with operator new (which calls malloc): counting
-// malloc catches both. glibc lets the program interpose malloc over __libc_malloc.
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* __libc_memalign(std::size_t, std::size_t);
-namespace {
-std::atomic<long> g_allocations{0};
-}
-extern "C" void* malloc(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t n, std::size_t s) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(n, s);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(p, n);
-}
-extern "C" void* memalign(std::size_t a, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(a, n);
-}
-extern "C" int posix_memalign(void** p, std::size_t a, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  *p = __libc_memalign(a, n);
-  return *p ? 0 : 12;
-}
-extern "C" void* aligned_alloc(std::size_t a, std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(a, n);
-}
+// Heap allocations are counted by tests/support/counting_malloc.cpp, linked in, for the "no
+// allocation inside a step" check.
 
 namespace {
 
@@ -263,9 +231,9 @@ void RegisterLibrary(std::size_t n, double dt, Algorytm algorithm, int threads) 
     SetT<T>& set = *SharedCube<T>(n);
     set.UstawLiczbeWatkow(std::size_t(threads));
     for (int i = 0; i < 2; ++i) set.Krok(T(dt), algorithm);  // layout built, force cached
-    const long before = g_allocations.load();
+    const long before = pointmass_test::AllocationCount().load();
     for (auto _ : state) set.Krok(T(dt), algorithm);
-    g_stepAllocations[Name(who, n)] += g_allocations.load() - before;
+    g_stepAllocations[Name(who, n)] += pointmass_test::AllocationCount().load() - before;
     const double springs = double(set.LiczbaSprezyn());
     Counters(state, double(set.LiczbaPunktow()), springs,
              BytesPerPointStep<T>(springs / double(set.LiczbaPunktow())));
