@@ -296,6 +296,39 @@ std::string Sci(double x) {
   return buffer;
 }
 
+/// The 10^7-point check: build 216^3 points, step them on 1 and 2 threads.
+struct HugeRun {
+  double mib = 0, points = 0, springs = 0, step1 = 0, step2 = 0;  ///< [MiB], counts, [s/step]
+  bool finite = false;
+};
+
+HugeRun RunHuge(int steps) {
+  malloc_trim(0);
+  const double before = ResidentMiB();
+  Set set = Cube<double>(216);
+  HugeRun run;
+  run.mib = ResidentMiB() - before;
+  run.points = double(set.LiczbaPunktow());
+  run.springs = double(set.LiczbaSprezyn());
+  const double dt = TimeStep(216);
+  set.Krok(dt, Algorytm::EulerCromer);
+  auto time = [&] {
+    const auto start = std::chrono::steady_clock::now();
+    for (int s = 0; s < steps; ++s) set.Krok(dt, Algorytm::EulerCromer);
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
+  };
+  run.step1 = time();
+  set.UstawLiczbeWatkow(2);
+  run.step2 = time();
+  run.finite = set.Diagnoza().stanSkonczony;
+  return run;
+}
+
+void PrintHuge(const HugeRun& run) {
+  std::printf("10^7 points: %.0f points, %.0f springs, %.0f MiB resident, %.2f s/step (1 thread), %.2f s/step (2), finite: %s\n",
+              run.points, run.springs, run.mib, run.step1, run.step2, run.finite ? "yes" : "no");
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -328,23 +361,9 @@ int main(int argc, char** argv) {
       smoke ? std::vector<std::size_t>{4, 10, 22} : std::vector<std::size_t>{10, 22, 46, 100};
 
   if (hugeOnly) {
-    malloc_trim(0);
-    const double before = ResidentMiB();
-    Set set = Cube<double>(216);
-    const double built = ResidentMiB() - before;
-    const double dt = TimeStep(216);
-    set.Krok(dt, Algorytm::EulerCromer);
-    auto time = [&](int steps) {
-      const auto start = std::chrono::steady_clock::now();
-      for (int s = 0; s < steps; ++s) set.Krok(dt, Algorytm::EulerCromer);
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
-    };
-    const double one = time(3);
-    set.UstawLiczbeWatkow(2);
-    const double two = time(3);
-    std::printf("10^7 points: %zu points, %zu springs, %.0f MiB resident, %.2f s/step (1 thread), %.2f s/step (2), finite: %s\n",
-                set.LiczbaPunktow(), set.LiczbaSprezyn(), built, one, two, set.Diagnoza().stanSkonczony ? "yes" : "no");
-    return set.Diagnoza().stanSkonczony ? 0 : 1;
+    const HugeRun run = RunHuge(3);
+    PrintHuge(run);
+    return run.finite ? 0 : 1;
   }
 
   // 1. Verification, before any timing.
@@ -390,28 +409,13 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   // 5. 10^7 points.
-  double hugeBuildMiB = 0, hugeStep = 0, hugeStep2 = 0, hugePoints = 0, hugeSprings = 0;
+  HugeRun hugeRun;
   if (huge) {
-    malloc_trim(0);
-    const double before = ResidentMiB();
-    Set set = Cube<double>(216);
-    hugeBuildMiB = ResidentMiB() - before;
-    hugePoints = double(set.LiczbaPunktow());
-    hugeSprings = double(set.LiczbaSprezyn());
-    const double dt = TimeStep(216);
-    set.Krok(dt, Algorytm::EulerCromer);
-    auto time = [&](int steps) {
-      const auto start = std::chrono::steady_clock::now();
-      for (int s = 0; s < steps; ++s) set.Krok(dt, Algorytm::EulerCromer);
-      return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() / steps;
-    };
-    hugeStep = time(5);
-    set.UstawLiczbeWatkow(2);
-    hugeStep2 = time(5);
-    std::printf("10^7 points: %.0f points, %.0f springs, %.0f MiB resident, %.3f s/step (1 thread), %.3f s/step (2), finite: %s\n",
-                hugePoints, hugeSprings, hugeBuildMiB, hugeStep, hugeStep2,
-                set.Diagnoza().stanSkonczony ? "yes" : "no");
+    hugeRun = RunHuge(5);
+    PrintHuge(hugeRun);
   }
+  const double hugeBuildMiB = hugeRun.mib, hugeStep = hugeRun.step1, hugeStep2 = hugeRun.step2;
+  const double hugePoints = hugeRun.points, hugeSprings = hugeRun.springs;
 
   // 6. Summary: the table and every target.
   auto seconds = [&](const std::string& who, std::size_t n) {
