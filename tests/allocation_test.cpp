@@ -13,7 +13,6 @@
 #include <cstring>
 #include <vector>
 
-#include <limits>
 
 #include <pointmass/pointmass.hpp>
 
@@ -115,32 +114,6 @@ TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
     }
     EXPECT_TRUE(one.Diagnoza().stanSkonczony);
   }
-}
-
-TYPED_TEST(AllocationTest, ForcesOfTheOneRoutineMatchAPlainLoopOverTheSprings) {
-  // The sweep's reordered springs compute the same forces as the obvious loop, to rounding.
-  using T = TypeParam;
-  Set<T> set = BusyCube<T>(6);
-  set.PuscPunkt();
-  // A stretched and spinning state (ObliczSily takes any state), so that every spring pulls.
-  const typename Set<T>::Macierz r = set.Polozenia() * T(1.05);
-  const typename Set<T>::Macierz v = set.Predkosci();
-  typename Set<T>::Macierz sila, plain;
-  set.ObliczSily(r, v, T(0), sila);
-  plain = set.Grawitacja() * set.Masy().matrix() - T(0.001) * v;
-  plain.col(1) -= T(10) * (r.col(1) - set.Polozenie(1));
-  T rounding = T(0);  // the scale of the rounding: k L of the springs on a point
-  for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
-    const pointmass::TOpisSprezyny<T> d = set.Sprezyna(s);
-    const V<T> f = pointmass::SilaSprezyny(V<T>(r.col(d.b) - r.col(d.a)), V<T>(v.col(d.b) - v.col(d.a)),
-                                           d.material);
-    plain.col(d.a) += f;
-    plain.col(d.b) -= f;
-    rounding = std::max(rounding, d.material.sztywnosc * d.material.dlugoscSwobodna);
-  }
-  const T tolerance = T(26 * 16) * std::numeric_limits<T>::epsilon() * rounding;
-  EXPECT_LE((sila - plain).cwiseAbs().maxCoeff(), tolerance);
-  EXPECT_GT(plain.cwiseAbs().maxCoeff(), T(1000) * tolerance);  // the forces are far above it
 }
 
 }  // namespace

@@ -1,9 +1,9 @@
-#!/bin/sh
+#!/usr/bin/env bash
 # Regenerates the results in docs/performance.md and docs/images/performance.png (issue 5):
 #   bench/speed/regenerate.sh [build-dir]        (default /tmp/build-speed; about 15 minutes)
 # Builds the benchmark in Release, runs it, then the 10^7-point check (--huge-only), then plots
-# and splices (the verification failing stops it: set -e).
-set -eu
+# and splices (a failing verification stops it: set -e with pipefail, through the tee).
+set -euo pipefail
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-/tmp/build-speed}
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DPOINTMASS_BUILD_EXAMPLES=OFF >/dev/null

@@ -155,12 +155,13 @@ double ResidentMiB() {
   return 0;
 }
 
-/// Bytes a Euler-Cromer step of the library's layout must move (each array once, STREAM's
-/// counting: no write-allocate traffic): per point r, v read, m and 1/m read, F, r', v' written
-/// and the spring-group offset; per spring its higher end and material index.
+/// Bytes a Euler-Cromer step of the library's layout must move per point (each array once,
+/// STREAM's counting: no write-allocate traffic): r, v read, m and 1/m read, F, r', v' written,
+/// plus the spring layout as the set reports it (bands, gathered springs, per-point offsets).
 template <typename T>
-double BytesPerPointStep(double springsPerPoint) {
-  return double(2 * 3 * sizeof(T) + 2 * sizeof(T) + 3 * 3 * sizeof(T) + 4) + springsPerPoint * 5;
+double BytesPerPointStep(const SetT<T>& set) {
+  const double perPoint = double(2 * 3 * sizeof(T) + 2 * sizeof(T) + 3 * 3 * sizeof(T));
+  return perPoint + double(set.UkladSprezyn().bajtySprezyn) / double(set.LiczbaPunktow());
 }
 
 /// STREAM's triad a = b + s c on three arrays far beyond cache, best of 5: bytes/s.
@@ -234,9 +235,7 @@ void RegisterLibrary(std::size_t n, double dt, Algorytm algorithm, int threads) 
     const long before = pointmass_test::AllocationCount().load();
     for (auto _ : state) set.Krok(T(dt), algorithm);
     g_stepAllocations[Name(who, n)] += pointmass_test::AllocationCount().load() - before;
-    const double springs = double(set.LiczbaSprezyn());
-    Counters(state, double(set.LiczbaPunktow()), springs,
-             BytesPerPointStep<T>(springs / double(set.LiczbaPunktow())));
+    Counters(state, double(set.LiczbaPunktow()), double(set.LiczbaSprezyn()), BytesPerPointStep(set));
   })->Unit(benchmark::kMicrosecond)->UseRealTime();
 }
 
@@ -380,7 +379,7 @@ int main(int argc, char** argv) {
 
   // 3. Memory per size (resident growth while building the double set).
   std::map<std::size_t, double> mib;
-  std::map<std::size_t, double> springsOf;
+  std::map<std::size_t, double> springsOf, bytesOf;
   for (std::size_t n : sizes) {
     malloc_trim(0);
     const double before = ResidentMiB();
@@ -388,6 +387,7 @@ int main(int argc, char** argv) {
       const Set set = Cube<double>(n);
       mib[n] = ResidentMiB() - before;
       springsOf[n] = double(set.LiczbaSprezyn());
+      bytesOf[n] = BytesPerPointStep(set);
     }
     malloc_trim(0);
   }
@@ -440,7 +440,7 @@ int main(int argc, char** argv) {
     auto rate = [&](double s) { return Sci(points / s); };
     table += "| " + std::to_string(n) + " | " + std::to_string(std::size_t(points)) + " | " +
              std::to_string(std::size_t(springsOf[n])) + " | " + Fixed(mib[n], 0) + " | " +
-             Fixed(BytesPerPointStep<double>(springsOf[n] / points), 0) + " | " + Sci(springsOf[n] / lib1) +
+             Fixed(bytesOf[n], 0) + " | " + Sci(springsOf[n] / lib1) +
              " | " + rate(lib1) +
              " | " + rate(lib2) + " | " + rate(f1) + " | " + rate(f2) + " | " +
              rate(seconds("pointmass_double_euler_1t", n)) + " | " + rate(seconds("pointmass_double_verlet_1t", n)) +
@@ -465,7 +465,7 @@ int main(int argc, char** argv) {
     if (n >= 22) targets.push_back({"2 threads vs 1" + at, lib1 / lib2, 1.8, lib1 / lib2 >= 1.8});
     if (n == 10) targets.push_back({"2 threads no slower than 1 (3% noise band)" + at, lib1 / lib2, 0.97, lib1 / lib2 >= 0.97});
     if (n == 100) {
-      const double bytes = BytesPerPointStep<double>(springsOf[n] / points) * points;
+      const double bytes = bytesOf[n] * points;
       const double ceiling1 = bytes / triad1, ceiling2 = bytes / triad2;
       std::printf("n = 100: the layout moves %.1f MB a step (%.1f B per point-step): bandwidth-bound ceiling "
                   "%.2f ms (1 thread), %.2f ms (2); measured %.2f ms, %.2f ms: %.0f%%, %.0f%% of the ceiling\n",

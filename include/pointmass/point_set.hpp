@@ -70,6 +70,17 @@ struct TDiagnoza {
   bool krokWGranicyStabilnosci = true;  ///< The last dt is within MaksymalnyStabilnyKrok(its algorithm).
 };
 
+/// How the springs of a set are laid out for its sweep (TZbiorPunktowMaterialnych::UkladSprezyn).
+/// Springs in bands are evaluated as whole SIMD packets straight from the state; the others are
+/// gathered one by one, several times slower. Number the points of a lattice row by row (as
+/// scenes.hpp does) and nearly every spring lands in a band.
+struct TUkladSprezyn {
+  std::size_t pasma = 0;              ///< Bands: springs of one block of 64 lower ends sharing offset and material.
+  std::size_t sprezynyWPasmach = 0;   ///< Springs evaluated in bands.
+  std::size_t sprezynyPozostale = 0;  ///< Springs gathered one by one.
+  std::size_t bajtySprezyn = 0;       ///< Bytes of the layout a sweep reads (bands, list, per-point offsets).
+};
+
 /// A set of point masses (the article's TZbiorPunktowMaterialnych<T>) in D dimensions.
 ///
 /// Forces: uniform gravity, harmonic anchors F = -k (r - r0) (eq. 5), linear drag -gamma v, damped
@@ -124,8 +135,8 @@ class TZbiorPunktowMaterialnych {
                        &predkoscPrzewidywana_})
       m->resize(D, n + 1);
     kontakt_.push_back(0);
-    if (pierwszaSprezyna_.empty()) pierwszaSprezyna_.push_back(0);
     pierwszaSprezyna_.push_back(0);  // capacity for the spring layout, so a step never allocates
+    RezerwujBloki();
     ulozone_ = false;
     Zmieniono();
     return static_cast<std::size_t>(n);
@@ -163,6 +174,7 @@ class TZbiorPunktowMaterialnych {
       m->resize(D, n + k);
     kontakt_.resize(std::size_t(n + k), 0);
     pierwszaSprezyna_.resize(std::size_t(n + k) + 1, 0);
+    RezerwujBloki();
     ulozone_ = false;
     Zmieniono();
     return static_cast<std::size_t>(n);
@@ -188,6 +200,7 @@ class TZbiorPunktowMaterialnych {
     if (nowy) materialy_.push_back({sztywnosc, tlumienie, dlugoscSwobodna});
     sprezyny_.push_back({std::uint32_t(a), std::uint32_t(b), pozycja->second});
     drugiKoniec_.push_back(0);  // capacity for the spring layout (see UlozSprezyny)
+    if (sprezyny_.size() % std::size_t(kPas) == 1) pasma_.emplace_back();
     if (materialy_.size() <= kMaterialyWaskie) {
       materialWaski_.push_back(0);
     } else {
@@ -554,11 +567,25 @@ class TZbiorPunktowMaterialnych {
     return d;
   }
 
+  /// The sweep's spring layout (built on first use after springs or points were added).
+  TUkladSprezyn UkladSprezyn() const {
+    UlozSprezyny();
+    TUkladSprezyn u;
+    const std::size_t bloki = LiczbaBlokow();
+    u.pasma = pasmoBloku_[bloki];
+    u.sprezynyPozostale = pierwszaSprezyna_[LiczbaPunktow()];
+    u.sprezynyWPasmach = sprezyny_.size() - u.sprezynyPozostale;
+    const std::size_t materialu = materialy_.size() <= kMaterialyWaskie ? 1 : 4;
+    u.bajtySprezyn = u.pasma * sizeof(Pasmo) + u.sprezynyPozostale * (4 + materialu) +
+                     (LiczbaPunktow() + 1) * 4 + (bloki + 1) * 4;
+    return u;
+  }
+
   /// All forces [N] on every point at state (r, v, t), without the one-step external forces.
   /// The set's only force routine: stepping, tests and benchmarks all call it.
   /// Per point, in this order: gravity m g, drag -gamma v, anchors, the springs (spring.hpp's
-  /// force, each spring once, in the set's fixed spring order: by lower end, then as added), the
-  /// grab, the user force. Stepping evaluates exactly this, fused with the integrator, so that each
+  /// force, each spring once, in the set's fixed spring order: by block of 64 lower ends, in a block
+  /// its bands, then its other springs by lower end and as added), the grab, the user force. Stepping evaluates exactly this, fused with the integrator, so that each
   /// point is finished while it is still in cache. The first call after springs or points were
   /// added builds the spring layout (UlozSprezyny), so do not call it from two threads at once
   /// before the set has stepped or computed forces once.
@@ -588,6 +615,14 @@ class TZbiorPunktowMaterialnych {
     Wektor polozenie;
     Wektor PolozenieW(T t) const { return sciezka ? sciezka(t) : polozenie; }
   };
+
+  /// Capacity of the per-block layout for the points added so far (UlozSprezyny never allocates).
+  void RezerwujBloki() {
+    if (pasmoBloku_.size() < LiczbaBlokow() + 1) {
+      pasmoBloku_.resize(LiczbaBlokow() + 1);
+      sprezynyPrzedBlokiem_.resize(LiczbaBlokow() + 1);
+    }
+  }
 
   bool SprawdzKonce(const char* gdzie, std::size_t a, std::size_t b) const {
     if (!detail::WymagajIndeksu(gdzie, "a", a, LiczbaPunktow()) ||
@@ -663,32 +698,83 @@ class TZbiorPunktowMaterialnych {
   // ---- The spring sweep (the hot loop) --------------------------------------------------------
   //
   // Layout. The springs are kept twice: sprezyny_ as added (what Sprezyna(s) reports) and, for the
-  // sweep, grouped by their lower end like a CSR matrix: the springs of lower end p are
-  // [pierwszaSprezyna_[p], pierwszaSprezyna_[p + 1]), each storing only its higher end (32 bits)
-  // and its material (8 bits while the table has at most 256 materials, else 32). Orienting a
-  // spring from its lower end is exact (d -> -d flips f bit for bit). A sweep over points then
-  // reads the springs once, in order, and touches points in a window of zasieg_ = max(b - a)
-  // behind its front, which stays in cache for lattices numbered row by row (the jelly cube:
-  // n^2 + n + 1 points).
+  // sweep, oriented from their lower end a to their higher end b (exact: d -> -d flips f bit for
+  // bit) and grouped by the block of kBlok = 64 lower ends they start in. In a block, the springs
+  // that share their index offset b - a and their material form a band (Pasmo): a 64-bit mask of
+  // the lower ends that have such a spring, 16 bytes for up to 64 springs. A lattice numbered row by
+  // row (rope, cloth, jelly cube) is almost all bands: the cube has 13 a block, a quarter of a byte
+  // a spring. A band is evaluated kPas lower ends at a time straight from the rows of r and v (the
+  // matrices are row-major), as whole SIMD packets: no gather, no index. The springs that form no
+  // band (fewer than kPas alike in a block, duplicates, packets reaching past the last point) stay
+  // in a CSR list by lower end (32-bit higher end, 8-bit material while there are at most 256
+  // materials, else 32), gathered kPaczka at a time. The sweep touches points in a window of
+  // zasieg_ = max(b - a) behind its front, which stays in cache (the cube: n^2 + n + 1 points).
   //
-  // Determinism. A part of the work is a contiguous range of points [p0, p1) on the kBlok grid.
-  // It initialises the forces of its points, then walks the springs of lower ends from
-  // p0 - zasieg_ to p1 in the one fixed order and adds each spring onto those of its ends that it
-  // owns (a spring across two ranges is computed by both). So every point receives the same terms
-  // in the same order whatever the number of parts: the same bits on 1, 2 or 64 threads.
+  // Determinism. A part of the work is a contiguous range of points [p0, p1) on the kBlok grid. It
+  // initialises the forces of its points, then walks the blocks of lower ends from p0 - zasieg_ to
+  // p1 in the one fixed order (per block: its bands packet by packet, then its CSR springs) and adds
+  // each spring onto those of its ends that it owns (a spring across two ranges is computed by
+  // both). Each spring's force is the same whatever packet lane it takes, so every point receives
+  // the same terms in the same order whatever the number of parts: the same bits on 1, 2 or 64
+  // threads.
 
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit material index.
   static constexpr Eigen::Index kBlok = 64;  ///< Points finished together; ranges lie on this grid.
-  static constexpr int kPaczka = 64;         ///< Springs evaluated together in SIMD.
+  static constexpr int kPas = 16;            ///< Lower ends of a band evaluated together in SIMD.
+  static constexpr int kPaczka = 64;         ///< CSR springs gathered for one SIMD evaluation.
+  static constexpr int kKandydaci = 32;      ///< Distinct (offset, material) pairs a block may band.
   static constexpr std::size_t kMaksymalnieWatkow = 64;
   /// Below this many springs plus points one thread steps: waking a second one costs more.
   static constexpr std::size_t kProgWatkow = 30000;
 
+  /// The springs of one block that share offset and material: bit j of maska is lower end q0 + j.
+  struct Pasmo {
+    std::uint64_t maska;
+    std::uint32_t przesuniecie;  ///< b - a.
+    std::uint32_t material;
+  };
+  using Pas = Eigen::Array<T, kPas, 1>;
+  using MapaPasa = Eigen::Map<Pas>;
+  using StalaMapaPasa = Eigen::Map<const Pas>;
+
+  using Osemka = Eigen::Array<T, 8, 1>;
+  /// Row m of the table is 1 in the lanes whose bit is set in m: which of 8 lanes are springs.
+  static const std::array<std::array<T, 8>, 256>& MaskiPasm() {
+    static const std::array<std::array<T, 8>, 256> tabela = [] {
+      std::array<std::array<T, 8>, 256> t{};
+      for (unsigned m = 0; m < 256; ++m)
+        for (unsigned j = 0; j < 8; ++j) t[m][j] = T((m >> j) & 1u);
+      return t;
+    }();
+    return tabela;
+  }
+  static constexpr std::uint64_t kBityPasa = kPas == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kPas) - 1;
+
+  /// s of the spring force f = s d on the lower end, spring.hpp's formula with one reciprocal
+  /// square root and no division: f = (k (|d| - L) + c dv . u) u = (k - k L/|d| + c dv . d/|d|^2) d.
+  /// Coincident ends get f = 0 exactly: clamping |d|^2 to the smallest normal keeps 1/|d| finite.
+  template <typename A, typename K, typename C>
+  static EIGEN_ALWAYS_INLINE A MnoznikSily(const A (&d)[D], const A (&dv)[D], const K& k, const K& kL,
+                                          const C& c) {
+    A kwadrat = d[0].square();
+    A rzut = dv[0] * d[0];
+    for (int w = 1; w < D; ++w) {
+      kwadrat += d[w].square();
+      rzut += dv[w] * d[w];
+    }
+    const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+    return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
+  }
+
+  std::size_t LiczbaBlokow() const { return (LiczbaPunktow() + std::size_t(kBlok) - 1) / std::size_t(kBlok); }
+
   /// Builds the sweep's spring layout after springs or points were added: a stable counting sort
-  /// by lower end, O(springs + points), in place in storage reserved while building.
+  /// by lower end, then per block the bands and the rest compacted in place; O(springs + points),
+  /// in storage reserved while building.
   void UlozSprezyny() const {
     if (ulozone_) return;
     const std::size_t n = LiczbaPunktow();
+    const bool waskie = materialy_.size() <= kMaterialyWaskie;
     pierwszaSprezyna_.assign(n + 1, 0);
     std::uint32_t* pierwsza = pierwszaSprezyna_.data();
     for (const Sprezyna_& s : sprezyny_) ++pierwsza[std::min(s.a, s.b)];
@@ -698,21 +784,92 @@ class TZbiorPunktowMaterialnych {
       pierwsza[p] = suma;  // end of group p; the pass below turns it into its start
     }
     pierwsza[n] = suma;
-    const bool waskie = materialy_.size() <= kMaterialyWaskie;
     zasieg_ = 0;
     for (std::size_t i = sprezyny_.size(); i-- > 0;) {
       const Sprezyna_& s = sprezyny_[i];
       const std::uint32_t dolny = std::min(s.a, s.b), gorny = std::max(s.a, s.b);
       const std::uint32_t pozycja = --pierwsza[dolny];
       drugiKoniec_[pozycja] = gorny;
-      if (waskie) {
-        materialWaski_[pozycja] = static_cast<std::uint8_t>(s.material);
-      } else {
-        materialSzeroki_[pozycja] = s.material;
-      }
+      UstawMaterial(waskie, pozycja, s.material);
       zasieg_ = std::max<std::size_t>(zasieg_, gorny - dolny);
     }
+    std::size_t liczbaPasm = 0, zapis = 0;
+    for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
+      pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
+      sprezynyPrzedBlokiem_[blok] = pierwsza[std::min(n, blok * std::size_t(kBlok))];
+      if (blok < bloki) UlozBlok(blok, waskie, liczbaPasm, zapis);
+    }
+    pierwsza[n] = std::uint32_t(zapis);
     ulozone_ = true;
+  }
+
+  void UstawMaterial(bool waskie, std::size_t pozycja, std::uint32_t material) const {
+    if (waskie) {
+      materialWaski_[pozycja] = static_cast<std::uint8_t>(material);
+    } else {
+      materialSzeroki_[pozycja] = material;
+    }
+  }
+
+  /// One block of UlozSprezyny: finds its bands (at least kPas springs alike whose packets stay
+  /// inside the set) and moves its other springs down to zapis in the CSR list.
+  void UlozBlok(std::size_t blok, bool waskie, std::size_t& liczbaPasm, std::size_t& zapis) const {
+    struct Kandydat {
+      std::uint32_t przesuniecie, material;
+      std::uint64_t maska, wolne;  ///< wolne: bits not yet claimed by a spring.
+    };
+    std::array<Kandydat, kKandydaci> kandydaci;
+    int liczba = 0;
+    const std::size_t n = LiczbaPunktow(), q0 = blok * std::size_t(kBlok);
+    const std::size_t q1 = std::min(n, q0 + std::size_t(kBlok));
+    std::uint32_t* pierwsza = pierwszaSprezyna_.data();
+    const auto material = [&](std::size_t s) {
+      return waskie ? std::uint32_t(materialWaski_[s]) : materialSzeroki_[s];
+    };
+    const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t m) -> Kandydat* {
+      for (int i = 0; i < liczba; ++i)
+        if (kandydaci[std::size_t(i)].przesuniecie == przesuniecie && kandydaci[std::size_t(i)].material == m)
+          return &kandydaci[std::size_t(i)];
+      return nullptr;
+    };
+    for (std::size_t a = q0; a < q1; ++a) {
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const std::uint32_t przesuniecie = drugiKoniec_[s] - std::uint32_t(a), m = material(s);
+        Kandydat* k = znajdz(przesuniecie, m);
+        if (!k && liczba < kKandydaci) k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, m, 0, 0});
+        if (k) k->maska |= std::uint64_t(1) << (a - q0);
+      }
+    }
+    for (int i = 0; i < liczba; ++i) {
+      Kandydat& k = kandydaci[std::size_t(i)];
+      for (std::size_t c = 0; c < std::size_t(kBlok); c += std::size_t(kPas))
+        if (q0 + c + std::size_t(kPas) + k.przesuniecie > n) k.maska &= ~(kBityPasa << c);
+      if (Bity(k.maska) < kPas) k.maska = 0;
+      k.wolne = k.maska;
+      if (k.maska) pasma_[liczbaPasm++] = {k.maska, k.przesuniecie, k.material};
+    }
+    for (std::size_t a = q0; a < q1; ++a) {
+      const std::uint32_t od = pierwsza[a], doS = pierwsza[a + 1];
+      pierwsza[a] = std::uint32_t(zapis);
+      for (std::uint32_t s = od; s < doS; ++s) {
+        const std::uint32_t m = material(s);
+        Kandydat* k = znajdz(drugiKoniec_[s] - std::uint32_t(a), m);
+        const std::uint64_t bit = std::uint64_t(1) << (a - q0);
+        if (k && (k->wolne & bit)) {
+          k->wolne &= ~bit;  // this spring is the band's; a duplicate stays in the list
+          continue;
+        }
+        drugiKoniec_[zapis] = drugiKoniec_[s];
+        UstawMaterial(waskie, zapis, m);
+        ++zapis;
+      }
+    }
+  }
+
+  static int Bity(std::uint64_t x) {
+    int liczba = 0;
+    for (; x; x &= x - 1) ++liczba;
+    return liczba;
   }
 
   /// Runs praca(p0, p1) on every part of the points, on the set's threads when they pay.
@@ -738,16 +895,16 @@ class TZbiorPunktowMaterialnych {
     if (czesc >= czesci) return n;
     const std::size_t praca = n + sprezyny_.size();
     const std::size_t cel = praca / czesci * czesc + praca % czesci * czesc / czesci;
-    std::size_t od = 0, doP = n;  // smallest p with p + pierwsza[p] >= cel
-    while (od < doP) {
-      const std::size_t srodek = od + (doP - od) / 2;
-      if (srodek + pierwszaSprezyna_[srodek] < cel) {
+    std::size_t od = 0, doB = LiczbaBlokow();  // first block k with k kBlok + springs before >= cel
+    while (od < doB) {
+      const std::size_t srodek = od + (doB - od) / 2;
+      if (srodek * std::size_t(kBlok) + sprezynyPrzedBlokiem_[srodek] < cel) {
         od = srodek + 1;
       } else {
-        doP = srodek;
+        doB = srodek;
       }
     }
-    return std::min(n, (od + std::size_t(kBlok) / 2) / std::size_t(kBlok) * std::size_t(kBlok));
+    return std::min(n, od * std::size_t(kBlok));
   }
 
   /// The forces of ObliczSily at (r, v, t) on points [p0, p1) into sila; koniec(q0, n) is called
@@ -762,33 +919,33 @@ class TZbiorPunktowMaterialnych {
     }
   }
 
-  /// Springs gathered for one SIMD evaluation: end indices, d = r_b - r_a, dv = v_b - v_a and
+  /// CSR springs gathered for one SIMD evaluation: end indices, d = r_b - r_a, dv = v_b - v_a and
   /// the material of each lane; after Oblicz(), d holds the force f on the lower end.
   struct Paczka {
     using Tablica = Eigen::Array<T, kPaczka, 1>;
     std::array<std::uint32_t, kPaczka> dolny, gorny;
-    Tablica d[D], dv[D], k, c, L;
+    Tablica d[D], dv[D], k, kL, c;
     int liczba = 0;
 
-    /// spring.hpp's force on all lanes at once (unused lanes are padded so that every spring
-    /// takes the same vector path, whatever its lane: part of the determinism):
-    /// f = (k (|d| - L) + c dv . u) u, u = d/|d|, zero for coincident ends.
+    /// MnoznikSily on all lanes at once (unused lanes are padded so that every spring takes the
+    /// same vector path, whatever its lane: part of the determinism).
     void Oblicz() {
       for (int j = liczba; j < kPaczka; ++j) {
         for (int w = 0; w < D; ++w) d[w](j) = dv[w](j) = T(w == 0);
-        k(j) = c(j) = L(j) = T(0);
+        k(j) = kL(j) = c(j) = T(0);
       }
-      Tablica dlugosc = d[0].square();
-      for (int w = 1; w < D; ++w) dlugosc += d[w].square();
-      dlugosc = dlugosc.sqrt();
-      const Tablica dzielnik = (dlugosc > T(0)).select(dlugosc, Tablica::Ones());
-      for (int w = 0; w < D; ++w) d[w] /= dzielnik;  // now the axis u
-      Tablica rzut = dv[0] * d[0];
-      for (int w = 1; w < D; ++w) rzut += dv[w] * d[w];
-      const Tablica sila = (dlugosc > T(0)).select(k * (dlugosc - L) + c * rzut, Tablica::Zero());
-      for (int w = 0; w < D; ++w) d[w] *= sila;
+      const Tablica s = MnoznikSily(d, dv, k, kL, c);
+      for (int w = 0; w < D; ++w) d[w] *= s;
     }
   };
+
+  /// Rows of a D x N row-major matrix: row w of coordinate w of every point.
+  template <typename Wsk, typename M>
+  static std::array<Wsk, D> Wiersze(M& m) {
+    std::array<Wsk, D> wiersze;
+    for (int w = 0; w < D; ++w) wiersze[std::size_t(w)] = m.data() + Eigen::Index(w) * m.cols();
+    return wiersze;
+  }
 
   template <typename M, typename Koniec>
   void PrzemiatajZ(const M* material, const Macierz& r, const Macierz& v, T t, Macierz& sila,
@@ -797,50 +954,102 @@ class TZbiorPunktowMaterialnych {
     const std::uint32_t* pierwsza = pierwszaSprezyna_.data();
     const std::uint32_t* drugi = drugiKoniec_.data();
     const TMaterialSprezyny<T>* tabela = materialy_.data();
-    const T* rd = r.data();
-    const T* vd = v.data();
-    T* fd = sila.data();
+    const auto& maski = MaskiPasm();
+    const std::array<const T*, D> rw = Wiersze<const T*>(r), vw = Wiersze<const T*>(v);
+    const std::array<T*, D> fw = Wiersze<T*>(sila);
     const std::size_t zasieg = zasieg_;
     std::size_t zainicjowane = p0;  // forces of [p0, zainicjowane) are initialised
     Paczka paczka;
 
-    // Adds the evaluated springs onto the ends this part owns (all of them for a single part).
+    // Adds the evaluated CSR springs onto the ends this part owns (all of them for a single part).
     const auto dodaj = [&](bool sprawdzaj) {
       paczka.Oblicz();
       for (int j = 0; j < paczka.liczba; ++j) {
         const std::size_t a = paczka.dolny[std::size_t(j)], b = paczka.gorny[std::size_t(j)];
         if (!sprawdzaj || a >= p0) {
-          for (int w = 0; w < D; ++w) fd[D * a + std::size_t(w)] += paczka.d[w](j);
+          for (int w = 0; w < D; ++w) fw[std::size_t(w)][a] += paczka.d[w](j);
         }
         if (!sprawdzaj || (b >= p0 && b < p1)) {
-          for (int w = 0; w < D; ++w) fd[D * b + std::size_t(w)] -= paczka.d[w](j);
+          for (int w = 0; w < D; ++w) fw[std::size_t(w)][b] -= paczka.d[w](j);
         }
       }
       paczka.liczba = 0;
     };
-    // Gathers the springs of lower ends [q0, q1) (only those reaching p0 or beyond).
+    // Gathers the CSR springs of lower ends [q0, q1) (only those reaching p0 or beyond).
     const auto zbierz = [&](std::size_t q0, std::size_t q1, bool sprawdzaj) {
       for (std::size_t a = q0; a < q1; ++a) {
-        const T* ra = rd + D * a;
-        const T* va = vd + D * a;
         for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
           const std::uint32_t b = drugi[s];
           if (sprawdzaj && b < p0) continue;
           const int j = paczka.liczba++;
           paczka.dolny[std::size_t(j)] = std::uint32_t(a);
           paczka.gorny[std::size_t(j)] = b;
-          const T* rb = rd + D * std::size_t(b);
-          const T* vb = vd + D * std::size_t(b);
-          for (int w = 0; w < D; ++w) {
-            paczka.d[w](j) = rb[w] - ra[w];
-            paczka.dv[w](j) = vb[w] - va[w];
+          for (std::size_t w = 0; w < std::size_t(D); ++w) {
+            paczka.d[w](j) = rw[w][b] - rw[w][a];
+            paczka.dv[w](j) = vw[w][b] - vw[w][a];
           }
           const TMaterialSprezyny<T>& m = tabela[material[s]];
           paczka.k(j) = m.sztywnosc;
+          paczka.kL(j) = m.sztywnosc * m.dlugoscSwobodna;
           paczka.c(j) = m.tlumienie;
-          paczka.L(j) = m.dlugoscSwobodna;
           if (paczka.liczba == kPaczka) dodaj(sprawdzaj);
         }
+      }
+    };
+    // The bands of the block at q0, packet by packet. wlasny: its lower ends are this part's;
+    // otherwise only the higher ends in [p0, p1) are updated.
+    const auto pasma = [&](std::size_t q0, bool wlasny) {
+      const std::size_t blok = q0 / std::size_t(kBlok);
+      const Pasmo* pierwszePasmo = pasma_.data() + pasmoBloku_[blok];
+      const Pasmo* ostatniePasmo = pasma_.data() + pasmoBloku_[blok + 1];
+      for (std::size_t c = 0; c < std::size_t(kBlok) && pierwszePasmo != ostatniePasmo; c += std::size_t(kPas)) {
+        const std::size_t a = q0 + c;
+        Pas sumaDolnych[D];
+        for (Pas& s : sumaDolnych) s.setZero();
+        bool sa = false;
+        for (const Pasmo* e = pierwszePasmo; e != ostatniePasmo; ++e) {
+          const std::uint64_t bity = (e->maska >> c) & kBityPasa;
+          const std::size_t b = a + e->przesuniecie;
+          if (!bity || b + std::size_t(kPas) <= p0) continue;
+          Pas d[D], dv[D];
+          for (std::size_t w = 0; w < std::size_t(D); ++w) {
+            d[w] = StalaMapaPasa(rw[w] + b) - StalaMapaPasa(rw[w] + a);
+            dv[w] = StalaMapaPasa(vw[w] + b) - StalaMapaPasa(vw[w] + a);
+          }
+          const TMaterialSprezyny<T>& m = tabela[e->material];
+          const T kL = m.sztywnosc * m.dlugoscSwobodna;
+          // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
+          // exact, as s is finite for every finite state.
+          Pas maska;
+          for (int g = 0; g < kPas / 8; ++g)
+            maska.template segment<8>(8 * g) = Eigen::Map<const Osemka>(maski[(bity >> (8 * g)) & 0xffu].data());
+          const Pas s = MnoznikSily(d, dv, m.sztywnosc, kL, m.tlumienie) * maska;
+          // Higher ends: a partly owned packet goes through a copy. The products and their two
+          // sums sit in one basic block on both paths, so that a compiler contracting them into
+          // FMAs (GCC's default) does so on both alike: the same bits on any number of threads.
+          const bool cale = b >= p0 && b + std::size_t(kPas) <= p1;
+          for (std::size_t w = 0; w < std::size_t(D); ++w) {
+            Pas wyzsze;
+            if (cale) {
+              wyzsze = StalaMapaPasa(fw[w] + b);
+            } else {
+              for (std::size_t j = 0; j < std::size_t(kPas); ++j)
+                wyzsze(Eigen::Index(j)) = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
+            }
+            const Pas f = s * d[w];
+            sumaDolnych[w] += f;
+            wyzsze -= f;
+            if (cale) {
+              MapaPasa(fw[w] + b) = wyzsze;
+            } else {
+              for (std::size_t j = 0; j < std::size_t(kPas); ++j)
+                if (b + j >= p0 && b + j < p1) fw[w][b + j] = wyzsze(Eigen::Index(j));
+            }
+          }
+          sa = true;
+        }
+        if (wlasny && sa)
+          for (std::size_t w = 0; w < std::size_t(D); ++w) MapaPasa(fw[w] + a) += sumaDolnych[w];
       }
     };
     // Forces that come before the springs: gravity, drag, anchors.
@@ -856,17 +1065,19 @@ class TZbiorPunktowMaterialnych {
       zainicjowane = q1;
     };
 
-    // Lower ends below p0 whose springs reach into this part.
+    // Blocks of lower ends below p0 whose springs reach into this part.
     const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
     inicjuj(std::min(p1, p0 + zasieg));
-    if (poczatek < p0) {
-      zbierz(poczatek, p0, true);
+    for (std::size_t q0 = poczatek / std::size_t(kBlok) * std::size_t(kBlok); q0 < p0; q0 += std::size_t(kBlok)) {
+      pasma(q0, false);
+      zbierz(std::max(q0, poczatek), q0 + std::size_t(kBlok), true);
       dodaj(true);
     }
     const std::size_t n = LiczbaPunktow();
     for (std::size_t q0 = p0; q0 < p1; q0 += std::size_t(kBlok)) {
       const std::size_t q1 = std::min(p1, q0 + std::size_t(kBlok));
       inicjuj(std::min(p1, q1 + zasieg));
+      pasma(q0, true);
       // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
       const bool sprawdzaj = p1 < n && q1 + zasieg > p1;
       zbierz(q0, q1, sprawdzaj);
@@ -1027,8 +1238,10 @@ class TZbiorPunktowMaterialnych {
   std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
   // The sweep's spring layout (UlozSprezyny), rebuilt lazily after springs or points were added;
   // its storage grows while building, so that rebuilding it never allocates.
-  mutable std::vector<std::uint32_t> pierwszaSprezyna_, drugiKoniec_, materialSzeroki_;
+  mutable std::vector<std::uint32_t> pierwszaSprezyna_{0}, drugiKoniec_, materialSzeroki_;
   mutable std::vector<std::uint8_t> materialWaski_;
+  mutable std::vector<Pasmo> pasma_;  ///< Capacity springs / kPas + 1: a band holds at least kPas.
+  mutable std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
   mutable std::size_t zasieg_ = 0;
   mutable bool ulozone_ = true;
   detail::TUchwytPuli pula_;  ///< Threads of UstawLiczbeWatkow (none by default).

@@ -16,9 +16,10 @@ namespace pointmass {
 template <typename T, int D = 3>
 using TWektor = Eigen::Matrix<T, D, 1, Eigen::DontAlign>;
 
-/// One column per point, structure of arrays: row d holds coordinate d of every point.
+/// One column per point, structure of arrays: row d holds coordinate d of every point, contiguous
+/// in memory (row-major), so that a run of points loads as whole SIMD packets.
 template <typename T, int D = 3>
-using TMacierz = Eigen::Matrix<T, D, Eigen::Dynamic>;
+using TMacierz = Eigen::Matrix<T, D, Eigen::Dynamic, Eigen::RowMajor>;
 
 /// One value per point (masses, inverse masses).
 template <typename T>
