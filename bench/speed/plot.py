@@ -18,6 +18,7 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 CURVES = [
     ("pointmass_double_euler-cromer_1t", "pointmass, 1 thread", "C0", "-", "o"),
@@ -35,7 +36,7 @@ def main(csv_path, results_md, log_path, doc_path, png_path):
         for row in csv.DictReader(f):
             rates[row["implementation"]][int(row["n"])] = float(row["point_steps_per_second"])
 
-    fig, ax = plt.subplots(figsize=(7.5, 5))
+    fig, ax = plt.subplots(figsize=(9.5, 5))
     for key, label, colour, style, marker in CURVES:
         if key not in rates:
             continue
@@ -47,11 +48,13 @@ def main(csv_path, results_md, log_path, doc_path, png_path):
     ax.set_xticks(ns)
     ax.set_xticklabels([f"{n}\n({n ** 3:,} pts)" for n in ns])
     ax.minorticks_off()
+    ax.yaxis.set_major_locator(matplotlib.ticker.LogLocator(subs=(1.0, 2.0, 5.0)))
+    ax.yaxis.set_major_formatter(matplotlib.ticker.FuncFormatter(lambda y, _: f"{y:.0e}"))
     ax.set_xlabel("n (points per edge of the jelly cube; n^3 points, about 13 n^3 springs)")
     ax.set_ylabel("point-steps per second (Euler-Cromer; double unless marked)")
     ax.set_title("TZbiorPunktowMaterialnych against its peers")
     ax.grid(True, which="major", alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1))
     fig.tight_layout()
     fig.savefig(png_path, dpi=110)
 
