@@ -947,6 +947,71 @@ class TZbiorPunktowMaterialnych {
     return wiersze;
   }
 
+  /// The bands of the block at q0 on the forces rows fw, packet by packet. wlasny: its lower ends
+  /// are this part's [p0, p1); otherwise only its higher ends there are updated. One compiled copy
+  /// serves every sweep (not inlined): one arithmetic path for every spring, and a small build.
+  EIGEN_DONT_INLINE void PasmaBloku(const std::array<const T*, D>& rw, const std::array<const T*, D>& vw,
+                                    const std::array<T*, D>& fw, std::size_t q0, std::size_t p0,
+                                    std::size_t p1, bool wlasny) const {
+    const TMaterialSprezyny<T>* tabela = materialy_.data();
+    const auto& maski = MaskiPasm();
+    const std::size_t blok = q0 / std::size_t(kBlok);
+    const Pasmo* pierwszePasmo = pasma_.data() + pasmoBloku_[blok];
+    const Pasmo* ostatniePasmo = pasma_.data() + pasmoBloku_[blok + 1];
+    for (std::size_t c = 0; c < std::size_t(kBlok) && pierwszePasmo != ostatniePasmo; c += std::size_t(kPas)) {
+      const std::size_t a = q0 + c;
+      Pas sumaDolnych[D];
+      for (Pas& s : sumaDolnych) s.setZero();
+      bool sa = false;
+      for (const Pasmo* e = pierwszePasmo; e != ostatniePasmo; ++e) {
+        const std::uint64_t bity = (e->maska >> c) & kBityPasa;
+        const std::size_t b = a + e->przesuniecie;
+        if (!bity || b + std::size_t(kPas) <= p0) continue;
+        Pas d[D], dv[D];
+        for (std::size_t w = 0; w < std::size_t(D); ++w) {
+          d[w] = StalaMapaPasa(rw[w] + b) - StalaMapaPasa(rw[w] + a);
+          dv[w] = StalaMapaPasa(vw[w] + b) - StalaMapaPasa(vw[w] + a);
+        }
+        const TMaterialSprezyny<T>& m = tabela[e->material];
+        const T kL = m.sztywnosc * m.dlugoscSwobodna;
+        // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
+        // exact, as s is finite for every finite state.
+        Pas s = MnoznikSily(d, dv, m.sztywnosc, kL, m.tlumienie);
+        if (bity != kBityPasa) {
+          Pas maska;
+          for (int g = 0; g < kPas / 8; ++g)
+            maska.template segment<8>(8 * g) = Eigen::Map<const Osemka>(maski[(bity >> (8 * g)) & 0xffu].data());
+          s *= maska;
+        }
+        // Higher ends: a partly owned packet goes through a copy. The products and their two
+        // sums sit in one basic block on both paths, so that a compiler contracting them into
+        // FMAs (GCC's default) does so on both alike: the same bits on any number of threads.
+        const bool cale = b >= p0 && b + std::size_t(kPas) <= p1;
+        for (std::size_t w = 0; w < std::size_t(D); ++w) {
+          Pas wyzsze;
+          if (cale) {
+            wyzsze = StalaMapaPasa(fw[w] + b);
+          } else {
+            for (std::size_t j = 0; j < std::size_t(kPas); ++j)
+              wyzsze(Eigen::Index(j)) = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
+          }
+          const Pas f = s * d[w];
+          sumaDolnych[w] += f;
+          wyzsze -= f;
+          if (cale) {
+            MapaPasa(fw[w] + b) = wyzsze;
+          } else {
+            for (std::size_t j = 0; j < std::size_t(kPas); ++j)
+              if (b + j >= p0 && b + j < p1) fw[w][b + j] = wyzsze(Eigen::Index(j));
+          }
+        }
+        sa = true;
+      }
+      if (wlasny && sa)
+        for (std::size_t w = 0; w < std::size_t(D); ++w) MapaPasa(fw[w] + a) += sumaDolnych[w];
+    }
+  }
+
   template <typename M, typename Koniec>
   void PrzemiatajZ(const M* material, const Macierz& r, const Macierz& v, T t, Macierz& sila,
                    std::size_t p0, std::size_t p1, Koniec& koniec) const {
@@ -954,7 +1019,6 @@ class TZbiorPunktowMaterialnych {
     const std::uint32_t* pierwsza = pierwszaSprezyna_.data();
     const std::uint32_t* drugi = drugiKoniec_.data();
     const TMaterialSprezyny<T>* tabela = materialy_.data();
-    const auto& maski = MaskiPasm();
     const std::array<const T*, D> rw = Wiersze<const T*>(r), vw = Wiersze<const T*>(v);
     const std::array<T*, D> fw = Wiersze<T*>(sila);
     const std::size_t zasieg = zasieg_;
@@ -996,62 +1060,6 @@ class TZbiorPunktowMaterialnych {
         }
       }
     };
-    // The bands of the block at q0, packet by packet. wlasny: its lower ends are this part's;
-    // otherwise only the higher ends in [p0, p1) are updated.
-    const auto pasma = [&](std::size_t q0, bool wlasny) {
-      const std::size_t blok = q0 / std::size_t(kBlok);
-      const Pasmo* pierwszePasmo = pasma_.data() + pasmoBloku_[blok];
-      const Pasmo* ostatniePasmo = pasma_.data() + pasmoBloku_[blok + 1];
-      for (std::size_t c = 0; c < std::size_t(kBlok) && pierwszePasmo != ostatniePasmo; c += std::size_t(kPas)) {
-        const std::size_t a = q0 + c;
-        Pas sumaDolnych[D];
-        for (Pas& s : sumaDolnych) s.setZero();
-        bool sa = false;
-        for (const Pasmo* e = pierwszePasmo; e != ostatniePasmo; ++e) {
-          const std::uint64_t bity = (e->maska >> c) & kBityPasa;
-          const std::size_t b = a + e->przesuniecie;
-          if (!bity || b + std::size_t(kPas) <= p0) continue;
-          Pas d[D], dv[D];
-          for (std::size_t w = 0; w < std::size_t(D); ++w) {
-            d[w] = StalaMapaPasa(rw[w] + b) - StalaMapaPasa(rw[w] + a);
-            dv[w] = StalaMapaPasa(vw[w] + b) - StalaMapaPasa(vw[w] + a);
-          }
-          const TMaterialSprezyny<T>& m = tabela[e->material];
-          const T kL = m.sztywnosc * m.dlugoscSwobodna;
-          // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
-          // exact, as s is finite for every finite state.
-          Pas maska;
-          for (int g = 0; g < kPas / 8; ++g)
-            maska.template segment<8>(8 * g) = Eigen::Map<const Osemka>(maski[(bity >> (8 * g)) & 0xffu].data());
-          const Pas s = MnoznikSily(d, dv, m.sztywnosc, kL, m.tlumienie) * maska;
-          // Higher ends: a partly owned packet goes through a copy. The products and their two
-          // sums sit in one basic block on both paths, so that a compiler contracting them into
-          // FMAs (GCC's default) does so on both alike: the same bits on any number of threads.
-          const bool cale = b >= p0 && b + std::size_t(kPas) <= p1;
-          for (std::size_t w = 0; w < std::size_t(D); ++w) {
-            Pas wyzsze;
-            if (cale) {
-              wyzsze = StalaMapaPasa(fw[w] + b);
-            } else {
-              for (std::size_t j = 0; j < std::size_t(kPas); ++j)
-                wyzsze(Eigen::Index(j)) = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
-            }
-            const Pas f = s * d[w];
-            sumaDolnych[w] += f;
-            wyzsze -= f;
-            if (cale) {
-              MapaPasa(fw[w] + b) = wyzsze;
-            } else {
-              for (std::size_t j = 0; j < std::size_t(kPas); ++j)
-                if (b + j >= p0 && b + j < p1) fw[w][b + j] = wyzsze(Eigen::Index(j));
-            }
-          }
-          sa = true;
-        }
-        if (wlasny && sa)
-          for (std::size_t w = 0; w < std::size_t(D); ++w) MapaPasa(fw[w] + a) += sumaDolnych[w];
-      }
-    };
     // Forces that come before the springs: gravity, drag, anchors.
     const auto inicjuj = [&](std::size_t q1) {
       if (q1 <= zainicjowane) return;
@@ -1069,7 +1077,7 @@ class TZbiorPunktowMaterialnych {
     const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
     inicjuj(std::min(p1, p0 + zasieg));
     for (std::size_t q0 = poczatek / std::size_t(kBlok) * std::size_t(kBlok); q0 < p0; q0 += std::size_t(kBlok)) {
-      pasma(q0, false);
+      PasmaBloku(rw, vw, fw, q0, p0, p1, false);
       zbierz(std::max(q0, poczatek), q0 + std::size_t(kBlok), true);
       dodaj(true);
     }
@@ -1077,7 +1085,7 @@ class TZbiorPunktowMaterialnych {
     for (std::size_t q0 = p0; q0 < p1; q0 += std::size_t(kBlok)) {
       const std::size_t q1 = std::min(p1, q0 + std::size_t(kBlok));
       inicjuj(std::min(p1, q1 + zasieg));
-      pasma(q0, true);
+      PasmaBloku(rw, vw, fw, q0, p0, p1, true);
       // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
       const bool sprawdzaj = p1 < n && q1 + zasieg > p1;
       zbierz(q0, q1, sprawdzaj);
