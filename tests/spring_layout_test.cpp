@@ -67,8 +67,8 @@ void ExpectPlainForces(const Set<T>& set) {
   T rounding = T(0);
   for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
     const pointmass::TOpisSprezyny<T> d = set.Sprezyna(s);
-    const V<T> f = pointmass::SilaSprezyny(V<T>(r.col(d.b) - r.col(d.a)), V<T>(v.col(d.b) - v.col(d.a)),
-                                           d.material);
+    const V<T> f = pointmass::SilaSprezyny(V<T>(r.col(d.b) - r.col(d.a)),
+                                           V<T>(v.col(d.b) - v.col(d.a)), d.material);
     plain.col(d.a) += f;
     plain.col(d.b) -= f;
     rounding = std::max(rounding, d.material.sztywnosc * d.material.dlugoscSwobodna);
@@ -105,8 +105,9 @@ TYPED_TEST(SpringLayoutTest, DuplicatesAndManyMaterialsAgree) {
   for (std::size_t s = 0; s < springs; ++s) {
     const pointmass::TOpisSprezyny<T> d = set.Sprezyna(s);
     set.DodajSprezyne(d.b, d.a, T(1) + T(s % 400), T(0.01), d.material.dlugoscSwobodna);
-    if (s < 300) set.DodajSprezyne(d.a, d.b, d.material.sztywnosc, d.material.tlumienie,
-                                   d.material.dlugoscSwobodna);
+    if (s < 300)
+      set.DodajSprezyne(d.a, d.b, d.material.sztywnosc, d.material.tlumienie,
+                        d.material.dlugoscSwobodna);
   }
   const pointmass::TUkladSprezyn layout = set.UkladSprezyn();
   EXPECT_EQ(layout.sprezynyWPasmach + layout.sprezynyPozostale, set.LiczbaSprezyn());

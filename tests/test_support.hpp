@@ -19,8 +19,14 @@ struct Config {
   static constexpr int kDim = D;
 };
 
+#ifdef POINTMASS_TEST_TWO_CONFIGS
+// Sanitizer builds (preset asan): both scalars and both dimensions in two of the four pairs, which
+// halves the slowest part of CI; the release build runs all four.
+using AllConfigs = ::testing::Types<Config<float, 2>, Config<double, 3>>;
+#else
 using AllConfigs = ::testing::Types<Config<float, 2>, Config<float, 3>, Config<double, 2>,
                                     Config<double, 3>>;
+#endif
 
 /// Relative tolerance for results of ~n operations each rounding by eps.
 template <typename T>

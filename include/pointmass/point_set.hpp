@@ -75,10 +75,10 @@ struct TDiagnoza {
 /// gathered one by one, several times slower. Number the points of a lattice row by row (as
 /// scenes.hpp does) and nearly every spring lands in a band.
 struct TUkladSprezyn {
-  std::size_t pasma = 0;              ///< Bands: springs of one block of 64 lower ends sharing offset and material.
+  std::size_t pasma = 0;  ///< Bands: a 64-point block's springs of one offset and material.
   std::size_t sprezynyWPasmach = 0;   ///< Springs evaluated in bands.
   std::size_t sprezynyPozostale = 0;  ///< Springs gathered one by one.
-  std::size_t bajtySprezyn = 0;       ///< Bytes of the layout a sweep reads (bands, list, per-point offsets).
+  std::size_t bajtySprezyn = 0;  ///< Bytes of the layout a sweep reads (bands, list, offsets) [B].
 };
 
 /// A set of point masses (the article's TZbiorPunktowMaterialnych<T>) in D dimensions.
@@ -584,9 +584,10 @@ class TZbiorPunktowMaterialnych {
   /// All forces [N] on every point at state (r, v, t), without the one-step external forces.
   /// The set's only force routine: stepping, tests and benchmarks all call it.
   /// Per point, in this order: gravity m g, drag -gamma v, anchors, the springs (spring.hpp's
-  /// force, each spring once, in the set's fixed spring order: by block of 64 lower ends, in a block
-  /// its bands, then its other springs by lower end and as added), the grab, the user force. Stepping evaluates exactly this, fused with the integrator, so that each
-  /// point is finished while it is still in cache. The first call after springs or points were
+  /// force, each spring once, in the set's fixed spring order: by block of 64 lower ends, in a
+  /// block its bands, then its other springs by lower end and as added), the grab, the user force.
+  /// Stepping evaluates exactly this, fused with the integrator, so that each point is finished
+  /// while it is still in cache. The first call after springs or points were
   /// added builds the spring layout (UlozSprezyny), so do not call it from two threads at once
   /// before the set has stepped or computed forces once.
   void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
@@ -722,7 +723,7 @@ class TZbiorPunktowMaterialnych {
   static constexpr Eigen::Index kBlok = 64;  ///< Points finished together; ranges lie on this grid.
   static constexpr int kPas = 16;            ///< Lower ends of a band evaluated together in SIMD.
   static constexpr int kPaczka = 64;         ///< CSR springs gathered for one SIMD evaluation.
-  static constexpr int kKandydaci = 32;      ///< Distinct (offset, material) pairs a block may band.
+  static constexpr int kKandydaci = 32;  ///< Distinct (offset, material) pairs a block may band.
   static constexpr std::size_t kMaksymalnieWatkow = 64;
   /// Below this many springs plus points one thread steps: waking a second one costs more.
   static constexpr std::size_t kProgWatkow = 30000;
@@ -748,25 +749,12 @@ class TZbiorPunktowMaterialnych {
     }();
     return tabela;
   }
-  static constexpr std::uint64_t kBityPasa = kPas == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kPas) - 1;
+  static constexpr std::uint64_t kBityPasa =
+      kPas == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kPas) - 1;
 
-  /// s of the spring force f = s d on the lower end, spring.hpp's formula with one reciprocal
-  /// square root and no division: f = (k (|d| - L) + c dv . u) u = (k - k L/|d| + c dv . d/|d|^2) d.
-  /// Coincident ends get f = 0 exactly: clamping |d|^2 to the smallest normal keeps 1/|d| finite.
-  template <typename A, typename K, typename C>
-  static EIGEN_ALWAYS_INLINE A MnoznikSily(const A (&d)[D], const A (&dv)[D], const K& k, const K& kL,
-                                          const C& c) {
-    A kwadrat = d[0].square();
-    A rzut = dv[0] * d[0];
-    for (int w = 1; w < D; ++w) {
-      kwadrat += d[w].square();
-      rzut += dv[w] * d[w];
-    }
-    const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
-    return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
+  std::size_t LiczbaBlokow() const {
+    return (LiczbaPunktow() + std::size_t(kBlok) - 1) / std::size_t(kBlok);
   }
-
-  std::size_t LiczbaBlokow() const { return (LiczbaPunktow() + std::size_t(kBlok) - 1) / std::size_t(kBlok); }
 
   /// Builds the sweep's spring layout after springs or points were added: a stable counting sort
   /// by lower end, then per block the bands and the rest compacted in place; O(springs + points),
@@ -827,16 +815,18 @@ class TZbiorPunktowMaterialnych {
       return waskie ? std::uint32_t(materialWaski_[s]) : materialSzeroki_[s];
     };
     const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t m) -> Kandydat* {
-      for (int i = 0; i < liczba; ++i)
-        if (kandydaci[std::size_t(i)].przesuniecie == przesuniecie && kandydaci[std::size_t(i)].material == m)
-          return &kandydaci[std::size_t(i)];
+      for (int i = 0; i < liczba; ++i) {
+        Kandydat& k = kandydaci[std::size_t(i)];
+        if (k.przesuniecie == przesuniecie && k.material == m) return &k;
+      }
       return nullptr;
     };
     for (std::size_t a = q0; a < q1; ++a) {
       for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
         const std::uint32_t przesuniecie = drugiKoniec_[s] - std::uint32_t(a), m = material(s);
         Kandydat* k = znajdz(przesuniecie, m);
-        if (!k && liczba < kKandydaci) k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, m, 0, 0});
+        if (!k && liczba < kKandydaci)
+          k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, m, 0, 0});
         if (k) k->maska |= std::uint64_t(1) << (a - q0);
       }
     }
@@ -927,14 +917,14 @@ class TZbiorPunktowMaterialnych {
     Tablica d[D], dv[D], k, kL, c;
     int liczba = 0;
 
-    /// MnoznikSily on all lanes at once (unused lanes are padded so that every spring takes the
-    /// same vector path, whatever its lane: part of the determinism).
+    /// spring.hpp's MnoznikSilySprezyny on all lanes at once (unused lanes are padded so that
+    /// every spring takes the same vector path, whatever its lane: part of the determinism).
     void Oblicz() {
       for (int j = liczba; j < kPaczka; ++j) {
         for (int w = 0; w < D; ++w) d[w](j) = dv[w](j) = T(w == 0);
         k(j) = kL(j) = c(j) = T(0);
       }
-      const Tablica s = MnoznikSily(d, dv, k, kL, c);
+      const Tablica s = MnoznikSilySprezyny(d, dv, k, kL, c);
       for (int w = 0; w < D; ++w) d[w] *= s;
     }
   };
@@ -950,15 +940,17 @@ class TZbiorPunktowMaterialnych {
   /// The bands of the block at q0 on the forces rows fw, packet by packet. wlasny: its lower ends
   /// are this part's [p0, p1); otherwise only its higher ends there are updated. One compiled copy
   /// serves every sweep (not inlined): one arithmetic path for every spring, and a small build.
-  EIGEN_DONT_INLINE void PasmaBloku(const std::array<const T*, D>& rw, const std::array<const T*, D>& vw,
-                                    const std::array<T*, D>& fw, std::size_t q0, std::size_t p0,
-                                    std::size_t p1, bool wlasny) const {
+  EIGEN_DONT_INLINE void PasmaBloku(const std::array<const T*, D>& rw,
+                                    const std::array<const T*, D>& vw, const std::array<T*, D>& fw,
+                                    std::size_t q0, std::size_t p0, std::size_t p1,
+                                    bool wlasny) const {
     const TMaterialSprezyny<T>* tabela = materialy_.data();
     const auto& maski = MaskiPasm();
     const std::size_t blok = q0 / std::size_t(kBlok);
     const Pasmo* pierwszePasmo = pasma_.data() + pasmoBloku_[blok];
     const Pasmo* ostatniePasmo = pasma_.data() + pasmoBloku_[blok + 1];
-    for (std::size_t c = 0; c < std::size_t(kBlok) && pierwszePasmo != ostatniePasmo; c += std::size_t(kPas)) {
+    if (pierwszePasmo == ostatniePasmo) return;
+    for (std::size_t c = 0; c < std::size_t(kBlok); c += std::size_t(kPas)) {
       const std::size_t a = q0 + c;
       Pas sumaDolnych[D];
       for (Pas& s : sumaDolnych) s.setZero();
@@ -976,11 +968,12 @@ class TZbiorPunktowMaterialnych {
         const T kL = m.sztywnosc * m.dlugoscSwobodna;
         // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
         // exact, as s is finite for every finite state.
-        Pas s = MnoznikSily(d, dv, m.sztywnosc, kL, m.tlumienie);
+        Pas s = MnoznikSilySprezyny(d, dv, m.sztywnosc, kL, m.tlumienie);
         if (bity != kBityPasa) {
           Pas maska;
           for (int g = 0; g < kPas / 8; ++g)
-            maska.template segment<8>(8 * g) = Eigen::Map<const Osemka>(maski[(bity >> (8 * g)) & 0xffu].data());
+            maska.template segment<8>(8 * g) =
+                Eigen::Map<const Osemka>(maski[(bity >> (8 * g)) & 0xffu].data());
           s *= maska;
         }
         // Higher ends: a partly owned packet goes through a copy. The products and their two
@@ -1076,7 +1069,8 @@ class TZbiorPunktowMaterialnych {
     // Blocks of lower ends below p0 whose springs reach into this part.
     const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
     inicjuj(std::min(p1, p0 + zasieg));
-    for (std::size_t q0 = poczatek / std::size_t(kBlok) * std::size_t(kBlok); q0 < p0; q0 += std::size_t(kBlok)) {
+    const std::size_t blok = std::size_t(kBlok);
+    for (std::size_t q0 = poczatek / blok * blok; q0 < p0; q0 += blok) {
       PasmaBloku(rw, vw, fw, q0, p0, p1, false);
       zbierz(std::max(q0, poczatek), q0 + std::size_t(kBlok), true);
       dodaj(true);

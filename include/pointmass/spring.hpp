@@ -4,6 +4,8 @@
 /// Hooke's harmonic force, eq. (5), along the spring's axis plus a dashpot on the relative velocity.
 
 #include <cmath>
+#include <cstddef>
+#include <limits>
 
 #include <Eigen/Core>
 
@@ -31,6 +33,26 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
   const T sila = material.sztywnosc * (dlugosc - material.dlugoscSwobodna) +
                  material.tlumienie * dv.dot(os);
   return sila * os;
+}
+
+/// The same force in the form a set evaluates on packets of springs (A: an Eigen array, one lane
+/// a spring; d, dv: its D coordinates): F_i = s d with
+/// s = k - k L/|d| + c (dv . d)/|d|^2  [N/m],
+/// one reciprocal square root and no division. |d|^2 is clamped to the smallest normal number,
+/// which keeps 1/|d| finite, so coincident ends get exactly zero force. k, kL = k L and c are
+/// scalars or arrays of lanes.
+template <typename A, std::size_t D, typename K, typename C>
+EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], const K& k,
+                                          const K& kL, const C& c) {
+  using T = typename A::Scalar;
+  A kwadrat = d[0].square();
+  A rzut = dv[0] * d[0];
+  for (std::size_t w = 1; w < D; ++w) {
+    kwadrat += d[w].square();
+    rzut += dv[w] * d[w];
+  }
+  const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+  return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
 }
 
 /// Elastic energy of a spring stretched to length |d|: U = k (|d| - L)^2 / 2 [J].
