@@ -162,14 +162,20 @@ Scene<T> FreeFall() {
   return s;
 }
 
-/// The undamped jelly cube (4 x 4 x 4 points, 1 kg, k = 1000 N/m, no gravity) started squashed
-/// (height x 0.75, width and depth x 1.12) and spinning at 4 rad/s about the vertical axis.
+/// The undamped jelly cube of the two scenes below: 4 x 4 x 4 points, 1 kg, k = 1000 N/m, no gravity.
+template <typename T>
+Scene<T> UndampedCube() {
+  pm::sceny::UstawieniaKostki<T> u;
+  u.zeta = T(0);
+  return Scene<T>{pm::sceny::Kostka(u), {}, {}, {}};
+}
+
+/// The undamped cube started squashed (height x 0.75, width and depth x 1.12) and spinning at
+/// 4 rad/s about the vertical axis.
 template <typename T>
 Scene<T> CubeSpin() {
   using Vec = pm::TWektor<T, 3>;
-  pm::sceny::UstawieniaKostki<T> u;
-  u.zeta = T(0);
-  Scene<T> s{pm::sceny::Kostka(u), {}, {}, {}};
+  Scene<T> s = UndampedCube<T>();
   const Vec omega(T(0), T(4), T(0));
   for (std::size_t i = 0; i < s.set.LiczbaPunktow(); ++i) {
     const Vec r = s.set.Polozenie(i);
@@ -188,9 +194,7 @@ Scene<T> CubeSpin() {
 template <typename T>
 Scene<T> CubeRest() {
   using Vec = pm::TWektor<T, 3>;
-  pm::sceny::UstawieniaKostki<T> u;
-  u.zeta = T(0);
-  Scene<T> s{pm::sceny::Kostka(u), {}, {}, {}};
+  Scene<T> s = UndampedCube<T>();
   std::uint32_t state = 12345u;
   const auto next = [&state]() {  // LCG in [-1, 1]
     state = state * 1664525u + 1013904223u;

@@ -291,7 +291,7 @@ void Simulation::Build() {
       // Stiff enough to hold the whole cube 0.08 m below the target; critically damped for the
       // grabbed point alone, the article's "strongly damped" spring.
       g.stiffness = 12 * u.masaCalkowita * kGravity / u.bok;
-      g.damping = 2 * std::sqrt(g.stiffness * set_.Masa(g.point));
+      g.damping = pointmass::TlumienieWzgledne(g.stiffness, set_.Masa(g.point), 1.0);
       if (s.script) grab_ = g;
       stageLo_ = Vec(-0.5, 0, -0.5);
       stageHi_ = Vec(0.5, 1.7, 0.5);
@@ -344,7 +344,7 @@ void Simulation::Build() {
       g.grabAt = 2.0, g.dragUntil = 3.0, g.releaseAt = 4.0;
       g.offset = Vec(0.35, 0.55, 0.75);
       g.stiffness = 10 * u.masaCalkowita * kGravity / u.szerokosc;
-      g.damping = 2 * std::sqrt(g.stiffness * set_.Masa(g.point));
+      g.damping = pointmass::TlumienieWzgledne(g.stiffness, set_.Masa(g.point), 1.0);
       if (s.script) grab_ = g;
       stageLo_ = Vec(-0.6, 0, -0.6);
       stageHi_ = Vec(0.6, 1.5, 0.6);
