@@ -32,7 +32,7 @@ using V = pointmass::TWektor<T, 3>;
 /// a pinned point, a floor it lands on, a spin so the springs work.
 template <typename T>
 Set<T> BusyCube(std::size_t n) {
-  pointmass::sceny::UstawieniaKostki<T> settings;
+  pointmass::sceny::TUstawieniaKostki<T> settings;
   settings.liczbaNaKrawedz = n;
   settings.srodek = V<T>(T(0), T(0.52), T(0));
   Set<T> set = pointmass::sceny::Kostka(settings);
@@ -50,7 +50,7 @@ Set<T> BusyCube(std::size_t n) {
 
 template <typename T>
 T SafeStep(const Set<T>& set) {
-  return set.MaksymalnyStabilnyKrok() / T(4);
+  return set.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
 }
 
 template <typename T>

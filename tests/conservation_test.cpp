@@ -214,7 +214,7 @@ TEST(NetworkTest, ExplicitEulerDoesNotConserveAngularMomentum) {
 
 TEST(Determinism, ResultsDoNotDependOnTheOrderOfPointsAndSprings) {
   // The same cube built with its points and springs in reversed order agrees to rounding.
-  sceny::UstawieniaKostki<double> u;
+  sceny::TUstawieniaKostki<double> u;
   u.liczbaNaKrawedz = 3;
   u.predkosc = Eigen::Vector3d(0.2, 0.1, -0.3);
   const auto forward = sceny::Kostka(u);
@@ -245,7 +245,7 @@ TEST(Determinism, ResultsDoNotDependOnTheOrderOfPointsAndSprings) {
 }
 
 TEST(Determinism, RerunsAreBitIdentical) {
-  sceny::UstawieniaKostki<double> u;
+  sceny::TUstawieniaKostki<double> u;
   u.predkosc = Eigen::Vector3d(0.5, 0, 0);
   const auto run = [&u] {
     auto set = sceny::Kostka(u);

@@ -51,7 +51,7 @@ double DissipationError(Algorytm a, double dt, bool dashpot, double tEnd) {
     set.Krok(T(dt), a);
     ledger.Aktualizuj(set);
     const auto& s = ledger.Skladniki();
-    const double dissipated = double(dashpot ? s.rozproszonaSprezyny : s.rozproszonaOporem);
+    const double dissipated = double(dashpot ? s.template Rozproszona<pointmass::TSprezyny>() : s.template Rozproszona<pointmass::TOporLiniowy>());
     const double exact = e0 - DampedOscillatorEnergy(m, k, c, double(set.Czas()));
     worst = std::max(worst, std::abs(dissipated - exact));
   }
@@ -83,7 +83,7 @@ struct Extras {
 
 template <typename T>
 double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out = nullptr) {
-  pointmass::sceny::UstawieniaKostki<T> u;
+  pointmass::sceny::TUstawieniaKostki<T> u;
   u.liczbaNaKrawedz = 3;
   u.srodek = Vec<T>(T(0), T(0.8), T(0));
   if (!x.damped) u.zeta = T(0);
@@ -153,9 +153,9 @@ TEST(EnergyLedger, ContactDissipationIsPositiveAndBooked) {
   }();
   CubeResidual<double>(Algorytm::VelocityVerlet, 2.5e-4, x, &ledger);
   EXPECT_GT(ledger.Skladniki().rozproszonaKontaktami, 0.1);
-  EXPECT_GT(ledger.Skladniki().rozproszonaSprezyny, 0.0);
-  EXPECT_GT(ledger.Skladniki().rozproszonaOporem, 0.0);
-  EXPECT_NE(ledger.Skladniki().pracaChwytu, 0.0);
+  EXPECT_GT(ledger.Skladniki().template Rozproszona<pointmass::TSprezyny>(), 0.0);
+  EXPECT_GT(ledger.Skladniki().template Rozproszona<pointmass::TOporLiniowy>(), 0.0);
+  EXPECT_NE(ledger.Skladniki().template Praca<pointmass::TChwyt>(), 0.0);
 }
 
 TEST(EnergyLedger, KickWorkIsExactForVelocityVerletAndOffByHalfJSquaredForFirstOrder) {

@@ -261,7 +261,7 @@ TYPED_TEST(PointSetTest, PredictedStabilityLimitIsExactForOneSpring) {
   set.DodajPunkt(T(2), Vec<T, TestFixture::D>(0, 0, 0));
   set.DodajPunkt(T(2), Vec<T, TestFixture::D>(1, 0, 0));
   set.DodajSprezyne(0, 1, T(50), T(0));
-  EXPECT_NEAR(set.MaksymalnyStabilnyKrok(), T(2) / std::sqrt(T(50)), T(1e-5));
+  EXPECT_NEAR(set.MaksymalnyStabilnyKrokBezTlumienia(), T(2) / std::sqrt(T(50)), T(1e-5));
   set.Krok(T(0.1), Algorytm::EulerCromer);
   EXPECT_TRUE(set.Diagnoza().krokWGranicyStabilnosci);
   set.Krok(T(0.5), Algorytm::EulerCromer);
@@ -293,10 +293,10 @@ TYPED_TEST(PointSetTest, DampedStabilityLimitIsExactForOneDampedAnchor) {
       EXPECT_EQ(!(std::abs(run.Polozenie(0)(0)) <= T(1)), grows) << "at " << factor << " of the limit";
     }
   }
-  sceny::UstawieniaKostki<T> cube;
+  sceny::TUstawieniaKostki<T> cube;
   cube.zeta = T(0.3);
   const auto jelly = sceny::Kostka(cube);
-  EXPECT_LT(jelly.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), jelly.MaksymalnyStabilnyKrok());
+  EXPECT_LT(jelly.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), jelly.MaksymalnyStabilnyKrokBezTlumienia());
 }
 
 TYPED_TEST(PointSetTest, CoincidentSpringEndsGiveZeroForceNotNaN) {

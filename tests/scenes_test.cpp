@@ -14,7 +14,7 @@ std::size_t CubeSprings(std::size_t n) {
 
 TEST(Scenes, CubeHasEveryNeighbourPairOnce) {
   for (std::size_t n : {2u, 3u, 5u, 10u}) {
-    sceny::UstawieniaKostki<double> u;
+    sceny::TUstawieniaKostki<double> u;
     u.liczbaNaKrawedz = n;
     const auto cube = sceny::Kostka(u);
     EXPECT_EQ(cube.LiczbaPunktow(), n * n * n);
@@ -25,7 +25,7 @@ TEST(Scenes, CubeHasEveryNeighbourPairOnce) {
 }
 
 TEST(Scenes, CubeSpringsAreAtRestAndCritDampingMatchesZeta) {
-  sceny::UstawieniaKostki<double> u;
+  sceny::TUstawieniaKostki<double> u;
   u.liczbaNaKrawedz = 4;
   u.zeta = 0.3;
   const auto cube = sceny::Kostka(u);
@@ -43,11 +43,11 @@ TEST(Scenes, CubeSpringsAreAtRestAndCritDampingMatchesZeta) {
 }
 
 TEST(Scenes, RopeAndClothArePinnedAndCounted) {
-  sceny::UstawieniaLiny<double> rope;
+  sceny::TUstawieniaLiny<double> rope;
   const auto lina = sceny::Lina(rope);
   EXPECT_EQ(lina.LiczbaPunktow(), rope.liczbaPunktow);
   EXPECT_EQ(lina.LiczbaSprezyn(), (rope.liczbaPunktow - 1) + (rope.liczbaPunktow - 2));
-  sceny::UstawieniaTkaniny<double> cloth;
+  sceny::TUstawieniaTkaniny<double> cloth;
   auto tkanina = sceny::Tkanina(cloth);
   const std::size_t nx = cloth.liczbaX, nz = cloth.liczbaZ;
   EXPECT_EQ(tkanina.LiczbaSprezyn(), nz * (nx - 1) + nx * (nz - 1) + 2 * (nx - 1) * (nz - 1) +

@@ -28,7 +28,7 @@ TYPED_TEST_SUITE(SpringLayoutTest, Scalars);
 
 template <typename T>
 Set<T> Cube(std::size_t n) {
-  pointmass::sceny::UstawieniaKostki<T> settings;
+  pointmass::sceny::TUstawieniaKostki<T> settings;
   settings.liczbaNaKrawedz = n;
   Set<T> set = pointmass::sceny::Kostka(settings);
   set.UstawGrawitacje(V<T>(T(0), T(-9.81), T(0)));
@@ -134,7 +134,7 @@ TYPED_TEST(SpringLayoutTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCo
     Set<T> single = one, two = one, three = one;
     two.UstawLiczbeWatkow(2);
     three.UstawLiczbeWatkow(3);
-    const T dt = one.MaksymalnyStabilnyKrok() / T(4);
+    const T dt = one.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
     for (int s = 0; s < 20; ++s)
       for (Set<T>* set : {&single, &two, &three}) set->Krok(dt, algorithm);
     const std::size_t bytes = sizeof(T) * std::size_t(single.Polozenia().size());

@@ -165,7 +165,7 @@ Scene<T> FreeFall() {
 /// The undamped jelly cube of the two scenes below: 4 x 4 x 4 points, 1 kg, k = 1000 N/m, no gravity.
 template <typename T>
 Scene<T> UndampedCube() {
-  pm::sceny::UstawieniaKostki<T> u;
+  pm::sceny::TUstawieniaKostki<T> u;
   u.zeta = T(0);
   return Scene<T>{pm::sceny::Kostka(u), {}, {}, {}};
 }
@@ -216,7 +216,7 @@ Scene<T> CubeRest() {
 template <typename T>
 Scene<T> CubeDamped() {
   using Vec = pm::TWektor<T, 3>;
-  pm::sceny::UstawieniaKostki<T> u;
+  pm::sceny::TUstawieniaKostki<T> u;
   u.srodek = Vec(T(0), T(1.2), T(0));
   Scene<T> s{pm::sceny::Kostka(u), {}, {}, {}};
   s.set.UstawGrawitacje(Vec(T(0), T(-kGravity), T(0)));
@@ -352,10 +352,10 @@ class SampleWriter {
 
 template <typename T>
 LedgerRow ReadLedger(const pm::TBilansEnergii<T, 3>& b) {
-  const pm::TSkladnikiBilansu<T>& s = b.Skladniki();
-  return {double(s.kinetyczna),          double(s.potencjalna),     double(s.rozproszonaSprezyny),
-          double(s.rozproszonaOporem),   double(s.rozproszonaKontaktami), double(s.pracaZewnetrzna),
-          double(s.pracaChwytu),         double(s.pracaUzytkownika),     double(s.pracaKinematyczna),
+  const pm::TSkladnikiBilansu<T, 3>& s = b.Skladniki();
+  return {double(s.kinetyczna),          double(s.potencjalna),     double(s.template Rozproszona<pm::TSprezyny>()),
+          double(s.template Rozproszona<pm::TOporLiniowy>()),   double(s.rozproszonaKontaktami), double(s.pracaZewnetrzna),
+          double(s.template Praca<pm::TChwyt>()),         double(s.template Praca<pointmass::TSilaUzytkownika>()),     double(s.pracaKinematyczna),
           double(b.Niedomkniecie())};
 }
 
@@ -489,7 +489,7 @@ double Bisect(const std::string& sceneName, Algorytm a, double lo, double hi, st
 /// largest eigenvalue of M^-1/2 K M^-1/2 (K the Hessian of the spring energy at rest: k u u^T
 /// per spring): the independent check of MaksymalnyStabilnyKrok's Gershgorin bound.
 double CubeExactLimit() {
-  pm::sceny::UstawieniaKostki<double> u;
+  pm::sceny::TUstawieniaKostki<double> u;
   u.zeta = 0;
   const auto set = pm::sceny::Kostka(u);
   const Eigen::Index n = Eigen::Index(set.LiczbaPunktow());
@@ -607,8 +607,8 @@ int main(int argc, char** argv) {
   const std::vector<std::string> scalars = {"double", "float"};
 
   // The reference time step of the cube: the library's predicted limit.
-  const double cubeDtPredicted = double(CubeSpin<double>().set.MaksymalnyStabilnyKrok());
-  const double dampedDtPredicted = double(CubeDamped<double>().set.MaksymalnyStabilnyKrok());
+  const double cubeDtPredicted = double(CubeSpin<double>().set.MaksymalnyStabilnyKrokBezTlumienia());
+  const double dampedDtPredicted = double(CubeDamped<double>().set.MaksymalnyStabilnyKrokBezTlumienia());
   const double dampedE0 = CubeDamped<double>().energyScale;
   const double dampedMass = CubeDamped<double>().set.Masa(0);
 

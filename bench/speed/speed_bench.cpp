@@ -4,7 +4,7 @@
 //
 // Scene: the jelly cube of sceny::Kostka (n^3 points, 26-neighbour springs), centred at (1, 2, 3),
 // gravity, a sheared and spinning initial velocity field (so that every spring works from the
-// first step), dt = MaksymalnyStabilnyKrok() / 4, double precision unless said otherwise.
+// first step), dt = MaksymalnyStabilnyKrokBezTlumienia() / 4, double precision unless said otherwise.
 // Before anything is timed, every peer that uses the library's algorithm must reproduce the
 // library's state after 100 steps to 1e-9 relative (checksums of the positions' centroid and of
 // their spread about it; the largest point deviation is printed too), and two threads must give
@@ -51,7 +51,7 @@ constexpr double kVerifyTolerance = 1e-9;
 
 template <typename T>
 SetT<T> Cube(std::size_t n) {
-  pointmass::sceny::UstawieniaKostki<T> settings;
+  pointmass::sceny::TUstawieniaKostki<T> settings;
   settings.liczbaNaKrawedz = n;
   settings.srodek = pointmass::TWektor<T, 3>(T(1), T(2), T(3));
   SetT<T> set = pointmass::sceny::Kostka(settings);
@@ -65,7 +65,7 @@ SetT<T> Cube(std::size_t n) {
   return set;
 }
 
-/// A quarter of the cube's MaksymalnyStabilnyKrok(): 2 / sqrt(2 * 26 k / m) / 4, m = 1 kg / n^3,
+/// A quarter of the cube's MaksymalnyStabilnyKrokBezTlumienia(): 2 / sqrt(2 * 26 k / m) / 4, m = 1 kg / n^3,
 /// k = 1000 N/m (written out, to avoid building the big cubes once more).
 double TimeStep(std::size_t n) { return 0.5 / std::sqrt(52.0 * 1000.0 * double(n * n * n)); }
 

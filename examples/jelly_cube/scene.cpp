@@ -8,8 +8,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include <Eigen/Eigenvalues>  // the spectral radius of one step's map, for the stability limit
-
 namespace jelly {
 namespace {
 
@@ -36,6 +34,15 @@ std::string Number(double value) {
   out.precision(4);
   out << value;
   return out.str();
+}
+
+// The floor y = 0 of every scene (when it has one), with its restitution and friction.
+std::optional<pointmass::TPlaszczyzna<double, 3>> Floor(bool wanted) {
+  if (!wanted) return std::nullopt;
+  pointmass::TPlaszczyzna<double, 3> floor;  // y = 0, normal +y
+  floor.restytucja = 0.3;
+  floor.tarcie = 0.6;
+  return floor;
 }
 
 void Extend(Vec& lo, Vec& hi, const Vec& p, double margin) {
@@ -71,12 +78,12 @@ Settings DefaultSettings(SceneKind scene) {
       break;
     case SceneKind::Rope: {
       // The library's own rope and cloth materials, so that tests, benchmarks and this agree.
-      const pointmass::sceny::UstawieniaLiny<double, 3> rope;
+      const pointmass::sceny::TUstawieniaLiny<double, 3> rope;
       s.points = 24, s.stiffness = rope.sztywnosc, s.zeta = rope.zeta, s.duration = 5;
       break;
     }
     case SceneKind::Cloth: {
-      const pointmass::sceny::UstawieniaTkaniny<double> cloth;
+      const pointmass::sceny::TUstawieniaTkaniny<double> cloth;
       s.points = cloth.liczbaX, s.stiffness = cloth.sztywnosc, s.zeta = cloth.zeta, s.duration = 6;
       break;
     }
@@ -94,125 +101,20 @@ std::size_t MaxPoints(SceneKind scene) {
   return 0;
 }
 
-namespace {
-
-// One step of `algorithm`, as the library takes it, on one normal mode x'' = -w^2 x - g x' of a
-// set whose dashpots are proportional to its springs (g = (c/k) w^2). The state is (x, v, a):
-// Verlet and velocity Verlet carry the force of the previous step, evaluated with the predicted
-// velocity, so their map is 3x3; the first-order ones ignore a.
-Eigen::Matrix3d ModeStep(Algorytm algorithm, double w, double g, double dt) {
-  Eigen::Matrix3d map;
-  for (int column = 0; column < 3; ++column) {
-    const Eigen::Vector3d state = Eigen::Vector3d::Unit(column);
-    const double x = state(0), v = state(1), a = state(2);
-    Eigen::Vector3d next;
-    if (algorithm == Algorytm::Euler) {
-      next << x + v * dt, v + (-w * w * x - g * v) * dt, 0;
-    } else if (algorithm == Algorytm::EulerCromer) {
-      const double v1 = v + (-w * w * x - g * v) * dt;
-      next << x + v1 * dt, v1, 0;
-    } else {
-      const double vHalf = v + a * dt / 2, x1 = x + vHalf * dt, vPredicted = vHalf + a * dt / 2;
-      const double a1 = -w * w * x1 - g * vPredicted;
-      next << x1, vHalf + a1 * dt / 2, a1;
-    }
-    map.col(column) = next;
-  }
-  return map;
-}
-
-// Whether every mode with 0 < w <= wMax and damping ratio c/k = r stays bounded at dt.
-bool ModesStable(Algorytm algorithm, double wMax, double r, double dt) {
-  constexpr int kModes = 200;
-  for (int i = 1; i <= kModes; ++i) {
-    const double w = wMax * i / kModes;
-    const Eigen::Matrix3d map = ModeStep(algorithm, w, r * w * w, dt);
-    const double radius = Eigen::EigenSolver<Eigen::Matrix3d>(map, false).eigenvalues().cwiseAbs().maxCoeff();
-    if (radius > 1 + 1e-12) return false;
-  }
-  return true;
-}
-
-// The highest normal mode of the set linearised at its current state: its angular frequency
-// w = sqrt of the largest eigenvalue of M^-1 K, by power iteration on central differences of the
-// set's own force routine at rest (velocity zero, so no dashpot acts), and its damping rate
-// g = x^T C x / x^T M x, C x from the force at velocity x. Pinned points do not move. Converging
-// from below, w is raised by 5 % and never exceeds the Gershgorin bound (which overestimates it
-// up to ~1.7x in a 3-D lattice: it counts each spring's full k in every direction).
-struct Mode {
-  double w = 0, g = 0;
-};
-Mode HighestMode(const Set& set, const std::vector<std::size_t>& pinned, double gershgorin) {
-  const Eigen::Index n = static_cast<Eigen::Index>(set.LiczbaPunktow());
-  const Set::Macierz& r = set.Polozenia();
-  const Set::Macierz still = Set::Macierz::Zero(3, n);
-  const double scale = std::max(1e-3, (r.rowwise().maxCoeff() - r.rowwise().minCoeff()).norm());
-  const double eps = 1e-7 * scale;
-  Set::Macierz x = Set::Macierz::Ones(3, n), plus(3, n), minus(3, n);
-  for (Eigen::Index i = 0; i < n; ++i) x.col(i) *= 1.0 + 0.37 * std::sin(1.7 * double(i));  // no symmetry
-  auto freeze = [&](Set::Macierz& m) {
-    for (std::size_t p : pinned) m.col(Eigen::Index(p)).setZero();
-  };
-  double lambda = 0;
-  for (int iteration = 0; iteration < 300; ++iteration) {
-    freeze(x);
-    x /= x.norm();
-    set.ObliczSily(r + eps * x, still, set.Czas(), plus);
-    set.ObliczSily(r - eps * x, still, set.Czas(), minus);
-    Set::Macierz y = -(plus - minus) / (2 * eps);
-    y.array().rowwise() /= set.Masy();
-    freeze(y);
-    const double next = y.norm();
-    x = y;
-    const bool converged = iteration > 20 && std::abs(next - lambda) < 1e-6 * next;
-    lambda = next;
-    if (converged) break;
-  }
-  freeze(x);
-  x /= x.norm();
-  set.ObliczSily(r, eps * x, set.Czas(), plus);
-  set.ObliczSily(r, still, set.Czas(), minus);
-  const double damping = -((plus - minus) / eps).cwiseProduct(x).sum();  // x^T C x
-  const double mass = (x.colwise().squaredNorm().array() * set.Masy()).sum();  // x^T M x
-  return {std::min(gershgorin, 1.05 * std::sqrt(lambda)), std::max(0.0, damping / mass)};
-}
-
-}  // namespace
-
-StepLimit StableStepLimit(const Set& set, Algorytm algorithm, const std::vector<std::size_t>& pinned) {
-  const double undamped = set.MaksymalnyStabilnyKrok();
-  if (!std::isfinite(undamped)) return {undamped, "no springs"};
-  const Mode top = HighestMode(set, pinned, 2 / undamped);
-  const double wMax = top.w;
-  // Modes below the top one are damped like it, g = r w^2 with r = g_top / w_top^2 (dashpots
-  // proportional to springs). Explicit Euler also needs dt < c/k of the least damped material.
-  const double rTop = top.g / (wMax * wMax);
-  double rMin = std::numeric_limits<double>::infinity();
-  for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
-    const pointmass::TMaterialSprezyny<double> m = set.Sprezyna(s).material;
-    if (m.sztywnosc > 0) rMin = std::min(rMin, m.tlumienie / m.sztywnosc);
-  }
-  if (!std::isfinite(rMin)) rMin = 0;
-  auto stable = [&](double dt) {
-    return ModesStable(algorithm, wMax, rTop, dt) &&
-           (algorithm != Algorytm::Euler || ModesStable(algorithm, wMax, rMin, dt));
-  };
-  const std::string modes = "modes up to w_max = " + Number(wMax) + " rad/s, damped " +
-                            Number(top.g) + " 1/s at the top" +
-                            (algorithm == Algorytm::Euler ? ", c/k >= " + Number(rMin) + " s" : "");
-  // Undamped Euler grows at any dt (by (w dt)^2 a step, too little to see at tiny steps).
-  const bool undampedEuler = algorithm == Algorytm::Euler && !(rMin > 0);
-  double lo = 1e-3 / wMax, hi = 4 / wMax;
-  if (undampedEuler || !stable(lo)) {
+StepLimit StableStepLimit(const Set& set, Algorytm algorithm) {
+  const pointmass::TGranicaStabilnosci<double> limit = set.GranicaStabilnosci(algorithm);
+  if (!std::isfinite(limit.krok)) return {limit.krok, "no springs"};
+  const std::string modes =
+      "modes up to w_max = " + Number(limit.omegaMax) + " rad/s, damped " +
+      Number(limit.tlumienieNajwyzszej) + " 1/s at the top" +
+      (algorithm == Algorytm::Euler ? ", c/k >= " + Number(limit.stosunekTlumienia) + " s" : "");
+  if (!(limit.krok > 0)) {
     return {0, algorithm == Algorytm::Euler
                    ? "explicit Euler gains energy at any dt on undamped springs (zeta = 0)"
                    : "no stable step for " + modes};
   }
-  while (hi - lo > 1e-4 * lo) {
-    const double mid = 0.5 * (lo + hi);
-    (stable(mid) ? lo : hi) = mid;
-  }
-  return {kLinearMargin * lo, Number(100 * kLinearMargin) + " % of the linear limit of " + modes};
+  return {kLinearMargin * limit.krok,
+          Number(100 * kLinearMargin) + " % of the linear limit of " + modes};
 }
 
 double AutomaticTimeStep(double limitSeconds) {
@@ -253,7 +155,7 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
   Set worst = set_;
   if (grab_) worst.ChwycPunkt(grab_->point, worst.Polozenie(grab_->point), grab_->stiffness,
                               grab_->damping);
-  limit_ = StableStepLimit(worst, s.algorithm, pinned_);
+  limit_ = StableStepLimit(worst, s.algorithm);
   if (settings_.timeStep == 0) {
     settings_.timeStep = AutomaticTimeStep(limit_.seconds);
     Require(settings_.timeStep > 0, "no stable time step exists: " + limit_.reason +
@@ -271,21 +173,25 @@ void Simulation::Build() {
   const Settings& s = settings_;
   switch (s.scene) {
     case SceneKind::Cube: {
-      sceny::UstawieniaKostki<double> u;
+      // The article's demo: the library's cube over a floor, grabbed later by the script.
+      sceny::TUstawieniaKostkiNadPodloga<double> scenario;
+      sceny::TUstawieniaKostki<double>& u = scenario.kostka;
       u.liczbaNaKrawedz = s.points;
       u.bok = 1.0;
       u.masaCalkowita = 1.0;
       u.sztywnosc = s.stiffness;
       u.zeta = s.zeta;
       u.srodek = Vec(0, 1.2, 0);  // bottom face 0.7 m above the floor
-      set_ = sceny::Kostka(u);
+      scenario.grawitacja = s.gravity ? Vec(0, -kGravity, 0) : Vec::Zero();
+      scenario.podloga = Floor(s.floor);
+      set_ = sceny::KostkaNadPodloga(scenario);
       size_ = u.bok;
       pointRadius_ = 0.24 * u.bok / double(s.points - 1);
       pointRadius_ = std::min(pointRadius_, 0.07);
       const std::size_t n = s.points;
       // The top corner nearest the default camera, dragged up and to the right.
       Grab g;
-      g.point = sceny::IndeksKostki(n, n - 1, n - 1, n - 1);
+      g.point = sceny::NaroznikGornyKostki(n);
       g.grabAt = 1.5, g.dragUntil = 2.4, g.releaseAt = 3.0;
       g.offset = Vec(0.5, 0.6, 0.3);
       // Stiff enough to hold the whole cube 0.08 m below the target; critically damped for the
@@ -299,8 +205,8 @@ void Simulation::Build() {
       break;
     }
     case SceneKind::Rope: {
-      sceny::UstawieniaLiny<double, 3> u;
-      const sceny::UstawieniaLiny<double, 3> defaults;
+      sceny::TUstawieniaLiny<double, 3> u;
+      const sceny::TUstawieniaLiny<double, 3> defaults;
       u.liczbaPunktow = s.points;
       u.dlugosc = 1.2;
       u.sztywnosc = s.stiffness;
@@ -327,8 +233,8 @@ void Simulation::Build() {
       break;
     }
     case SceneKind::Cloth: {
-      sceny::UstawieniaTkaniny<double> u;
-      const sceny::UstawieniaTkaniny<double> defaults;
+      sceny::TUstawieniaTkaniny<double> u;
+      const sceny::TUstawieniaTkaniny<double> defaults;
       u.liczbaX = u.liczbaZ = s.points;
       u.sztywnosc = s.stiffness;
       u.sztywnoscZginania = defaults.sztywnoscZginania * s.stiffness / defaults.sztywnosc;
@@ -370,12 +276,9 @@ void Simulation::Build() {
     }
     if (main) mainSprings_.push_back(spring);
   }
-  if (s.gravity) set_.UstawGrawitacje(Vec(0, -kGravity, 0));
-  if (s.floor) {
-    pointmass::TPlaszczyzna<double, 3> floor;  // y = 0, normal +y
-    floor.restytucja = 0.3;
-    floor.tarcie = 0.6;
-    set_.DodajPlaszczyzne(floor);
+  if (s.scene != SceneKind::Cube) {
+    if (s.gravity) set_.UstawGrawitacje(Vec(0, -kGravity, 0));
+    if (const auto floor = Floor(s.floor)) set_.DodajPlaszczyzne(*floor);
   }
 }
 

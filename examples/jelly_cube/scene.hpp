@@ -50,17 +50,11 @@ struct StepLimit {
   std::string reason;
 };
 
-/// Stability limit of `set` (whose `pinned` points do not move) stepped with `algorithm`: the
-/// largest dt at which every normal mode x'' = -w^2 x - (c/k) w^2 x', for w up to the set's
-/// highest frequency, stays bounded under the algorithm's own one-step map. The dashpots are
-/// proportional to the springs (c/k fixed per material), so damping lowers the limit of the
-/// Verlet family below the undamped 2 / w_max; explicit Euler, which multiplies an undamped mode's
-/// energy by 1 + (w dt)^2 a step, is stable only while the dashpots outrun that (dt < c/k), and
-/// with zeta = 0 never. w_max comes from power iteration, capped by MaksymalnyStabilnyKrok()'s
-/// Gershgorin bound. The result keeps 70 % of this linear limit: contact and large strains
-/// stiffen the set (measured blow-ups came at 0.75-1.1 times the linear limit).
-StepLimit StableStepLimit(const Set& set, pointmass::Algorytm algorithm,
-                          const std::vector<std::size_t>& pinned = {});
+/// Stability limit of `set` stepped with `algorithm`: the library's linear limit
+/// (TZbiorPunktowMaterialnych::GranicaStabilnosci: the highest mode and its damping under the
+/// algorithm's own step map), of which the program keeps 70 %: contact and large strains stiffen
+/// the set (measured blow-ups came at 0.75-1.1 times the linear limit).
+StepLimit StableStepLimit(const Set& set, pointmass::Algorytm algorithm);
 
 /// The step used when the user gives none: 1 ms, or 1 ms / n for the smallest n that puts it
 /// below 40 % of the limit (a margin for the grab and for contact).

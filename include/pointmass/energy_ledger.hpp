@@ -5,49 +5,58 @@
 ///
 ///   K + U + D - W = E0,
 ///
-/// K the kinetic energy, U the potential (springs, gravity, anchors), D the energy taken by
-/// dampers (spring dashpots, linear drag, contacts), W the work done on the set from outside (the
-/// one-step external forces, the grab spring, the user force function, the pins moving along their
-/// paths, edits accepted by UwzglednijZmiane). The difference of the two sides, Niedomkniecie(), is
-/// the integrator's own error: it shrinks with dt at the algorithm's order (contact impacts, which
-/// no fixed-step integrator resolves in time, make it first order). One number to watch.
+/// K the kinetic energy, U the potential (of the set's own forces: springs, gravity, anchors), D
+/// the energy taken by dampers (each force's dissipated power, contacts), W the work done on the
+/// set from outside (each force's supplied power: the grab spring, the user force; the one-step
+/// external forces, the pins moving along their paths, edits accepted by UwzglednijZmiane). The
+/// difference of the two sides, Niedomkniecie(), is the integrator's own error: it shrinks with
+/// dt at the algorithm's order (contact impacts, which no fixed-step integrator resolves in time,
+/// make it first order). One number to watch. Every registered force enters through its own Moc,
+/// EnergiaPotencjalna and DodajSileZachowawcza (forces/force.hpp).
 
-#include <cmath>
+#include <array>
 #include <cstddef>
-#include <optional>
 #include <type_traits>
 #include <vector>
 
+#include "forces/forces.hpp"
 #include "point_set.hpp"
-#include "spring.hpp"
 #include "types.hpp"
 
 namespace pointmass {
 
 /// The terms of the ledger at one instant, all in joules.
-template <typename T>
+template <typename T, int D = 3>
 struct TSkladnikiBilansu {
-  T kinetyczna = T(0);             ///< K = sum m v^2 / 2 at the instant [J].
-  T potencjalna = T(0);            ///< U = springs + gravity + anchors at the instant [J].
-  T rozproszonaSprezyny = T(0);    ///< Taken by spring dashpots, int c ((v_b - v_a) . u)^2 dt [J].
-  T rozproszonaOporem = T(0);      ///< Taken by linear drag, int gamma |v|^2 dt [J].
+  using Sily = TSilyZbioru<T, D>;
+  T kinetyczna = T(0);   ///< K = sum m v^2 / 2 at the instant [J].
+  T potencjalna = T(0);  ///< U of the set's own forces at the instant [J].
+  std::array<T, Sily::kLiczba> rozproszonaSilami{};  ///< Dissipated by each registered force [J].
+  std::array<T, Sily::kLiczba> pracaSil{};           ///< Supplied by each registered force [J].
   T rozproszonaKontaktami = T(0);  ///< Taken by contact impulses and projections [J].
   T pracaZewnetrzna = T(0);        ///< Done by one-step external forces, sum F . dr [J].
-  T pracaChwytu = T(0);            ///< Done by the grab spring (the mouse), int F . v dt [J].
-  T pracaUzytkownika = T(0);       ///< Done by the user force function, int F . v dt [J].
   T pracaKinematyczna = T(0);      ///< Done by the pins on their paths [J].
   T pracaZmian = T(0);             ///< Jumps of K + U at edits accepted by UwzglednijZmiane [J].
   T energiaPoczatkowa = T(0);      ///< E0 = K + U when the ledger started [J].
 
+  /// Dissipated by force S, e.g. Rozproszona<TSprezyny>() for the dashpots [J].
+  template <template <typename, int> class S>
+  T Rozproszona() const { return rozproszonaSilami[Sily::template kIndeks<S<T, D>>]; }
+  /// Supplied by force S, e.g. Praca<TChwyt>() for the mouse [J].
+  template <template <typename, int> class S>
+  T Praca() const { return pracaSil[Sily::template kIndeks<S<T, D>>]; }
   /// D: everything the dampers took [J].
-  T Rozproszona() const { return rozproszonaSprezyny + rozproszonaOporem + rozproszonaKontaktami; }
+  T Rozproszona() const { return Suma(rozproszonaSilami) + rozproszonaKontaktami; }
   /// W: everything done on the set from outside [J].
-  T Praca() const {
-    return pracaZewnetrzna + pracaChwytu + pracaUzytkownika + pracaKinematyczna + pracaZmian;
-  }
+  T Praca() const { return Suma(pracaSil) + pracaZewnetrzna + pracaKinematyczna + pracaZmian; }
   /// K + U + D - W - E0 [J]: zero up to the integrator's error.
-  T Niedomkniecie() const {
-    return kinetyczna + potencjalna + Rozproszona() - Praca() - energiaPoczatkowa;
+  T Niedomkniecie() const { return kinetyczna + potencjalna + Rozproszona() - Praca() - energiaPoczatkowa; }
+
+ private:
+  static T Suma(const std::array<T, Sily::kLiczba>& a) {
+    T s = T(0);
+    for (T x : a) s += x;
+    return s;
   }
 };
 
@@ -55,30 +64,27 @@ struct TSkladnikiBilansu {
 /// set's record of contact jumps), then call Aktualizuj(zbior) after every committed step.
 ///
 /// Instants. All four algorithms report r and v at one instant after each step, so K and U are
-/// exact functions of the reported state, and every power below is evaluated on the reported
-/// states at the ends of the step, t and t + dt.
+/// exact functions of the reported state, and every power is evaluated on the reported states at
+/// the ends of the step, t and t + dt, with the forces that the step used (so that a grab target
+/// moved every frame is booked exactly).
 ///
-/// Quadrature. Each power P(t) of a damper or an outside force is integrated over the step by the
-/// trapezoid rule, int P dt ~ (P(t) + P(t + dt)) dt / 2: the only rule that uses just the two
-/// states of one instant the step provides (the midpoint rule would need r(t + dt/2), which no
-/// algorithm reports), second order (local error O(dt^3)) like Verlet and velocity Verlet, so the
-/// quadrature never hides the integrator's error behind its own, and symmetric in time like them,
-/// so it adds no drift of its own to a periodic power. Exceptions, each exact or second order:
+/// Quadrature. Each power P(t) of a force is integrated over the step by the trapezoid rule,
+/// int P dt ~ (P(t) + P(t + dt)) dt / 2: the only rule that uses just the two states of one
+/// instant the step provides, second order (local error O(dt^3)) like Verlet and velocity Verlet,
+/// so the quadrature never hides the integrator's error behind its own, and symmetric in time like
+/// them, so it adds no drift of its own to a periodic power. Exceptions, each exact or second order:
 ///  - one-step external forces are constant over their step: their work is exactly F . dr, taken
 ///    by the set itself (PracaSilZewnetrznychKroku);
 ///  - a pinned point's velocity is its mean over the step, not a velocity of one instant, so the
 ///    work of the pins is dK_pinned - (F(t) + F(t + dt))/2 . dr (the trapezoid on the force times
-///    the exact displacement), F the conservative forces (springs' elastic part, gravity, anchors)
-///    on the pinned point: the energy the pins put into K + U. The other terms count only the free
-///    points: a dashpot with a pinned end counts its power on the free end (negative while a
-///    moving pin drags through it), and drag, grab or user force on a pinned point exchange energy
+///    the exact displacement), F the conservative forces on the pinned point: the energy the pins
+///    put into K + U. The powers count only the free points: a dashpot with a pinned end counts
+///    its power on the free end, and drag, grab or user force on a pinned point exchange energy
 ///    with the pin alone, never with K + U;
 ///  - contact resolution is instantaneous: the set records each jump (dr, dv), and the ledger books
-///    -(dK + dU), with dU exact (springs, gravity, anchors at the positions before and after the
-///    projection) and dK = m (|v|^2 - |v - dv|^2) / 2 exact for Euler and Euler-Cromer, second
-///    order for the Verlets, whose contact acts on the half-step velocity.
-/// The grab spring is an outside force (the mouse), not a potential: its power is evaluated at both
-/// ends of the step with the target the step used, so moving the target every frame is exact.
+///    -(dK + dU), with dU exact (U of the elements touching the moved points, before and after)
+///    and dK = m (|v|^2 - |v - dv|^2) / 2 exact for Euler and Euler-Cromer, second order for the
+///    Verlets, whose contact acts on the half-step velocity.
 ///
 /// Precision: the sums are kept in double at least, so for float the ledger adds no rounding of
 /// its own beyond the float state it reads.
@@ -93,6 +99,7 @@ class TBilansEnergii {
   using Zbior = TZbiorPunktowMaterialnych<T, D>;
   using Wektor = TWektor<T, D>;
   using Macierz = TMacierz<T, D>;
+  using Sily = TSilyZbioru<T, D>;
   /// The type of the running sums: at least double.
   using Suma = std::conditional_t<(sizeof(T) < sizeof(double)), double, T>;
 
@@ -118,26 +125,23 @@ class TBilansEnergii {
     }
     const Suma dt = Suma(zbior.Czas()) - Suma(czas_);
     OznaczPrzypiete(zbior);
-
-    // Grab at the start of the step, with the grab (target, k, c) that this step used.
-    const Suma mocChwytuNaPoczatku = MocChwytu(zbior, polozenie_, predkosc_);
-    const Moce teraz = ObliczMoce(zbior);
-    rozproszonaSprezyny_ += (moce_.sprezyny + teraz.sprezyny) * dt / Suma(2);
-    rozproszonaOporem_ += (moce_.opor + teraz.opor) * dt / Suma(2);
-    pracaChwytu_ += (mocChwytuNaPoczatku + teraz.chwyt) * dt / Suma(2);
-    pracaUzytkownika_ += (moce_.uzytkownika + teraz.uzytkownika) * dt / Suma(2);
+    const TChwila<T, D> poczatek{polozenie_, predkosc_, czas_, zbior.Masy()};
+    const TChwila<T, D> koniec{zbior.Polozenia(), zbior.Predkosci(), zbior.Czas(), zbior.Masy()};
+    const Moce mocePoczatku = ObliczMoce(zbior, poczatek), moceKonca = ObliczMoce(zbior, koniec);
+    for (std::size_t k = 0; k < Sily::kLiczba; ++k) {
+      rozproszona_[k] += (mocePoczatku[k].rozproszona + moceKonca[k].rozproszona) * dt / Suma(2);
+      praca_[k] += (mocePoczatku[k].praca + moceKonca[k].praca) * dt / Suma(2);
+    }
     pracaZewnetrzna_ += Suma(zbior.PracaSilZewnetrznychKroku());
     rozproszonaKontaktami_ += EnergiaZabranaPrzezKontakty(zbior);
     pracaKinematyczna_ += PracaPrzypiec(zbior);  // leaves the force of the new state in sila_
-
-    moce_ = teraz;
     Zapamietaj(zbior, false);
     numerKroku_ = krok;
     Odswiez();
   }
 
   /// Accepts an edit made between steps (a teleport, a new pin, a changed spring, drag or user
-  /// force): the jump of K + U is booked as pracaZmian and the powers are taken afresh.
+  /// force): the jump of K + U is booked as pracaZmian.
   void UwzglednijZmiane(const Zbior& zbior) {
     const Suma przed = energiaMechaniczna_;
     Rozpocznij(zbior);
@@ -146,23 +150,19 @@ class TBilansEnergii {
   }
 
   /// The terms at the instant of the last Aktualizuj [J].
-  const TSkladnikiBilansu<T>& Skladniki() const { return skladniki_; }
+  const TSkladnikiBilansu<T, D>& Skladniki() const { return skladniki_; }
   /// K + U + D - W - E0 [J], from the running sums at full precision.
   T Niedomkniecie() const { return T(NiedomkniecieSumy()); }
   /// False when Aktualizuj missed a step (the ledger is then approximate).
   bool CzyCiagly() const { return ciagly_; }
 
  private:
-  /// Rates [W] at one state: dissipated (>= 0 for springs and drag) and supplied (grab, user).
-  struct Moce {
-    Suma sprezyny = Suma(0), opor = Suma(0), chwyt = Suma(0), uzytkownika = Suma(0);
-  };
+  using Moce = std::array<TMoc<Suma>, Sily::kLiczba>;
 
   void Rozpocznij(const Zbior& zbior) {
     liczbaPunktow_ = zbior.LiczbaPunktow();
     numerKroku_ = zbior.NumerKroku();
     OznaczPrzypiete(zbior);
-    moce_ = ObliczMoce(zbior);
     Zapamietaj(zbior, true);
     Odswiez();
   }
@@ -172,134 +172,79 @@ class TBilansEnergii {
     przypiete_ = zbior.PunktyPrzypiete();
     for (std::size_t i : przypiete_) przypiety_[i] = 1;
   }
+  TWyborPunktow Wolne() const { return {przypiety_.data(), true}; }
 
   /// State of the instant, kept for the next step's start.
   void Zapamietaj(const Zbior& zbior, bool policzSile) {
     polozenie_ = zbior.Polozenia();
     predkosc_ = zbior.Predkosci();
     czas_ = zbior.Czas();
-    if (policzSile) SilyZachowawczePrzypietych(zbior, sila_);
+    const TChwila<T, D> teraz{polozenie_, predkosc_, czas_, zbior.Masy()};
+    if (policzSile) SilyZachowawczePrzypietych(zbior, teraz, sila_);
     kinetyczna_ = Suma(zbior.EnergiaKinetyczna());
-    potencjalna_ = Potencjalna(zbior);
+    potencjalna_ = Potencjalna(zbior, teraz, {});
     energiaMechaniczna_ = kinetyczna_ + potencjalna_;
   }
 
-  static Suma Potencjalna(const Zbior& zbior) {
-    return Suma(zbior.EnergiaPotencjalnaSprezyn()) + Suma(zbior.EnergiaPotencjalnaGrawitacji()) +
-           Suma(zbior.EnergiaPotencjalnaKotwic());
+  /// U of the set's own forces (not of the outside agents) over the chosen points' elements.
+  static Suma Potencjalna(const Zbior& zbior, const TChwila<T, D>& c, TWyborPunktow wybor) {
+    Suma suma = Suma(0);
+    zbior.Sily().DlaKazdej([&](const auto& s) {
+      if (!s.zewnetrzna) suma += s.template EnergiaPotencjalna<Suma>(c, wybor);
+    });
+    return suma;
   }
 
-  /// Power of the grab force on its point, F . v with F = -k (r - cel) - c (v - v_cel) [W].
-  Suma MocChwytu(const Zbior& zbior, const Macierz& r, const Macierz& v) const {
-    const std::optional<TOpisChwytu<T, D>> chwyt = zbior.OpisChwytu();
-    if (!chwyt || przypiety_[chwyt->indeks]) return Suma(0);
-    const Wektor ri = r.col(chwyt->indeks), vi = v.col(chwyt->indeks);
-    const Wektor sila = -chwyt->sztywnosc * (ri - chwyt->cel) -
-                        chwyt->tlumienie * (vi - chwyt->predkoscCelu);
-    return Suma(sila.dot(vi));
-  }
-
-  Moce ObliczMoce(const Zbior& zbior) const {
-    Moce m;
-    const Macierz& r = zbior.Polozenia();
-    const Macierz& v = zbior.Predkosci();
-    for (std::size_t s = 0; s < zbior.LiczbaSprezyn(); ++s) {
-      const TOpisSprezyny<T> opis = zbior.Sprezyna(s);
-      if (!(opis.material.tlumienie > T(0))) continue;
-      const Wektor d = r.col(opis.b) - r.col(opis.a);
-      const T dlugosc = d.norm();
-      if (!(dlugosc > T(0))) continue;
-      const Wektor os = d / dlugosc;
-      // Dashpot force on a: c ((v_b - v_a) . u) u; on b the opposite. Power taken = -(F . v).
-      const T sila = opis.material.tlumienie * (v.col(opis.b) - v.col(opis.a)).dot(os);
-      if (!przypiety_[opis.a]) m.sprezyny -= Suma(sila * os.dot(v.col(opis.a)));
-      if (!przypiety_[opis.b]) m.sprezyny += Suma(sila * os.dot(v.col(opis.b)));
-    }
-    const T gamma = zbior.OporLiniowy();
-    const auto& uzytkownika = zbior.FunkcjaSilyUzytkownika();
-    for (Eigen::Index i = 0; i < r.cols(); ++i) {
-      if (przypiety_[std::size_t(i)]) continue;
-      if (gamma > T(0)) m.opor += Suma(gamma * v.col(i).squaredNorm());
-      if (uzytkownika) {
-        const Wektor sila = uzytkownika(std::size_t(i), Wektor(r.col(i)), Wektor(v.col(i)),
-                                        zbior.Czas());
-        m.uzytkownika += Suma(sila.dot(v.col(i)));
-      }
-    }
-    m.chwyt = MocChwytu(zbior, r, v);
-    return m;
+  Moce ObliczMoce(const Zbior& zbior, const TChwila<T, D>& c) const {
+    Moce moce;
+    zbior.Sily().DlaKazdejZIndeksem([&](std::size_t k, const auto& s) {
+      if (s.Aktywna()) moce[k] = s.template Moc<Suma>(c, Wolne());
+    });
+    return moce;
   }
 
   /// -(dK + dU) of the contact jumps of the last step, over the free points [J].
   Suma EnergiaZabranaPrzezKontakty(const Zbior& zbior) {
     const auto& skoki = zbior.SkokiKontaktow();
     if (skoki.empty()) return Suma(0);
-    const Macierz& r = zbior.Polozenia();
     const Macierz& v = zbior.Predkosci();
-    skok_.setZero(D, r.cols());
-    dotknal_.assign(std::size_t(r.cols()), 0);
+    przed_ = zbior.Polozenia();
+    dotknal_.assign(zbior.LiczbaPunktow(), 0);
     Suma zmiana = Suma(0);
     for (const TSkokKontaktu<T, D>& s : skoki) {
-      if (przypiety_[s.indeks]) continue;  // the pin overrode the contact
       const Eigen::Index i = Eigen::Index(s.indeks);
       dotknal_[s.indeks] = 1;
-      skok_.col(i) += s.skokPolozenia;
-      const Wektor przed = v.col(i) - s.skokPredkosci;
+      przed_.col(i) -= s.skokPolozenia;
+      const Wektor vPrzed = v.col(i) - s.skokPredkosci;
       zmiana += Suma(zbior.Masa(s.indeks)) *
-                (Suma(v.col(i).squaredNorm()) - Suma(przed.squaredNorm())) / Suma(2);
-      zmiana -= Suma(zbior.Masa(s.indeks) * zbior.Grawitacja().dot(s.skokPolozenia));
+                (Suma(v.col(i).squaredNorm()) - Suma(vPrzed.squaredNorm())) / Suma(2);
     }
-    for (std::size_t s = 0; s < zbior.LiczbaSprezyn(); ++s) {
-      const TOpisSprezyny<T> opis = zbior.Sprezyna(s);
-      if (!dotknal_[opis.a] && !dotknal_[opis.b]) continue;
-      const Wektor d = r.col(opis.b) - r.col(opis.a);
-      const Wektor dPrzed = d - (skok_.col(Eigen::Index(opis.b)) - skok_.col(Eigen::Index(opis.a)));
-      zmiana += Suma(EnergiaSprezyny(d, opis.material)) - Suma(EnergiaSprezyny(dPrzed, opis.material));
-    }
-    for (std::size_t k = 0; k < zbior.LiczbaKotwic(); ++k) {
-      const TOpisKotwicy<T, D> kotwica = zbior.OpisKotwicy(k);
-      if (!dotknal_[kotwica.indeks]) continue;
-      const Wektor po = r.col(Eigen::Index(kotwica.indeks)) - kotwica.polozenie;
-      const Wektor przed = po - skok_.col(Eigen::Index(kotwica.indeks));
-      zmiana += Suma(kotwica.sztywnosc) *
-                (Suma(po.squaredNorm()) - Suma(przed.squaredNorm())) / Suma(2);
-    }
+    const TWyborPunktow dotkniete{dotknal_.data(), false};
+    const TChwila<T, D> po{zbior.Polozenia(), v, zbior.Czas(), zbior.Masy()};
+    const TChwila<T, D> przed{przed_, v, zbior.Czas(), zbior.Masy()};
+    zmiana += Potencjalna(zbior, po, dotkniete) - Potencjalna(zbior, przed, dotkniete);
     return -zmiana;
   }
 
-  /// Conservative forces (springs' elastic part, gravity, anchors) on every point, zero for
-  /// points that are not pinned [N]: only pinned columns are filled.
-  void SilyZachowawczePrzypietych(const Zbior& zbior, Macierz& sila) const {
-    const Macierz& r = zbior.Polozenia();
-    sila.setZero(D, r.cols());
+  /// Conservative forces (those of the set's own forces) on the pinned points [N]; the other
+  /// columns are zero.
+  void SilyZachowawczePrzypietych(const Zbior& zbior, const TChwila<T, D>& c, Macierz& sila) const {
+    sila.setZero(D, c.polozenie.cols());
     if (przypiete_.empty()) return;
-    for (std::size_t i : przypiete_) sila.col(Eigen::Index(i)) = zbior.Masa(i) * zbior.Grawitacja();
-    for (std::size_t s = 0; s < zbior.LiczbaSprezyn(); ++s) {
-      const TOpisSprezyny<T> opis = zbior.Sprezyna(s);
-      if (!przypiety_[opis.a] && !przypiety_[opis.b]) continue;
-      const Wektor f = SilaSprezyny(Wektor(r.col(opis.b) - r.col(opis.a)), Wektor::Zero(),
-                                    opis.material);
-      if (przypiety_[opis.a]) sila.col(Eigen::Index(opis.a)) += f;
-      if (przypiety_[opis.b]) sila.col(Eigen::Index(opis.b)) -= f;
-    }
-    for (std::size_t k = 0; k < zbior.LiczbaKotwic(); ++k) {
-      const TOpisKotwicy<T, D> kotwica = zbior.OpisKotwicy(k);
-      if (!przypiety_[kotwica.indeks]) continue;
-      sila.col(Eigen::Index(kotwica.indeks)) -=
-          kotwica.sztywnosc * (r.col(Eigen::Index(kotwica.indeks)) - kotwica.polozenie);
-    }
+    const TWyborPunktow przypiete{przypiety_.data(), false};
+    zbior.Sily().DlaKazdej([&](const auto& s) {
+      if (!s.zewnetrzna && s.Aktywna()) s.DodajSileZachowawcza(c, przypiete, sila);
+    });
   }
 
   /// Work of the pins over the last step: dK of the pinned points minus the work of the
   /// conservative forces on them, (F(t) + F(t + dt))/2 . dr [J]: the energy that the pins put
-  /// into K + U. Non-conservative forces on a pinned point (its dashpot ends, drag, grab, user
-  /// force) exchange energy with the pin only and appear in no term. Uses sila_ of the start and
-  /// refreshes it.
+  /// into K + U. Uses sila_ of the start and refreshes it.
   Suma PracaPrzypiec(const Zbior& zbior) {
     if (przypiete_.empty()) return Suma(0);
     const Macierz& r = zbior.Polozenia();
     const Macierz& v = zbior.Predkosci();
-    SilyZachowawczePrzypietych(zbior, silaNowa_);
+    SilyZachowawczePrzypietych(zbior, {r, v, zbior.Czas(), zbior.Masy()}, silaNowa_);
     Suma praca = Suma(0);
     if (sila_.cols() == r.cols()) {
       for (std::size_t i : przypiete_) {
@@ -315,32 +260,32 @@ class TBilansEnergii {
   }
 
   Suma NiedomkniecieSumy() const {
-    return energiaMechaniczna_ + rozproszonaSprezyny_ + rozproszonaOporem_ + rozproszonaKontaktami_ -
-           pracaZewnetrzna_ - pracaChwytu_ - pracaUzytkownika_ - pracaKinematyczna_ - pracaZmian_ -
-           energiaPoczatkowa_;
+    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ - pracaZewnetrzna_ - pracaKinematyczna_ -
+                pracaZmian_ - energiaPoczatkowa_;
+    for (std::size_t k = 0; k < Sily::kLiczba; ++k) suma += rozproszona_[k] - praca_[k];
+    return suma;
   }
 
   void Odswiez() {
     skladniki_.kinetyczna = T(kinetyczna_);
     skladniki_.potencjalna = T(potencjalna_);
-    skladniki_.rozproszonaSprezyny = T(rozproszonaSprezyny_);
-    skladniki_.rozproszonaOporem = T(rozproszonaOporem_);
+    for (std::size_t k = 0; k < Sily::kLiczba; ++k) {
+      skladniki_.rozproszonaSilami[k] = T(rozproszona_[k]);
+      skladniki_.pracaSil[k] = T(praca_[k]);
+    }
     skladniki_.rozproszonaKontaktami = T(rozproszonaKontaktami_);
     skladniki_.pracaZewnetrzna = T(pracaZewnetrzna_);
-    skladniki_.pracaChwytu = T(pracaChwytu_);
-    skladniki_.pracaUzytkownika = T(pracaUzytkownika_);
     skladniki_.pracaKinematyczna = T(pracaKinematyczna_);
     skladniki_.pracaZmian = T(pracaZmian_);
   }
 
-  TSkladnikiBilansu<T> skladniki_;
+  TSkladnikiBilansu<T, D> skladniki_;
   Suma energiaPoczatkowa_ = Suma(0), energiaMechaniczna_ = Suma(0);
   Suma kinetyczna_ = Suma(0), potencjalna_ = Suma(0);
-  Suma rozproszonaSprezyny_ = Suma(0), rozproszonaOporem_ = Suma(0), rozproszonaKontaktami_ = Suma(0);
-  Suma pracaZewnetrzna_ = Suma(0), pracaChwytu_ = Suma(0), pracaUzytkownika_ = Suma(0);
+  std::array<Suma, Sily::kLiczba> rozproszona_{}, praca_{};
+  Suma rozproszonaKontaktami_ = Suma(0), pracaZewnetrzna_ = Suma(0);
   Suma pracaKinematyczna_ = Suma(0), pracaZmian_ = Suma(0);
-  Moce moce_;
-  Macierz polozenie_, predkosc_, sila_, silaNowa_, skok_;
+  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_;
   T czas_ = T(0);
   std::size_t numerKroku_ = 0, liczbaPunktow_ = 0;
   std::vector<unsigned char> przypiety_, dotknal_;

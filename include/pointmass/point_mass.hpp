@@ -7,6 +7,7 @@
 
 #include "algorithm.hpp"
 #include "integrators.hpp"
+#include "steppers.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/validation.hpp"
@@ -16,7 +17,8 @@ namespace pointmass {
 /// A point mass (the article's TPunktMaterialny<T>) in D dimensions.
 ///
 /// Stepping is two-phase, as in the article: PrzygotujRuch(sila, krokCzasowy, algorytm) computes
-/// the next state from the force at the current state; WykonajRuch() commits it.
+/// the next state from the force at the current state; WykonajRuch() commits it. The article's
+/// PrzygotujRuch_Euler and PrzygotujRuch_Verlet run the phases of steppers.hpp, shared with the set.
 ///
 /// Instants. Polozenie() always belongs to Czas(). Predkosc() belongs to Czas() after Euler and
 /// Euler-Cromer steps. After Verlet and velocity-Verlet steps it is the half-step velocity
@@ -48,12 +50,15 @@ class TPunktMaterialny {
   }
 
   /// Computes the next state from sila [N], the force at the current state, over krokCzasowy
-  /// [s] > 0. Does not change the current state; a second call replaces the prepared one.
+  /// [s] > 0, with the steps of steppers.hpp. Does not change the current state; a second call
+  /// replaces the prepared one.
   void PrzygotujRuch(const Wektor& sila, T krokCzasowy, Algorytm algorytm) {
-    if (!detail::WymagajSkonczonej("TPunktMaterialny::PrzygotujRuch", "sila", sila) ||
-        !detail::WymagajDodatniej("TPunktMaterialny::PrzygotujRuch", "krokCzasowy", krokCzasowy) ||
-        !detail::WymagajAlgorytmu("TPunktMaterialny::PrzygotujRuch", algorytm))
+    constexpr const char* gdzie = "TPunktMaterialny::PrzygotujRuch";
+    if (!detail::WymagajSkonczonej(gdzie, "sila", sila) ||
+        !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
+        !detail::WymagajAlgorytmu(gdzie, algorytm))
       return;
+    przygotowanyKrok = T(0);
     const Wektor przyspieszenie = sila / masa;
     switch (algorytm) {
       case Algorytm::Euler: PrzygotujRuch_Euler(przyspieszenie, krokCzasowy); break;
@@ -134,34 +139,29 @@ class TPunktMaterialny {
     return v;
   }
 
+  // The article's Listing 2: one per algorithm, each a phase of steppers.hpp.
   void PrzygotujRuch_Euler(const Wektor& przyspieszenie, T krokCzasowy) {
-    calkowanie::Euler(polozenie, PredkoscSynchroniczna(przyspieszenie), przyspieszenie,
-                      krokCzasowy, nastepnePolozenie, nastepnaPredkosc);
+    kroki::PierwszegoRzedu(Algorytm::Euler, polozenie, PredkoscSynchroniczna(przyspieszenie),
+                           przyspieszenie, krokCzasowy, nastepnePolozenie, nastepnaPredkosc);
   }
-
   void PrzygotujRuch_EulerCromer(const Wektor& przyspieszenie, T krokCzasowy) {
-    calkowanie::EulerCromer(polozenie, PredkoscSynchroniczna(przyspieszenie), przyspieszenie,
-                            krokCzasowy, nastepnePolozenie, nastepnaPredkosc);
+    kroki::PierwszegoRzedu(Algorytm::EulerCromer, polozenie, PredkoscSynchroniczna(przyspieszenie),
+                           przyspieszenie, krokCzasowy, nastepnePolozenie, nastepnaPredkosc);
   }
-
   void PrzygotujRuch_Verlet(const Wektor& przyspieszenie, T krokCzasowy) {
-    if (historiaVerleta) {
-      calkowanie::VerletPolozenie(polozenie, poprzedniePolozenie, przyspieszenie, krokCzasowy,
-                                  krokPoprzedni, nastepnePolozenie);
-    } else {
-      Wektor start;
-      calkowanie::VerletPoczatek(polozenie, PredkoscSynchroniczna(przyspieszenie), przyspieszenie,
-                                 krokCzasowy, start);
-      calkowanie::VerletPolozenie(polozenie, start, przyspieszenie, krokCzasowy, krokCzasowy,
-                                  nastepnePolozenie);
-    }
-    nastepnaPredkosc = (nastepnePolozenie - polozenie) / krokCzasowy;  // v(t + dt/2)
+    OtworzKrok(Algorytm::Verlet, przyspieszenie, krokCzasowy);
   }
-
   void PrzygotujRuch_VelocityVerlet(const Wektor& przyspieszenie, T krokCzasowy) {
-    calkowanie::PolKopniecie(PredkoscSynchroniczna(przyspieszenie), przyspieszenie, krokCzasowy,
-                             nastepnaPredkosc);
-    calkowanie::Dryf(polozenie, nastepnaPredkosc, krokCzasowy, nastepnePolozenie);
+    OtworzKrok(Algorytm::VelocityVerlet, przyspieszenie, krokCzasowy);
+  }
+  /// The opening phase of a second-order step; its closing half kick waits for the next force.
+  void OtworzKrok(Algorytm algorytm, const Wektor& przyspieszenie, T krokCzasowy) {
+    const Wektor v = PredkoscSynchroniczna(przyspieszenie);
+    Wektor schowek;
+    const kroki::TStanKroku<Wektor> stan{polozenie, v, poprzedniePolozenie, nastepnePolozenie,
+                                         nastepnaPredkosc, schowek};
+    kroki::OtworzDrugiegoRzedu(algorytm, stan, przyspieszenie, przyspieszenie, krokCzasowy,
+                               krokPoprzedni, historiaVerleta, [](Wektor&) {}, [] {});
   }
 
   // The article's Listing 1.

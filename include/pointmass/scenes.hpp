@@ -1,12 +1,15 @@
 #pragma once
 /// \file
 /// Builders of the article's scenes, shared by tests, examples and benchmarks (as Box2D shares its
-/// scenes): the oscillator, the jelly cube, a rope (Lara Croft's braid) and a cloth.
+/// scenes): the oscillator, the jelly cube, a rope (Lara Croft's braid) and a cloth, and the
+/// scenarios built on them: the cube over a floor held by the mouse, the squashed spinning cube.
 
 #include <cstddef>
+#include <optional>
 
+#include "forces/spring.hpp"
+#include "plane_contact.hpp"
 #include "point_set.hpp"
-#include "spring.hpp"
 
 namespace pointmass::sceny {
 
@@ -23,7 +26,7 @@ TZbiorPunktowMaterialnych<T, D> Oscylator(T masa, T sztywnosc, const TWektor<T, 
 
 /// Settings of the jelly cube, SI units.
 template <typename T>
-struct UstawieniaKostki {
+struct TUstawieniaKostki {
   std::size_t liczbaNaKrawedz = 4;  ///< n: points per edge, n^3 points in all (n >= 2).
   T bok = T(1);                     ///< Edge length [m].
   T masaCalkowita = T(1);           ///< Mass of the whole cube [kg], shared equally.
@@ -41,7 +44,7 @@ inline std::size_t IndeksKostki(std::size_t n, std::size_t i, std::size_t j, std
 /// The jelly cube: an n x n x n lattice, every point joined to its 26 neighbours (edges, face
 /// diagonals, body diagonals; each pair once: 3n^2(n-1) + 6n(n-1)^2 + 4(n-1)^3 springs).
 template <typename T>
-TZbiorPunktowMaterialnych<T, 3> Kostka(const UstawieniaKostki<T>& u) {
+TZbiorPunktowMaterialnych<T, 3> Kostka(const TUstawieniaKostki<T>& u) {
   using Wektor = TWektor<T, 3>;
   TZbiorPunktowMaterialnych<T, 3> zbior;
   const std::size_t n = u.liczbaNaKrawedz;
@@ -81,7 +84,7 @@ TZbiorPunktowMaterialnych<T, 3> Kostka(const UstawieniaKostki<T>& u) {
 
 /// Settings of a rope (or a braid), SI units.
 template <typename T, int D = 3>
-struct UstawieniaLiny {
+struct TUstawieniaLiny {
   std::size_t liczbaPunktow = 20;  ///< Points along the rope (>= 2).
   T dlugosc = T(1);                ///< Rest length [m].
   T masaCalkowita = T(0.2);        ///< [kg].
@@ -94,7 +97,7 @@ struct UstawieniaLiny {
 
 /// A rope laid straight from its pinned first point, segment springs plus bending springs.
 template <typename T, int D = 3>
-TZbiorPunktowMaterialnych<T, D> Lina(const UstawieniaLiny<T, D>& u) {
+TZbiorPunktowMaterialnych<T, D> Lina(const TUstawieniaLiny<T, D>& u) {
   TZbiorPunktowMaterialnych<T, D> zbior;
   if (u.liczbaPunktow < 2) {
     detail::Odrzucono("sceny::Lina", "liczbaPunktow", u.liczbaPunktow, "must be >= 2");
@@ -119,7 +122,7 @@ TZbiorPunktowMaterialnych<T, D> Lina(const UstawieniaLiny<T, D>& u) {
 
 /// Settings of a cloth, SI units. It lies in the horizontal x-z plane at t = 0.
 template <typename T>
-struct UstawieniaTkaniny {
+struct TUstawieniaTkaniny {
   std::size_t liczbaX = 16, liczbaZ = 16;  ///< Points along x and z (each >= 2).
   T szerokosc = T(1), glebokosc = T(1);    ///< Extent along x and z [m].
   T masaCalkowita = T(0.5);                ///< [kg].
@@ -137,7 +140,7 @@ inline std::size_t IndeksTkaniny(std::size_t liczbaX, std::size_t i, std::size_t
 /// A cloth: a grid with structural, shear and bending springs, pinned at corners (0, 0) and
 /// (liczbaX - 1, 0).
 template <typename T>
-TZbiorPunktowMaterialnych<T, 3> Tkanina(const UstawieniaTkaniny<T>& u) {
+TZbiorPunktowMaterialnych<T, 3> Tkanina(const TUstawieniaTkaniny<T>& u) {
   using Wektor = TWektor<T, 3>;
   TZbiorPunktowMaterialnych<T, 3> zbior;
   if (u.liczbaX < 2 || u.liczbaZ < 2) {
@@ -168,6 +171,51 @@ TZbiorPunktowMaterialnych<T, 3> Tkanina(const UstawieniaTkaniny<T>& u) {
     }
   zbior.PrzypnijPunkt(IndeksTkaniny(nx, 0, 0));
   zbior.PrzypnijPunkt(IndeksTkaniny(nx, nx - 1, 0));
+  return zbior;
+}
+
+/// Index of the cube's top corner (n - 1, n - 1, n - 1), the one the mouse grabs.
+inline std::size_t NaroznikGornyKostki(std::size_t n) { return IndeksKostki(n, n - 1, n - 1, n - 1); }
+
+/// Settings of the jelly cube over a floor, SI units: the article's demo.
+template <typename T>
+struct TUstawieniaKostkiNadPodloga {
+  TUstawieniaKostki<T> kostka;  ///< The cube; put its centre above the floor.
+  TWektor<T, 3> grawitacja = TWektor<T, 3>(T(0), T(-9.81), T(0));  ///< g [m/s^2].
+  T oporLiniowy = T(0);         ///< Air drag gamma [N s/m].
+  std::optional<TPlaszczyzna<T, 3>> podloga = TPlaszczyzna<T, 3>{};  ///< The floor; none: nullopt.
+  /// The mouse's grab spring on the top corner, its target at the corner: k [N/m], c [N s/m];
+  /// k = 0: nothing is grabbed.
+  T sztywnoscChwytu = T(0), tlumienieChwytu = T(0);
+};
+
+/// The jelly cube under gravity and drag over a floor, optionally grabbed by its top corner.
+template <typename T>
+TZbiorPunktowMaterialnych<T, 3> KostkaNadPodloga(const TUstawieniaKostkiNadPodloga<T>& u) {
+  TZbiorPunktowMaterialnych<T, 3> zbior = Kostka(u.kostka);
+  zbior.UstawGrawitacje(u.grawitacja);
+  zbior.UstawOporLiniowy(u.oporLiniowy);
+  if (u.podloga) zbior.DodajPlaszczyzne(*u.podloga);
+  if (u.sztywnoscChwytu > T(0) && zbior.LiczbaPunktow() > 0) {
+    const std::size_t naroznik = NaroznikGornyKostki(u.kostka.liczbaNaKrawedz);
+    zbior.ChwycPunkt(naroznik, zbior.Polozenie(naroznik), u.sztywnoscChwytu, u.tlumienieChwytu);
+  }
+  return zbior;
+}
+
+/// The jelly cube squashed (each coordinate of every point scaled by skala) and spinning at omega
+/// [rad/s] about the origin: v = omega x r. With the undamped cube of default settings, the
+/// energy benchmark's test of energy and angular momentum.
+template <typename T>
+TZbiorPunktowMaterialnych<T, 3> WirujacaKostka(const TUstawieniaKostki<T>& u,
+                                               const TWektor<T, 3>& skala,
+                                               const TWektor<T, 3>& omega) {
+  TZbiorPunktowMaterialnych<T, 3> zbior = Kostka(u);
+  for (std::size_t i = 0; i < zbior.LiczbaPunktow(); ++i) {
+    const TWektor<T, 3> r = zbior.Polozenie(i).cwiseProduct(skala);
+    zbior.UstawPolozenie(i, r);
+    zbior.UstawPredkosc(i, omega.cross(r));
+  }
   return zbior;
 }
 

@@ -1,0 +1,261 @@
+#pragma once
+/// \file
+/// TPasmaSprezyn: how the springs of a set are laid out for its sweep, an object that owns its
+/// data, built explicitly from the springs, the number of materials and the number of points.
+///
+/// Each spring is oriented from its lower end a to its higher end b (exact: d -> -d flips the
+/// force bit for bit) and grouped by the block of kPunktyBloku = 64 lower ends it starts in. In a
+/// block, the springs that share the offset b - a and the material form a band (pasmo): a 64-bit
+/// mask of the lower ends that have such a spring, 16 bytes for up to 64 springs. A lattice
+/// numbered row by row (rope, cloth, jelly cube) is almost all bands: the cube has 13 a block, a
+/// quarter of a byte a spring. The springs that form no band (fewer than kTory alike in a block,
+/// duplicates, packets that would reach past the last point) stay in a list by lower end (CSR: a
+/// 32-bit higher end and an 8-bit material while there are at most 256 materials, else 32 bits).
+/// zasieg = max(b - a) is how far behind its front the sweep touches points.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace pointmass {
+
+/// How the springs of a set are laid out for its sweep (TZbiorPunktowMaterialnych::UkladSprezyn).
+/// Springs in bands are evaluated as whole SIMD packets straight from the state; the others are
+/// gathered one by one, several times slower. Number the points of a lattice row by row (as
+/// scenes.hpp does) and nearly every spring lands in a band.
+struct TUkladSprezyn {
+  std::size_t pasma = 0;  ///< Bands: a 64-point block's springs of one offset and material.
+  std::size_t sprezynyWPasmach = 0;   ///< Springs evaluated in bands.
+  std::size_t sprezynyPozostale = 0;  ///< Springs gathered one by one.
+  std::size_t bajtySprezyn = 0;  ///< Bytes of the layout a sweep reads (bands, list, offsets) [B].
+};
+
+namespace detail {
+
+/// Grows v's capacity to at least n, geometrically (so that repeated calls cost O(1) amortised).
+template <typename W>
+void Rezerwuj(W& v, std::size_t n) {
+  if (v.capacity() < n) v.reserve(std::max(n, 2 * v.capacity()));
+}
+
+class TPasmaSprezyn {
+ public:
+  static constexpr std::size_t kPunktyBloku = 64;  ///< Lower ends finished together.
+  static constexpr int kTory = 16;                 ///< Lanes of a SIMD packet of a band.
+  static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
+  static constexpr int kKandydaci = 32;  ///< Distinct (offset, material) pairs a block may band.
+
+  /// The springs of one block that share offset and material: bit j of maska is lower end q0 + j.
+  struct TPasmo {
+    std::uint64_t maska;
+    std::uint32_t przesuniecie;  ///< b - a.
+    std::uint32_t material;
+  };
+
+  TPasmaSprezyn() = default;
+  /// A copy keeps the room reserved for its source, so that a copied set's first step does not
+  /// allocate either.
+  TPasmaSprezyn(const TPasmaSprezyn& inny) : TPasmaSprezyn() { *this = inny; }
+  TPasmaSprezyn& operator=(const TPasmaSprezyn& inny) {
+    if (this == &inny) return *this;
+    TPasmaSprezyn kopia;
+    kopia.Rezerwuj(inny.rezerwa_[0], inny.rezerwa_[1], inny.rezerwa_[2]);
+    kopia.Kopiuj(inny);
+    return *this = std::move(kopia);
+  }
+  TPasmaSprezyn(TPasmaSprezyn&&) noexcept = default;
+  TPasmaSprezyn& operator=(TPasmaSprezyn&&) noexcept = default;
+
+  /// Room for the layout of this many springs, points and materials: Zbuduj then allocates
+  /// nothing (the set reserves while building, so that no step allocates).
+  void Rezerwuj(std::size_t sprezyny, std::size_t punkty, std::size_t materialy) {
+    rezerwa_ = {std::max(rezerwa_[0], sprezyny), std::max(rezerwa_[1], punkty),
+                std::max(rezerwa_[2], materialy)};
+    const std::size_t bloki = (punkty + kPunktyBloku - 1) / kPunktyBloku;
+    detail::Rezerwuj(pierwsza_, punkty + 1);
+    detail::Rezerwuj(drugiKoniec_, sprezyny);
+    detail::Rezerwuj(pasma_, sprezyny / std::size_t(kTory) + 1);
+    detail::Rezerwuj(pasmoBloku_, bloki + 1);
+    detail::Rezerwuj(sprezynyPrzedBlokiem_, bloki + 1);
+    if (materialy <= kMaterialyWaskie) {
+      detail::Rezerwuj(materialWaski_, sprezyny);
+    } else {
+      detail::Rezerwuj(materialSzeroki_, sprezyny);
+    }
+  }
+
+  /// Builds the layout: a stable counting sort by lower end, then per block the bands and the
+  /// rest compacted in place; O(springs + points). Sprezyna has ends a, b and a material index.
+  template <typename Sprezyna>
+  void Zbuduj(const std::vector<Sprezyna>& sprezyny, std::size_t liczbaMaterialow,
+              std::size_t liczbaPunktow) {
+    Rezerwuj(sprezyny.size(), liczbaPunktow, liczbaMaterialow);
+    n_ = liczbaPunktow;
+    waskie_ = liczbaMaterialow <= kMaterialyWaskie;
+    pierwsza_.assign(n_ + 1, 0);
+    drugiKoniec_.resize(sprezyny.size());
+    if (waskie_) {
+      materialWaski_.resize(sprezyny.size());
+    } else {
+      materialSzeroki_.resize(sprezyny.size());
+    }
+    pasma_.resize(sprezyny.size() / std::size_t(kTory) + 1);
+    pasmoBloku_.resize(LiczbaBlokow() + 1);
+    sprezynyPrzedBlokiem_.resize(LiczbaBlokow() + 1);
+    std::uint32_t* pierwsza = pierwsza_.data();
+    for (const Sprezyna& s : sprezyny) ++pierwsza[std::min(s.a, s.b)];
+    std::uint32_t suma = 0;
+    for (std::size_t p = 0; p < n_; ++p) {
+      suma += pierwsza[p];
+      pierwsza[p] = suma;  // end of group p; the pass below turns it into its start
+    }
+    pierwsza[n_] = suma;
+    zasieg_ = 0;
+    for (std::size_t i = sprezyny.size(); i-- > 0;) {
+      const Sprezyna& s = sprezyny[i];
+      const std::uint32_t dolny = std::min(s.a, s.b), gorny = std::max(s.a, s.b);
+      const std::uint32_t pozycja = --pierwsza[dolny];
+      drugiKoniec_[pozycja] = gorny;
+      UstawMaterial(pozycja, s.material);
+      zasieg_ = std::max<std::size_t>(zasieg_, gorny - dolny);
+    }
+    std::size_t liczbaPasm = 0, zapis = 0;
+    for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
+      pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
+      sprezynyPrzedBlokiem_[blok] = pierwsza[std::min(n_, blok * kPunktyBloku)];
+      if (blok < bloki) UlozBlok(blok, liczbaPasm, zapis);
+    }
+    pierwsza[n_] = std::uint32_t(zapis);
+    liczbaSprezyn_ = sprezyny.size();
+  }
+
+  std::size_t LiczbaPunktow() const { return n_; }
+  std::size_t LiczbaBlokow() const { return (n_ + kPunktyBloku - 1) / kPunktyBloku; }
+  std::size_t Zasieg() const { return zasieg_; }
+  bool Waskie() const { return waskie_; }
+  /// The bands of block `blok`: [Pasma(blok), Pasma(blok + 1)).
+  const TPasmo* Pasma(std::size_t blok) const { return pasma_.data() + pasmoBloku_[blok]; }
+  /// The listed springs of lower end a: higher ends DrugiKoniec()[s] for s in
+  /// [Pierwsza()[a], Pierwsza()[a + 1]), materials MaterialyWaskie() or MaterialySzerokie().
+  const std::uint32_t* Pierwsza() const { return pierwsza_.data(); }
+  const std::uint32_t* DrugiKoniec() const { return drugiKoniec_.data(); }
+  const std::uint8_t* MaterialyWaskie() const { return materialWaski_.data(); }
+  const std::uint32_t* MaterialySzerokie() const { return materialSzeroki_.data(); }
+  /// Springs whose lower end lies before block `blok` (the thread partition's work measure).
+  std::size_t SprezynyPrzedBlokiem(std::size_t blok) const { return sprezynyPrzedBlokiem_[blok]; }
+
+  TUkladSprezyn Opis() const {
+    TUkladSprezyn u;
+    const std::size_t bloki = LiczbaBlokow();
+    u.pasma = pasmoBloku_.empty() ? 0 : pasmoBloku_[bloki];
+    u.sprezynyPozostale = pierwsza_.empty() ? 0 : pierwsza_[n_];
+    u.sprezynyWPasmach = liczbaSprezyn_ - u.sprezynyPozostale;
+    const std::size_t materialu = waskie_ ? 1 : 4;
+    u.bajtySprezyn = u.pasma * sizeof(TPasmo) + u.sprezynyPozostale * (4 + materialu) +
+                     (n_ + 1) * 4 + (bloki + 1) * 4;
+    return u;
+  }
+
+ private:
+  void Kopiuj(const TPasmaSprezyn& inny) {
+    n_ = inny.n_, zasieg_ = inny.zasieg_, liczbaSprezyn_ = inny.liczbaSprezyn_;
+    waskie_ = inny.waskie_;
+    pierwsza_.assign(inny.pierwsza_.begin(), inny.pierwsza_.end());
+    drugiKoniec_.assign(inny.drugiKoniec_.begin(), inny.drugiKoniec_.end());
+    materialSzeroki_.assign(inny.materialSzeroki_.begin(), inny.materialSzeroki_.end());
+    materialWaski_.assign(inny.materialWaski_.begin(), inny.materialWaski_.end());
+    pasma_.assign(inny.pasma_.begin(), inny.pasma_.end());
+    pasmoBloku_.assign(inny.pasmoBloku_.begin(), inny.pasmoBloku_.end());
+    sprezynyPrzedBlokiem_.assign(inny.sprezynyPrzedBlokiem_.begin(), inny.sprezynyPrzedBlokiem_.end());
+  }
+
+  void UstawMaterial(std::size_t pozycja, std::uint32_t material) {
+    if (waskie_) {
+      materialWaski_[pozycja] = static_cast<std::uint8_t>(material);
+    } else {
+      materialSzeroki_[pozycja] = material;
+    }
+  }
+  std::uint32_t Material(std::size_t s) const {
+    return waskie_ ? std::uint32_t(materialWaski_[s]) : materialSzeroki_[s];
+  }
+
+  static int Bity(std::uint64_t x) {
+    int liczba = 0;
+    for (; x; x &= x - 1) ++liczba;
+    return liczba;
+  }
+
+  /// One block of Zbuduj: finds its bands (at least kTory springs alike whose packets stay inside
+  /// the set) and moves its other springs down to zapis in the list.
+  void UlozBlok(std::size_t blok, std::size_t& liczbaPasm, std::size_t& zapis) {
+    struct Kandydat {
+      std::uint32_t przesuniecie, material;
+      std::uint64_t maska, wolne;  ///< wolne: bits not yet claimed by a spring.
+    };
+    constexpr std::uint64_t kBityPakietu =
+        kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
+    std::array<Kandydat, kKandydaci> kandydaci;
+    int liczba = 0;
+    const std::size_t q0 = blok * kPunktyBloku, q1 = std::min(n_, q0 + kPunktyBloku);
+    std::uint32_t* pierwsza = pierwsza_.data();
+    const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t m) -> Kandydat* {
+      for (int i = 0; i < liczba; ++i) {
+        Kandydat& k = kandydaci[std::size_t(i)];
+        if (k.przesuniecie == przesuniecie && k.material == m) return &k;
+      }
+      return nullptr;
+    };
+    for (std::size_t a = q0; a < q1; ++a) {
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const std::uint32_t przesuniecie = drugiKoniec_[s] - std::uint32_t(a), m = Material(s);
+        Kandydat* k = znajdz(przesuniecie, m);
+        if (!k && liczba < kKandydaci)
+          k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, m, 0, 0});
+        if (k) k->maska |= std::uint64_t(1) << (a - q0);
+      }
+    }
+    for (int i = 0; i < liczba; ++i) {
+      Kandydat& k = kandydaci[std::size_t(i)];
+      for (std::size_t c = 0; c < kPunktyBloku; c += std::size_t(kTory))
+        if (q0 + c + std::size_t(kTory) + k.przesuniecie > n_) k.maska &= ~(kBityPakietu << c);
+      if (Bity(k.maska) < kTory) k.maska = 0;
+      k.wolne = k.maska;
+      if (k.maska) pasma_[liczbaPasm++] = {k.maska, k.przesuniecie, k.material};
+    }
+    for (std::size_t a = q0; a < q1; ++a) {
+      const std::uint32_t od = pierwsza[a], doS = pierwsza[a + 1];
+      pierwsza[a] = std::uint32_t(zapis);
+      for (std::uint32_t s = od; s < doS; ++s) {
+        const std::uint32_t m = Material(s);
+        Kandydat* k = znajdz(drugiKoniec_[s] - std::uint32_t(a), m);
+        const std::uint64_t bit = std::uint64_t(1) << (a - q0);
+        if (k && (k->wolne & bit)) {
+          k->wolne &= ~bit;  // this spring is the band's; a duplicate stays in the list
+          continue;
+        }
+        drugiKoniec_[zapis] = drugiKoniec_[s];
+        UstawMaterial(zapis, m);
+        ++zapis;
+      }
+    }
+  }
+
+  std::array<std::size_t, 3> rezerwa_{};  ///< Springs, points, materials reserved for.
+  std::size_t n_ = 0, zasieg_ = 0, liczbaSprezyn_ = 0;
+  bool waskie_ = true;
+  std::vector<std::uint32_t> pierwsza_{0}, drugiKoniec_, materialSzeroki_;
+  std::vector<std::uint8_t> materialWaski_;
+  std::vector<TPasmo> pasma_;  ///< Capacity springs / kTory + 1: a band holds at least kTory.
+  std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
+};
+
+}  // namespace detail
+}  // namespace pointmass

@@ -1,0 +1,258 @@
+#pragma once
+/// \file
+/// The fast force sweep of a set: the springs of a TPasmaSprezyn layout as SIMD packets (bands)
+/// and gathered packets (the list), fused with the point forces, block by block. Its plain twin,
+/// which the tests hold it to, is reference_sweep.hpp.
+///
+/// A band is evaluated kTory lower ends at a time straight from the rows of r and v (the state is
+/// row-major): no gather, no index. Listed springs are gathered kZebrane at a time.
+///
+/// Determinism. A part of the work is a contiguous range of points [p0, p1) on the block grid. It
+/// starts the forces of its points, then walks the blocks of lower ends from p0 - zasieg to p1 in
+/// the one fixed order (per block: its bands packet by packet, then its listed springs) and adds
+/// each spring onto those of its ends that it owns (a spring across two ranges is computed by
+/// both). Each spring's force is the same whatever lane it takes, so every point receives the same
+/// terms in the same order whatever the number of parts: the same bits on 1, 2 or 64 threads.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include <Eigen/Core>
+
+#include "../forces/force.hpp"
+#include "../forces/spring.hpp"
+#include "spring_layout.hpp"
+
+namespace pointmass::detail {
+
+using TPasmo = TPasmaSprezyn::TPasmo;
+constexpr int kTory = TPasmaSprezyn::kTory;
+constexpr std::size_t kPunktyBloku = TPasmaSprezyn::kPunktyBloku;
+
+/// kTory lanes of one coordinate of a packet.
+template <typename T>
+using TPakiet = Eigen::Array<T, kTory, 1>;
+template <typename T>
+using TOsiemTorow = Eigen::Array<T, 8, 1>;
+
+/// Row m of the table is 1 in the lanes whose bit is set in m: which of 8 lanes hold a spring.
+template <typename T>
+const std::array<std::array<T, 8>, 256>& TablicaTorow() {
+  static const std::array<std::array<T, 8>, 256> tabela = [] {
+    std::array<std::array<T, 8>, 256> t{};
+    for (unsigned m = 0; m < 256; ++m)
+      for (unsigned j = 0; j < 8; ++j) t[m][j] = T((m >> j) & 1u);
+    return t;
+  }();
+  return tabela;
+}
+
+/// Rows of a D x N row-major matrix: row w holds coordinate w of every point.
+template <typename Wsk, int D, typename M>
+std::array<Wsk, D> Wiersze(M& m) {
+  std::array<Wsk, D> wiersze;
+  for (int w = 0; w < D; ++w) wiersze[std::size_t(w)] = m.data() + Eigen::Index(w) * m.cols();
+  return wiersze;
+}
+
+/// The bands of the block at q0 on the force rows fw, packet by packet. wlasny: its lower ends
+/// are this part's [p0, p1); otherwise only its higher ends there are updated. One compiled copy
+/// serves every sweep (not inlined): one arithmetic path for every spring, and a small build.
+template <typename T, int D>
+EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn& uklad, const TMaterialSprezyny<T>* tabela,
+                                  const std::array<const T*, D>& rw,
+                                  const std::array<const T*, D>& vw, const std::array<T*, D>& fw,
+                                  std::size_t q0, std::size_t p0, std::size_t p1, bool wlasny) {
+  using Pakiet = TPakiet<T>;
+  using Mapa = Eigen::Map<Pakiet>;
+  using StalaMapa = Eigen::Map<const Pakiet>;
+  constexpr std::uint64_t kBityPakietu =
+      kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
+  const auto& tory = TablicaTorow<T>();
+  const std::size_t blok = q0 / kPunktyBloku;
+  const TPasmo* pierwszePasmo = uklad.Pasma(blok);
+  const TPasmo* ostatniePasmo = uklad.Pasma(blok + 1);
+  if (pierwszePasmo == ostatniePasmo) return;
+  for (std::size_t c = 0; c < kPunktyBloku; c += std::size_t(kTory)) {
+    const std::size_t a = q0 + c;
+    Pakiet sumaDolnych[D];
+    for (Pakiet& s : sumaDolnych) s.setZero();
+    bool sa = false;
+    for (const TPasmo* e = pierwszePasmo; e != ostatniePasmo; ++e) {
+      const std::uint64_t bity = (e->maska >> c) & kBityPakietu;
+      const std::size_t b = a + e->przesuniecie;
+      if (!bity || b + std::size_t(kTory) <= p0) continue;
+      Pakiet d[D], dv[D];
+      for (std::size_t w = 0; w < std::size_t(D); ++w) {
+        d[w] = StalaMapa(rw[w] + b) - StalaMapa(rw[w] + a);
+        dv[w] = StalaMapa(vw[w] + b) - StalaMapa(vw[w] + a);
+      }
+      const TMaterialSprezyny<T>& m = tabela[e->material];
+      const T kL = m.sztywnosc * m.dlugoscSwobodna;
+      // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
+      // exact, as s is finite for every finite state.
+      Pakiet s = MnoznikSilySprezyny(d, dv, m.sztywnosc, kL, m.tlumienie);
+      if (bity != kBityPakietu) {
+        Pakiet maska;
+        for (int g = 0; g < kTory / 8; ++g)
+          maska.template segment<8>(8 * g) =
+              Eigen::Map<const TOsiemTorow<T>>(tory[(bity >> (8 * g)) & 0xffu].data());
+        s *= maska;
+      }
+      // Higher ends: a partly owned packet goes through a copy. The products and their two sums
+      // sit in one basic block on both paths, so that a compiler contracting them into FMAs
+      // (GCC's default) does so on both alike: the same bits on any number of threads.
+      const bool cale = b >= p0 && b + std::size_t(kTory) <= p1;
+      for (std::size_t w = 0; w < std::size_t(D); ++w) {
+        Pakiet wyzsze;
+        if (cale) {
+          wyzsze = StalaMapa(fw[w] + b);
+        } else {
+          for (std::size_t j = 0; j < std::size_t(kTory); ++j)
+            wyzsze(Eigen::Index(j)) = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
+        }
+        const Pakiet f = s * d[w];
+        sumaDolnych[w] += f;
+        wyzsze -= f;
+        if (cale) {
+          Mapa(fw[w] + b) = wyzsze;
+        } else {
+          for (std::size_t j = 0; j < std::size_t(kTory); ++j)
+            if (b + j >= p0 && b + j < p1) fw[w][b + j] = wyzsze(Eigen::Index(j));
+        }
+      }
+      sa = true;
+    }
+    if (wlasny && sa)
+      for (std::size_t w = 0; w < std::size_t(D); ++w) Mapa(fw[w] + a) += sumaDolnych[w];
+  }
+}
+
+/// Listed springs gathered for one SIMD evaluation: end indices, d = r_b - r_a, dv = v_b - v_a
+/// and the material of each lane; after Oblicz(), d holds the force f on the lower end.
+template <typename T, int D>
+struct TZebraneSprezyny {
+  static constexpr int kZebrane = 64;
+  using Tablica = Eigen::Array<T, kZebrane, 1>;
+  std::array<std::uint32_t, kZebrane> dolny, gorny;
+  Tablica d[D], dv[D], k, kL, c;
+  int liczba = 0;
+
+  /// spring.hpp's MnoznikSilySprezyny on all lanes at once (unused lanes are padded so that every
+  /// spring takes the same vector path, whatever its lane: part of the determinism).
+  void Oblicz() {
+    for (int j = liczba; j < kZebrane; ++j) {
+      for (int w = 0; w < D; ++w) d[w](j) = dv[w](j) = T(w == 0);
+      k(j) = kL(j) = c(j) = T(0);
+    }
+    const Tablica s = MnoznikSilySprezyny(d, dv, k, kL, c);
+    for (int w = 0; w < D; ++w) d[w] *= s;
+  }
+};
+
+/// The sweep over points [p0, p1) with the list's materials of type M (8 or 32 bits).
+template <typename M, typename T, int D, typename Sily, typename Koniec>
+void PrzemiatajZ(const M* material, const TPasmaSprezyn& uklad, const Sily& sily,
+                 const TChwila<T, D>& chwila, TMacierz<T, D>& sila, std::size_t p0,
+                 std::size_t p1, Koniec& koniec) {
+  if (p0 >= p1) return;
+  using Sprezyny = TSprezyny<T, D>;
+  const std::uint32_t* pierwsza = uklad.Pierwsza();
+  const std::uint32_t* drugi = uklad.DrugiKoniec();
+  const TMaterialSprezyny<T>* tabela = sily.template Pobierz<Sprezyny>().Materialy().data();
+  const std::array<const T*, D> rw = Wiersze<const T*, D>(chwila.polozenie);
+  const std::array<const T*, D> vw = Wiersze<const T*, D>(chwila.predkosc);
+  const std::array<T*, D> fw = Wiersze<T*, D>(sila);
+  const std::size_t zasieg = uklad.Zasieg(), n = uklad.LiczbaPunktow();
+  std::size_t zaczete = p0;  // the forces of [p0, zaczete) are started
+  TZebraneSprezyny<T, D> zebrane;
+
+  // Adds the evaluated listed springs onto the ends this part owns (all of them for one part).
+  const auto dodaj = [&](bool sprawdzaj) {
+    zebrane.Oblicz();
+    for (int j = 0; j < zebrane.liczba; ++j) {
+      const std::size_t a = zebrane.dolny[std::size_t(j)], b = zebrane.gorny[std::size_t(j)];
+      if (!sprawdzaj || a >= p0) {
+        for (int w = 0; w < D; ++w) fw[std::size_t(w)][a] += zebrane.d[w](j);
+      }
+      if (!sprawdzaj || (b >= p0 && b < p1)) {
+        for (int w = 0; w < D; ++w) fw[std::size_t(w)][b] -= zebrane.d[w](j);
+      }
+    }
+    zebrane.liczba = 0;
+  };
+  // Gathers the listed springs of lower ends [q0, q1) (only those reaching p0 or beyond).
+  const auto zbierz = [&](std::size_t q0, std::size_t q1, bool sprawdzaj) {
+    for (std::size_t a = q0; a < q1; ++a) {
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const std::uint32_t b = drugi[s];
+        if (sprawdzaj && b < p0) continue;
+        const int j = zebrane.liczba++;
+        zebrane.dolny[std::size_t(j)] = std::uint32_t(a);
+        zebrane.gorny[std::size_t(j)] = b;
+        for (std::size_t w = 0; w < std::size_t(D); ++w) {
+          zebrane.d[w](j) = rw[w][b] - rw[w][a];
+          zebrane.dv[w](j) = vw[w][b] - vw[w][a];
+        }
+        const TMaterialSprezyny<T>& m = tabela[material[s]];
+        zebrane.k(j) = m.sztywnosc;
+        zebrane.kL(j) = m.sztywnosc * m.dlugoscSwobodna;
+        zebrane.c(j) = m.tlumienie;
+        if (zebrane.liczba == TZebraneSprezyny<T, D>::kZebrane) dodaj(sprawdzaj);
+      }
+    }
+  };
+  // Starts the forces of points up to q1: zero, then the point forces before the springs.
+  const auto zacznij = [&](std::size_t q1) {
+    if (q1 <= zaczete) return;
+    const Eigen::Index q0 = Eigen::Index(zaczete), liczba = Eigen::Index(q1 - zaczete);
+    for (int d = 0; d < D; ++d) sila.row(d).segment(q0, liczba).setZero();
+    sily.template DlaPrzed<Sprezyny>([&](const auto& s) {
+      if (s.Aktywna()) s.DodajSily(chwila, q0, liczba, sila);
+    });
+    zaczete = q1;
+  };
+
+  // Blocks of lower ends below p0 whose springs reach into this part.
+  const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
+  zacznij(std::min(p1, p0 + zasieg));
+  for (std::size_t q0 = poczatek / kPunktyBloku * kPunktyBloku; q0 < p0; q0 += kPunktyBloku) {
+    PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, false);
+    zbierz(std::max(q0, poczatek), q0 + kPunktyBloku, true);
+    dodaj(true);
+  }
+  for (std::size_t q0 = p0; q0 < p1; q0 += kPunktyBloku) {
+    const std::size_t q1 = std::min(p1, q0 + kPunktyBloku);
+    zacznij(std::min(p1, q1 + zasieg));
+    PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, true);
+    // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
+    const bool sprawdzaj = p1 < n && q1 + zasieg > p1;
+    zbierz(q0, q1, sprawdzaj);
+    dodaj(sprawdzaj);
+    // The point forces after the springs; then the block is final.
+    sily.template DlaPo<Sprezyny>([&](const auto& s) {
+      if (s.Aktywna()) s.DodajSily(chwila, Eigen::Index(q0), Eigen::Index(q1 - q0), sila);
+    });
+    koniec(Eigen::Index(q0), Eigen::Index(q1 - q0));
+  }
+}
+
+/// Every force of `sily` at `chwila` on points [p0, p1) into sila, with the springs laid out by
+/// `uklad`; koniec(q0, n) is called on each block [q0, q0 + n) as soon as its forces are final.
+template <typename T, int D, typename Sily, typename Koniec>
+void Przemiataj(const TPasmaSprezyn& uklad, const Sily& sily, const TChwila<T, D>& chwila,
+                TMacierz<T, D>& sila, std::size_t p0, std::size_t p1, Koniec&& koniec) {
+  if (uklad.Waskie()) {
+    PrzemiatajZ(uklad.MaterialyWaskie(), uklad, sily, chwila, sila, p0, p1, koniec);
+  } else {
+    PrzemiatajZ(uklad.MaterialySzerokie(), uklad, sily, chwila, sila, p0, p1, koniec);
+  }
+}
+
+}  // namespace pointmass::detail

@@ -1,0 +1,224 @@
+#pragma once
+/// \file
+/// The damped spring of the article (the bond between two Goo balls, an edge of the jelly cube):
+/// Hooke's harmonic force, eq. (5), along the spring's axis plus a dashpot on the relative
+/// velocity. The law once (SilaSprezyny, its packet form MnoznikSilySprezyny, EnergiaSprezyny),
+/// and TSprezyny, the springs of a set as one force.
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <map>
+#include <tuple>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "force.hpp"
+
+namespace pointmass {
+
+/// Parameters shared by many springs (the speed of the set comes from sharing them).
+template <typename T>
+struct TMaterialSprezyny {
+  T sztywnosc = T(0);        ///< Stiffness k [N/m].
+  T tlumienie = T(0);        ///< Damping coefficient c [N s/m]; independent of the time step.
+  T dlugoscSwobodna = T(0);  ///< Rest length L [m].
+};
+
+/// Description of one spring of a set, as returned by TZbiorPunktowMaterialnych::Sprezyna.
+template <typename T>
+struct TOpisSprezyny {
+  std::size_t a = 0;              ///< First end (point index).
+  std::size_t b = 0;              ///< Second end (point index).
+  TMaterialSprezyny<T> material;  ///< k [N/m], c [N s/m], L [m].
+};
+
+/// Damped spring force on end i, Hooke plus dashpot along the axis:
+/// F_i = (k (|d| - L) + c (v_j - v_i) . u) u,  d = r_j - r_i,  u = d/|d|  [N];  F_j = -F_i.
+/// Coincident ends have no axis and get zero force, never NaN.
+template <typename T, typename Dd, typename Dv>
+Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<Dd>& d,
+                                                        const Eigen::MatrixBase<Dv>& dv,
+                                                        const TMaterialSprezyny<T>& material) {
+  using Wektor = Eigen::Matrix<T, Dd::RowsAtCompileTime, 1>;
+  const T dlugosc = d.norm();
+  if (!(dlugosc > T(0))) return Wektor::Zero(d.rows());
+  const Wektor os = d / dlugosc;
+  const T sila = material.sztywnosc * (dlugosc - material.dlugoscSwobodna) +
+                 material.tlumienie * dv.dot(os);
+  return sila * os;
+}
+
+/// The same force in the form a set evaluates on packets of springs (A: an Eigen array, one lane
+/// a spring; d, dv: its D coordinates): F_i = s d with
+/// s = k - k L/|d| + c (dv . d)/|d|^2  [N/m],
+/// one reciprocal square root and no division. |d|^2 is clamped to the smallest normal number,
+/// which keeps 1/|d| finite, so coincident ends get exactly zero force. k, kL = k L and c are
+/// scalars or arrays of lanes.
+template <typename A, std::size_t D, typename K, typename C>
+EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], const K& k,
+                                          const K& kL, const C& c) {
+  using T = typename A::Scalar;
+  A kwadrat = d[0].square();
+  A rzut = dv[0] * d[0];
+  for (std::size_t w = 1; w < D; ++w) {
+    kwadrat += d[w].square();
+    rzut += dv[w] * d[w];
+  }
+  const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+  return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
+}
+
+/// Elastic energy of a spring stretched to length |d|: U = k (|d| - L)^2 / 2 [J].
+template <typename T, typename Dd>
+T EnergiaSprezyny(const Eigen::MatrixBase<Dd>& d, const TMaterialSprezyny<T>& material) {
+  const T wydluzenie = d.norm() - material.dlugoscSwobodna;
+  return material.sztywnosc * wydluzenie * wydluzenie / T(2);
+}
+
+/// Reduced mass of two points, m1 m2 / (m1 + m2) [kg]: the mass that oscillates on their spring.
+template <typename T>
+T MasaZredukowana(T masa1, T masa2) {
+  return masa1 * masa2 / (masa1 + masa2);
+}
+
+/// Damping coefficient for a fraction zeta of critical damping of a spring k between points of
+/// reduced mass mRed: c = 2 zeta sqrt(k mRed) [N s/m]. zeta = 1 is critical, < 1 oscillates.
+template <typename T>
+T TlumienieWzgledne(T sztywnosc, T masaZredukowana, T zeta) {
+  return T(2) * zeta * std::sqrt(sztywnosc * masaZredukowana);
+}
+
+/// The springs of a set as one force: the sum of SilaSprezyny over every spring. Materials
+/// (k, c, L) are shared by the springs that have equal ones. Per spring s between a and b:
+/// stiffness K_s = k (u u^T + (1 - L/|d|) (I - u u^T)) (the transverse term is negative while the
+/// spring is compressed), damping C_s = c u u^T, both acting on x_a - x_b.
+template <typename T, int D = 3>
+class TSprezyny {
+ public:
+  /// One spring: its ends and its material's index.
+  struct TSprezyna {
+    std::uint32_t a, b, material;
+  };
+
+  static constexpr bool zewnetrzna = false;
+  bool Aktywna() const { return !sprezyny_.empty(); }
+  bool TylkoJedenWatek() const { return false; }
+
+  std::size_t Liczba() const { return sprezyny_.size(); }
+  const std::vector<TSprezyna>& Lista() const { return sprezyny_; }
+  const std::vector<TMaterialSprezyny<T>>& Materialy() const { return materialy_; }
+  TOpisSprezyny<T> Opis(std::size_t s) const {
+    return {sprezyny_[s].a, sprezyny_[s].b, materialy_[sprezyny_[s].material]};
+  }
+
+  /// Adds a spring between points a != b (checked by the caller); returns its index.
+  std::size_t Dodaj(std::size_t a, std::size_t b, const TMaterialSprezyny<T>& m) {
+    // Room first, so that nothing below can fail half way.
+    if (sprezyny_.size() == sprezyny_.capacity()) sprezyny_.reserve(2 * sprezyny_.size() + 1);
+    if (materialy_.size() == materialy_.capacity()) materialy_.reserve(2 * materialy_.size() + 1);
+    const auto [pozycja, nowy] = indeksMaterialu_.try_emplace(
+        std::make_tuple(m.sztywnosc, m.tlumienie, m.dlugoscSwobodna), std::uint32_t(materialy_.size()));
+    if (nowy) materialy_.push_back(m);
+    sprezyny_.push_back({std::uint32_t(a), std::uint32_t(b), pozycja->second});
+    return sprezyny_.size() - 1;
+  }
+
+  /// The plain loop: each spring once, in the order added (the reference of the fast sweep).
+  void DodajSily(const TChwila<T, D>& c, Eigen::Index q0, Eigen::Index n,
+                 TMacierz<T, D>& sila) const {
+    for (const TSprezyna& s : sprezyny_) {
+      const Eigen::Index a = s.a, b = s.b;
+      const bool maA = a >= q0 && a < q0 + n, maB = b >= q0 && b < q0 + n;
+      if (!maA && !maB) continue;
+      const TWektor<T, D> f =
+          SilaSprezyny(TWektor<T, D>(c.polozenie.col(b) - c.polozenie.col(a)),
+                       TWektor<T, D>(c.predkosc.col(b) - c.predkosc.col(a)), materialy_[s.material]);
+      if (maA) sila.col(a) += f;
+      if (maB) sila.col(b) -= f;
+    }
+  }
+
+  template <typename S>
+  S EnergiaPotencjalna(const TChwila<T, D>& c, TWyborPunktow wybor) const {
+    S suma = S(0);
+    for (const TSprezyna& s : sprezyny_)
+      if (wybor(s.a) || wybor(s.b))
+        suma += S(EnergiaSprezyny(c.polozenie.col(s.b) - c.polozenie.col(s.a), materialy_[s.material]));
+    return suma;
+  }
+
+  void DodajSileZachowawcza(const TChwila<T, D>& c, TWyborPunktow wybor,
+                            TMacierz<T, D>& sila) const {
+    for (const TSprezyna& s : sprezyny_) {
+      if (!wybor(s.a) && !wybor(s.b)) continue;
+      const TWektor<T, D> f = SilaSprezyny(TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
+                                           TWektor<T, D>::Zero(), materialy_[s.material]);
+      if (wybor(s.a)) sila.col(s.a) += f;
+      if (wybor(s.b)) sila.col(s.b) -= f;
+    }
+  }
+
+  /// The dashpots' power: -(F . v) summed over the ends that are chosen (a dashpot with a pinned
+  /// end counts on its free end only, negative while a moving pin drags through it).
+  template <typename S>
+  TMoc<S> Moc(const TChwila<T, D>& c, TWyborPunktow wolne) const {
+    TMoc<S> moc;
+    for (const TSprezyna& s : sprezyny_) {
+      const TMaterialSprezyny<T>& m = materialy_[s.material];
+      if (!(m.tlumienie > T(0))) continue;
+      const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
+      const T dlugosc = d.norm();
+      if (!(dlugosc > T(0))) continue;
+      const TWektor<T, D> os = d / dlugosc;
+      const T sila = m.tlumienie * (c.predkosc.col(s.b) - c.predkosc.col(s.a)).dot(os);
+      if (wolne(s.a)) moc.rozproszona -= S(sila * os.dot(c.predkosc.col(s.a)));
+      if (wolne(s.b)) moc.rozproszona += S(sila * os.dot(c.predkosc.col(s.b)));
+    }
+    return moc;
+  }
+
+  void DodajSztywnoscPunktow(TWiersz<T>& sztywnosc, TWiersz<T>& tlumienie) const {
+    for (const TSprezyna& s : sprezyny_) {
+      const TMaterialSprezyny<T>& m = materialy_[s.material];
+      sztywnosc(s.a) += T(2) * m.sztywnosc;
+      sztywnosc(s.b) += T(2) * m.sztywnosc;
+      tlumienie(s.a) += T(2) * m.tlumienie;
+      tlumienie(s.b) += T(2) * m.tlumienie;
+    }
+  }
+  void DodajIloczynSztywnosci(const TChwila<T, D>& c, const TMacierz<T, D>& x,
+                              TMacierz<T, D>& y) const {
+    Iloczyn(c, x, y, true);
+  }
+  void DodajIloczynTlumienia(const TChwila<T, D>& c, const TMacierz<T, D>& x,
+                             TMacierz<T, D>& y) const {
+    Iloczyn(c, x, y, false);
+  }
+
+ private:
+  void Iloczyn(const TChwila<T, D>& c, const TMacierz<T, D>& x, TMacierz<T, D>& y,
+               bool sztywnosc) const {
+    for (const TSprezyna& s : sprezyny_) {
+      const TMaterialSprezyny<T>& m = materialy_[s.material];
+      const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
+      const T dlugosc = d.norm();
+      if (!(dlugosc > T(0))) continue;
+      const TWektor<T, D> os = d / dlugosc, dx = x.col(s.a) - x.col(s.b);
+      const TWektor<T, D> wzdluz = os * os.dot(dx);
+      const TWektor<T, D> k = sztywnosc ? TWektor<T, D>(m.sztywnosc * (wzdluz + (T(1) - m.dlugoscSwobodna / dlugosc) *
+                                                                          (dx - wzdluz)))
+                                        : TWektor<T, D>(m.tlumienie * wzdluz);
+      y.col(s.a) += k;
+      y.col(s.b) -= k;
+    }
+  }
+
+  std::vector<TSprezyna> sprezyny_;
+  std::vector<TMaterialSprezyny<T>> materialy_;
+  std::map<std::tuple<T, T, T>, std::uint32_t> indeksMaterialu_;
+};
+
+}  // namespace pointmass

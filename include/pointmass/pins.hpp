@@ -1,0 +1,80 @@
+#pragma once
+/// \file
+/// Kinematic points: pinned where they are, or moved along a path by the game (a hand, a hook, the
+/// head a braid hangs from). The one place where such points move during a step.
+
+#include <cstddef>
+#include <functional>
+#include <utility>
+#include <vector>
+
+#include "forces/force.hpp"
+#include "types.hpp"
+
+namespace pointmass {
+
+/// The pins of a set. A pinned point follows r(t) = sciezka(t) (or stays where it was pinned);
+/// over a step it moves to r(t + dt) with its mean velocity (r(t + dt) - r(t)) / dt. The set gives
+/// it zero inverse mass, so that no formula moves it and forces act on it without effect; the
+/// forces it exerts on its neighbours are those of its path.
+template <typename T, int D = 3>
+class TPrzypiecia {
+ public:
+  using Wektor = TWektor<T, D>;
+  using Sciezka = std::function<Wektor(T czas)>;
+
+  /// Room for n points (the new ones free).
+  void ZmienLiczbePunktow(std::size_t n) { przypiety_.resize(n, 0); }
+
+  bool CzyPrzypiety(std::size_t i) const { return przypiety_[i] != 0; }
+  bool Puste() const { return lista_.empty(); }
+  /// One flag a point: 1 when pinned.
+  const std::vector<unsigned char>& Maska() const { return przypiety_; }
+  /// The free points, and the pinned ones, as selections for sums over points.
+  TWyborPunktow Wolne() const { return {przypiety_.data(), true}; }
+  TWyborPunktow Przypiete() const { return {przypiety_.data(), false}; }
+  std::vector<std::size_t> Indeksy() const {
+    std::vector<std::size_t> indeksy;
+    for (const Przypiecie& p : lista_) indeksy.push_back(p.indeks);
+    return indeksy;
+  }
+
+  /// Pins point i at `polozenie`, or on sciezka when it is set (replacing an earlier pin of i).
+  void Przypnij(std::size_t i, Sciezka sciezka, const Wektor& polozenie) {
+    if (lista_.size() == lista_.capacity()) lista_.reserve(2 * lista_.size() + 1);
+    Odepnij(i);
+    lista_.push_back({i, std::move(sciezka), polozenie});
+    przypiety_[i] = 1;
+  }
+  void Odepnij(std::size_t i) {
+    std::size_t zostaje = 0;
+    for (Przypiecie& p : lista_)
+      if (p.indeks != i) lista_[zostaje++] = std::move(p);
+    lista_.resize(zostaje);
+    przypiety_[i] = 0;
+  }
+
+  /// The kinematic points' part of a prepared step to time czasNastepny = t + dt [s]: each takes
+  /// r(t + dt) on its path and the velocity (r(t + dt) - r(t)) / dt.
+  template <typename M>
+  void UstawNastepne(T czasNastepny, T dt, const M& polozenie, M& nastepnePolozenie,
+                     M& nastepnaPredkosc) const {
+    for (const Przypiecie& p : lista_) {
+      const Eigen::Index i = Eigen::Index(p.indeks);
+      const Wektor cel = p.sciezka ? p.sciezka(czasNastepny) : p.polozenie;
+      nastepnePolozenie.col(i) = cel;
+      nastepnaPredkosc.col(i) = (cel - polozenie.col(i)) / dt;
+    }
+  }
+
+ private:
+  struct Przypiecie {
+    std::size_t indeks;
+    Sciezka sciezka;  ///< Empty: fixed at polozenie.
+    Wektor polozenie;
+  };
+  std::vector<Przypiecie> lista_;
+  std::vector<unsigned char> przypiety_;  ///< One flag a point.
+};
+
+}  // namespace pointmass

@@ -1,0 +1,120 @@
+#pragma once
+/// \file
+/// The step of each algorithm, written once over the formulas of integrators.hpp. Three users share
+/// it: TPunktMaterialny (one point, the caller's force), TZbiorPunktowMaterialnych (a set, its own
+/// forces) and the stability estimate's step map (stability.hpp), so that what the estimate
+/// analyses is exactly what the set runs.
+///
+/// A step has up to three phases:
+///  1. first order: r(t+dt), v(t+dt) from a(t) (PierwszegoRzedu);
+///  2. second order, opening: r(t+dt) and the half-step velocity v(t+dt/2) from a(t)
+///     (OtworzDrugiegoRzedu);
+///  3. second order, closing: v(t+dt) = v(t+dt/2) + a(t+dt) dt/2 (calkowanie::PolKopniecie).
+/// A point closes a step at its next PrzygotujRuch, when the caller brings a(t+dt); a set and the
+/// step map run all phases in one call of PrzygotujKrok, over a system (the concept below).
+
+#include <Eigen/Core>
+
+#include "algorithm.hpp"
+#include "integrators.hpp"
+
+namespace pointmass::kroki {
+
+/// The matrices a step reads and writes, one column per point (a D-vector for one point).
+template <typename M>
+struct TStanKroku {
+  const M& polozenie;            ///< r(t) [m].
+  const M& predkosc;             ///< v(t) [m/s].
+  const M& poprzedniePolozenie;  ///< r(t - dtPoprzedni) [m]: Verlet's history.
+  M& nastepnePolozenie;          ///< r(t + dt) [m], prepared.
+  M& nastepnaPredkosc;           ///< v(t + dt) [m/s], prepared (v(t + dt/2) between phases 2 and 3).
+  M& schowek;                    ///< Scratch: Verlet's start, then the predicted velocity.
+};
+
+/// Phase 1: Euler, eqs. (11) and (13), or Euler-Cromer, eq. (14), on a block of columns.
+template <typename R, typename V, typename A, typename RN, typename VN, typename T>
+void PierwszegoRzedu(Algorytm algorytm, const Eigen::MatrixBase<R>& r,
+                     const Eigen::MatrixBase<V>& v, const Eigen::MatrixBase<A>& a, T dt,
+                     Eigen::MatrixBase<RN>& rNastepne, Eigen::MatrixBase<VN>& vNastepne) {
+  if (algorytm == Algorytm::Euler) {
+    calkowanie::Euler(r, v, a, dt, rNastepne, vNastepne);
+  } else {
+    calkowanie::EulerCromer(r, v, a, dt, rNastepne, vNastepne);
+  }
+}
+
+/// Phase 2: r(t+dt) and v(t+dt/2) from a(t).
+///  - Verlet, eq. (15), from its history (historia) or, without one, from its second-order start;
+///    its history integrates aStanu, the acceleration of the state; dodajZewnetrzne(r(t+dt)) then
+///    adds the drift a_z dt^2/2 of a one-step force, which acts over this step alone. The
+///    half-step velocity is (r(t+dt) - r(t)) / dt.
+///  - velocity Verlet: v(t+dt/2) = v(t) + a dt/2, r(t+dt) = r(t) + v(t+dt/2) dt, with a = aStanu
+///    plus the one-step force.
+/// poPolozeniu() runs as soon as r(t+dt) is known: kinematic points take their path there, so
+/// that the half-step velocity and every later force see it.
+template <typename M, typename A, typename AS, typename T, typename Zewnetrzne, typename Po>
+void OtworzDrugiegoRzedu(Algorytm algorytm, const TStanKroku<M>& s, const A& a, const AS& aStanu,
+                         T dt, T dtPoprzedni, bool historia, Zewnetrzne&& dodajZewnetrzne,
+                         Po&& poPolozeniu) {
+  if (algorytm == Algorytm::Verlet) {
+    if (historia) {
+      calkowanie::VerletPolozenie(s.polozenie, s.poprzedniePolozenie, aStanu, dt, dtPoprzedni,
+                                  s.nastepnePolozenie);
+    } else {
+      calkowanie::VerletPoczatek(s.polozenie, s.predkosc, aStanu, dt, s.schowek);
+      calkowanie::VerletPolozenie(s.polozenie, s.schowek, aStanu, dt, dt, s.nastepnePolozenie);
+    }
+    dodajZewnetrzne(s.nastepnePolozenie);
+    poPolozeniu();
+    calkowanie::VerletPredkoscPolKroku(s.polozenie, s.nastepnePolozenie, dt, s.nastepnaPredkosc);
+  } else {
+    calkowanie::PolKopniecie(s.predkosc, a, dt, s.nastepnaPredkosc);
+    calkowanie::Dryf(s.polozenie, s.nastepnaPredkosc, dt, s.nastepnePolozenie);
+    poPolozeniu();
+  }
+}
+
+/// All phases of one step of `algorytm` over dt [s] on a system u, which provides:
+///  - Stan(): the TStanKroku of its matrices; KrokPoprzedni() [s], HistoriaVerleta();
+///  - PrzyspieszeniaTeraz(dalej): a(t) at the current state (the one-step force included), handed
+///    over block by block as dalej(q0, n, a) for columns q0 .. q0 + n - 1, every column once and in
+///    order, each block as soon as it is final (a set fuses its force sweep with the formula);
+///  - PrzygotujPrzyspieszenieTeraz(), then PrzyspieszenieTeraz() and PrzyspieszenieStanuTeraz():
+///    a(t) with and without the one-step force as whole expressions (second order: a set keeps
+///    a(t) from the previous step, so that a step evaluates its forces once);
+///  - DodajDryfZewnetrzny(r, dt): the drift of the one-step force (Verlet);
+///  - PrzyspieszeniaPotem(r, v, dt, dalej): a(t+dt) at the prepared position and the predicted
+///    velocity v(t+dt/2) + a(t) dt/2 (damping at the end of the step sees it: Groot and Warren's
+///    lambda = 1/2), block by block as above;
+///  - Kinematyka(dt): kinematic points (pins, paths) take r(t+dt) and their velocity over the
+///    step, the one place they are moved; they have zero inverse mass, so no formula moves them;
+///  - Kontakty(): contact resolution on the prepared state.
+template <typename Uklad, typename T>
+void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
+  const auto s = u.Stan();
+  if (!CzyDrugiegoRzedu(algorytm)) {
+    u.PrzyspieszeniaTeraz([&](Eigen::Index q0, Eigen::Index n, const auto& a) {
+      auto rN = s.nastepnePolozenie.middleCols(q0, n);
+      auto vN = s.nastepnaPredkosc.middleCols(q0, n);
+      PierwszegoRzedu(algorytm, s.polozenie.middleCols(q0, n), s.predkosc.middleCols(q0, n), a,
+                      dt, rN, vN);
+    });
+    u.Kinematyka(dt);
+    u.Kontakty();
+    return;
+  }
+  u.PrzygotujPrzyspieszenieTeraz();
+  OtworzDrugiegoRzedu(
+      algorytm, s, u.PrzyspieszenieTeraz(), u.PrzyspieszenieStanuTeraz(), dt, u.KrokPoprzedni(),
+      u.HistoriaVerleta(), [&](auto& r) { u.DodajDryfZewnetrzny(r, dt); },
+      [&] { u.Kinematyka(dt); });
+  u.Kontakty();
+  calkowanie::PolKopniecie(s.nastepnaPredkosc, u.PrzyspieszenieTeraz(), dt, s.schowek);
+  u.PrzyspieszeniaPotem(s.nastepnePolozenie, s.schowek, dt,
+                        [&](Eigen::Index q0, Eigen::Index n, const auto& aNastepne) {
+                          auto vN = s.nastepnaPredkosc.middleCols(q0, n);
+                          calkowanie::PolKopniecie(vN, aNastepne, dt, vN);
+                        });
+}
+
+}  // namespace pointmass::kroki
