@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "types.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/validation.hpp"
 
 namespace pointmass {
 
@@ -19,6 +21,15 @@ struct TPlaszczyzna {
   TWektor<T, D> normalna = TWektor<T, D>::UnitY();  ///< Unit normal towards the free side.
   T restytucja = T(0.3);  ///< Coefficient of restitution e in [0, 1]: -v_n after / v_n before.
   T tarcie = T(0.5);      ///< Coulomb friction coefficient mu >= 0.
+
+  /// Its parameters at the boundary: false after reporting the bad one.
+  bool Sprawdz(const char* gdzie) const {
+    return detail::WymagajSkonczonej(gdzie, "punkt", punkt) &&
+           detail::WymagajSkonczonej(gdzie, "normalna", normalna) &&
+           detail::WymagajDodatniej(gdzie, "|normalna|", normalna.norm()) &&
+           detail::WymagajPrzedzialu(gdzie, "restytucja", restytucja, T(0), T(1)) &&
+           detail::WymagajNieujemnej(gdzie, "tarcie", tarcie);
+  }
 };
 
 /// What contact resolution did to one point in a step (recorded when the set is asked to, for the

@@ -1,9 +1,9 @@
 #pragma once
 /// \file
 /// TZbiorPunktowMaterialnych: a set of point masses joined by damped springs (the article's elastic
-/// cube), stored as structure-of-arrays Eigen matrices and stepped with the steps of steppers.hpp.
-/// Its forces are the registered ones (forces/forces.hpp); its sweep evaluates them
-/// (detail/spring_sweep.hpp); docs/architecture.md follows one step through the layers.
+/// cube): what builds and steps it. Its state and queries are TStanZbioru (set_state.hpp), its
+/// forces the registered ones (forces/forces.hpp), its step the one of steppers.hpp, evaluated by
+/// its sweep (detail/sweep.hpp); docs/architecture.md follows one step through the layers.
 
 #include <cstddef>
 #include <limits>
@@ -17,24 +17,14 @@
 #include "forces/forces.hpp"
 #include "pins.hpp"
 #include "plane_contact.hpp"
-#include "stability.hpp"
+#include "set_state.hpp"
 #include "steppers.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
-#include "detail/partition.hpp"
-#include "detail/reference_sweep.hpp"
-#include "detail/spring_layout.hpp"
-#include "detail/spring_sweep.hpp"
-#include "detail/thread_pool.hpp"
+#include "detail/set_points.hpp"
 #include "detail/validation.hpp"
 
 namespace pointmass {
-
-/// What the set can tell about its own health without throwing (MuJoCo-style warnings).
-struct TDiagnoza {
-  bool stanSkonczony = true;            ///< Every position and velocity is finite.
-  bool krokWGranicyStabilnosci = true;  ///< The last dt is within GranicaStabilnosci(its algorithm).
-};
 
 /// A set of point masses (the article's TZbiorPunktowMaterialnych<T>) in D dimensions.
 ///
@@ -45,16 +35,19 @@ struct TDiagnoza {
 /// Instants. After every WykonajRuch(), positions, velocities and time belong to one instant for
 /// all four algorithms, so energies and momenta are always of one instant.
 template <typename T, int D = 3>
-class TZbiorPunktowMaterialnych {
-  static_assert(D == 2 || D == 3, "pointmass supports 2-D and 3-D");
+class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
+  using Stan = TStanZbioru<T, D>;
+  using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
+  using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
+  using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
+  using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
+  using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
+  using Stan::Sprezyny, Stan::Teraz;
 
  public:
-  using Skalar = T;
-  using Wektor = TWektor<T, D>;
-  using Macierz = TMacierz<T, D>;
-  using SilaUzytkownika = typename TSilaUzytkownika<T, D>::Funkcja;
+  using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika;
   using Sciezka = typename TPrzypiecia<T, D>::Sciezka;
-  static constexpr int Wymiar = D;
+  using Stan::LiczbaPunktow, Stan::LiczbaSprezyn, Stan::Sila, Stan::OpisChwytu;
   /// Returned by DodajPunkt and DodajSprezyne when the call was rejected (only possible when a
   /// -fno-exceptions handler returns).
   static constexpr std::size_t NiepoprawnyIndeks = std::numeric_limits<std::size_t>::max();
@@ -86,10 +79,10 @@ class TZbiorPunktowMaterialnych {
         !detail::WymagajNieujemnej(gdzie, "tlumienie", tlumienie) ||
         !detail::WymagajNieujemnej(gdzie, "dlugoscSwobodna", dlugoscSwobodna))
       return NiepoprawnyIndeks;
-    uklad_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
+    przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
     const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(
         a, b, TMaterialSprezyny<T>{sztywnosc, tlumienie, dlugoscSwobodna});
-    ukladAktualny_ = false;
+    przemiatanie_.Zmieniono();
     Zmieniono();
     return s;
   }
@@ -100,12 +93,6 @@ class TZbiorPunktowMaterialnych {
   void UstawSile(S<T, D> sila) {
     UstawSileZ("TZbiorPunktowMaterialnych::UstawSile", std::move(sila));
   }
-  /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
-  template <template <typename, int> class S>
-  const S<T, D>& Sila() const { return sily_.template Pobierz<S<T, D>>(); }
-  /// Every registered force, for code that loops over them (the energy ledger).
-  const TSilyZbioru<T, D>& Sily() const { return sily_; }
-
   /// Uniform gravitational acceleration g [m/s^2], eq. (4): F = m g on every point. Default 0.
   void UstawGrawitacje(const Wektor& grawitacja) {
     UstawSileZ("TZbiorPunktowMaterialnych::UstawGrawitacje", TGrawitacja<T, D>{grawitacja});
@@ -116,7 +103,7 @@ class TZbiorPunktowMaterialnych {
   }
   /// The article's harmonic force, eq. (5), towards an anchor: F = -k (r_i - r0) [N].
   void DodajKotwice(std::size_t indeks, T sztywnosc, const Wektor& polozenieKotwicy) {
-    TKotwice<T, D> kotwice = Sila<TKotwice>();
+    TKotwice<T, D> kotwice = sily_.template Pobierz<TKotwice<T, D>>();
     kotwice.kotwice.push_back({indeks, sztywnosc, polozenieKotwicy});
     UstawSileZ("TZbiorPunktowMaterialnych::DodajKotwice", std::move(kotwice));
   }
@@ -144,10 +131,6 @@ class TZbiorPunktowMaterialnych {
   }
   /// Releases the grabbed point (nothing happens when none is grabbed).
   void PuscPunkt() { UstawSileZ("TZbiorPunktowMaterialnych::PuscPunkt", TChwyt<T, D>{}); }
-  bool CzyChwycony() const { return Sila<TChwyt>().opis.has_value(); }
-  /// The grab spring, or nullopt when nothing is grabbed.
-  const std::optional<TOpisChwytu<T, D>>& OpisChwytu() const { return Sila<TChwyt>().opis; }
-
   /// Adds sila [N] to point indeks for the next step only (constant over it), then it is cleared.
   void DodajSileZewnetrzna(std::size_t indeks, const Wektor& sila) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSileZewnetrzna";
@@ -179,14 +162,7 @@ class TZbiorPunktowMaterialnych {
   }
   /// Adds a contact plane (see plane_contact.hpp); its normal is normalised here.
   void DodajPlaszczyzne(const TPlaszczyzna<T, D>& plaszczyzna) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajPlaszczyzne";
-    if (!detail::WymagajSkonczonej(gdzie, "punkt", plaszczyzna.punkt) ||
-        !detail::WymagajSkonczonej(gdzie, "normalna", plaszczyzna.normalna) ||
-        !detail::WymagajDodatniej(gdzie, "|normalna|", plaszczyzna.normalna.norm()) ||
-        !detail::WymagajPrzedzialu(gdzie, "restytucja", plaszczyzna.restytucja, T(0), T(1)) ||
-        !detail::WymagajNieujemnej(gdzie, "tarcie", plaszczyzna.tarcie))
-      return;
-    plaszczyzny_.reserve(plaszczyzny_.size() + 1);
+    if (!plaszczyzna.Sprawdz("TZbiorPunktowMaterialnych::DodajPlaszczyzne")) return;
     plaszczyzny_.push_back(plaszczyzna);
     plaszczyzny_.back().normalna.normalize();
     przygotowany_ = false;
@@ -212,10 +188,7 @@ class TZbiorPunktowMaterialnych {
     if (!detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
         !detail::WymagajAlgorytmu(gdzie, algorytm))
       return;
-    if (!ukladAktualny_) {
-      uklad_.Zbuduj(Sprezyny().Lista(), Sprezyny().Materialy().size(), LiczbaPunktow());
-      ukladAktualny_ = true;
-    }
+    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
     UkladKroku u{*this};
     kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
     przygotowany_ = true;
@@ -240,7 +213,11 @@ class TZbiorPunktowMaterialnych {
     if (drugiegoRzedu) p_.sila.swap(p_.nastepnaSila);
     silaAktualna_ = drugiegoRzedu;
     historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet;
-    if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna())) OdnowHistorieVerleta();
+    if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
+      kroki::OdnowHistorieVerleta(p_.polozenie, p_.predkosc, p_.sila, p_.odwrotnaMasa, przygotowanyKrok_,
+                                  p_.poprzedniePolozenie, [&](Eigen::Index i) {
+                                    return p_.kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
+                                  });
     zewnetrzna_.Wyczysc();
     krokPoprzedni_ = przygotowanyKrok_;
     ostatniAlgorytm_ = przygotowanyAlgorytm_;
@@ -263,138 +240,15 @@ class TZbiorPunktowMaterialnych {
     if (!detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
                                    double(liczba), 1.0, 64.0))
       return;
-    pula_.Ustaw(liczba);
+    przemiatanie_.UstawLiczbeWatkow(liczba);
   }
-  std::size_t LiczbaWatkow() const { return pula_.Liczba(); }  ///< Set by UstawLiczbeWatkow.
   /// Evaluates every force with the plain reference loop (detail/reference_sweep.hpp): several
   /// times slower, equal to rounding; a debugging aid. On by default when POINTMASS_REFERENCE_SWEEP
   /// is defined.
-  void UstawPrzemiatanieReferencyjne(bool referencyjne) { referencyjne_ = referencyjne; }
-
-  // ---- State --------------------------------------------------------------------------------
-
-  std::size_t LiczbaPunktow() const { return std::size_t(p_.polozenie.cols()); }
-  std::size_t LiczbaSprezyn() const { return Sprezyny().Liczba(); }
-  Wektor Polozenie(std::size_t i) const { return p_.polozenie.col(Sprawdzony(i)); }  ///< [m]
-  Wektor Predkosc(std::size_t i) const { return p_.predkosc.col(Sprawdzony(i)); }    ///< [m/s]
-  T Masa(std::size_t i) const { return p_.masa(Sprawdzony(i)); }                     ///< [kg]
-  const Macierz& Polozenia() const { return p_.polozenie; }  ///< All positions, a column each [m].
-  const Macierz& Predkosci() const { return p_.predkosc; }   ///< All velocities [m/s].
-  const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
-  T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
-  std::size_t NumerKroku() const { return numerKroku_; }
-  const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
-  T OporLiniowy() const { return Sila<TOporLiniowy>().wspolczynnik; }  ///< gamma [N s/m].
-  const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return Sila<TSilaUzytkownika>().funkcja; }
-  std::size_t LiczbaKotwic() const { return Sila<TKotwice>().kotwice.size(); }
-  TKotwica<T, D> OpisKotwicy(std::size_t k) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OpisKotwicy", "k", k, LiczbaKotwic()))
-      return {};
-    return Sila<TKotwice>().kotwice[k];
-  }
-  /// Points that touched a plane in the last step.
-  std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }
-  /// Indices of the pinned points (fixed or on a path).
-  std::vector<std::size_t> PunktyPrzypiete() const { return przypiecia_.Indeksy(); }
-  /// Work [J] of the one-step external forces on the free points over the last committed step,
-  /// F . (r(t+dt) - r(t)) (exact for a force constant over the step).
-  T PracaSilZewnetrznychKroku() const { return pracaZewnetrznaKroku_; }
-  /// Turns on (or off) the record of what contact resolution does to each touching free point,
-  /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra work.
-  void UstawZapisKontaktow(bool zapisuj) {
-    zapisKontaktow_ = zapisuj;
-    skokiKontaktow_.clear();
-  }
-  const std::vector<TSkokKontaktu<T, D>>& SkokiKontaktow() const { return skokiKontaktow_; }
-
-  TOpisSprezyny<T> Sprezyna(std::size_t s) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
-      return {};
-    return Sprezyny().Opis(s);
-  }
-  /// Current length |r_b - r_a| of spring s [m].
-  T DlugoscSprezyny(std::size_t s) const {
-    const TOpisSprezyny<T> opis = Sprezyna(s);
-    return (p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a))).norm();
-  }
-  /// The sweep's spring layout: of the last step, or what the next step will build.
-  TUkladSprezyn UkladSprezyn() const {
-    if (ukladAktualny_) return uklad_.Opis();
-    detail::TPasmaSprezyn uklad;
-    uklad.Zbuduj(Sprezyny().Lista(), Sprezyny().Materialy().size(), LiczbaPunktow());
-    return uklad.Opis();
+  void UstawPrzemiatanieReferencyjne(bool referencyjne) {
+    przemiatanie_.UstawReferencyjne(referencyjne);
   }
 
-  // ---- Diagnostics (all at the instant Czas(); const, safe to call from several threads) ----
-
-  /// K = sum m v^2 / 2 [J].
-  T EnergiaKinetyczna() const {
-    return (p_.predkosc.colwise().squaredNorm().array() * p_.masa).sum() / T(2);
-  }
-  T EnergiaPotencjalnaSprezyn() const { return Energia<TSprezyny>(); }     ///< sum k (|d| - L)^2 / 2 [J]
-  T EnergiaPotencjalnaGrawitacji() const { return Energia<TGrawitacja>(); }  ///< -sum m g . r [J]
-  T EnergiaPotencjalnaKotwic() const { return Energia<TKotwice>(); }       ///< sum k |r - r0|^2 / 2 [J]
-  T EnergiaPotencjalnaChwytu() const { return Energia<TChwyt>(); }         ///< k |r - cel|^2 / 2 [J]
-  /// The potential energy of every force that has one [J]; a user force has none known to the set.
-  T EnergiaPotencjalna() const {
-    T suma = T(0);
-    sily_.DlaKazdej([&](const auto& s) { suma += s.template EnergiaPotencjalna<T>(Teraz(), {}); });
-    return suma;
-  }
-  T EnergiaCalkowita() const { return EnergiaKinetyczna() + EnergiaPotencjalna(); }  ///< [J]
-  /// Momentum p = sum m v [kg m/s].
-  Wektor Ped() const { return p_.predkosc * p_.masa.matrix().transpose(); }
-  /// Angular momentum about the origin, L = sum m r x v [kg m^2/s] (z only in 2-D).
-  TMomentPedu<T, D> MomentPedu() const {
-    TMomentPedu<T, D> suma = TMomentPedu<T, D>::Zero();
-    for (Eigen::Index i = 0; i < p_.polozenie.cols(); ++i)
-      suma += p_.masa(i) * Iloczyn<T, D>(p_.polozenie.col(i), p_.predkosc.col(i));
-    return suma;
-  }
-  /// Centre of mass [m].
-  Wektor SrodekMasy() const { return p_.polozenie * p_.masa.matrix().transpose() / p_.masa.sum(); }
-
-  /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded when
-  /// nothing is damped: dt < 2 / w_max with Gershgorin's bound w_max^2 <= max_i k_i / m_i, k_i the
-  /// forces' stiffness row sums (2 sum_springs k + anchors + grab). Conservative without damping
-  /// (exact for one spring or one anchor); damping lowers the Verlets' limit below it, which
-  /// GranicaStabilnosci takes into account. Infinite for a set without stiffness.
-  T MaksymalnyStabilnyKrokBezTlumienia() const {
-    const T omega2 = Gershgorin(SumyNaPunktach().first);
-    return omega2 > T(0) ? T(2) / std::sqrt(omega2) : std::numeric_limits<T>::infinity();
-  }
-  /// The sharp stability limit of `algorytm` at the current state, with damping (stability.hpp).
-  TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const;
-  /// GranicaStabilnosci(algorytm).krok [s].
-  T MaksymalnyStabilnyKrok(Algorytm algorytm) const { return GranicaStabilnosci(algorytm).krok; }
-
-  /// Health of the state and of the last step (computed on request, never during a step).
-  TDiagnoza Diagnoza() const {
-    TDiagnoza d;
-    d.stanSkonczony = p_.polozenie.allFinite() && p_.predkosc.allFinite();
-    d.krokWGranicyStabilnosci =
-        numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
-    return d;
-  }
-
-  /// Every registered force [N] on every point at state (r, v, t), without the one-step external
-  /// forces: the forces a step evaluates (with the layout of the last step, or the reference loop
-  /// before the first step after building).
-  void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::ObliczSily";
-    if (std::size_t(r.cols()) != LiczbaPunktow() || v.cols() != r.cols()) {
-      detail::Odrzucono(gdzie, "r.cols(), v.cols()", r.cols() + v.cols(),
-                        "must both equal LiczbaPunktow()");
-      return;
-    }
-    sila.resize(D, r.cols());
-    const TChwila<T, D> chwila{r, v, t, p_.masa};
-    if (ukladAktualny_ && !referencyjne_) {
-      detail::Przemiataj(uklad_, sily_, chwila, sila, 0, LiczbaPunktow(), [](Eigen::Index, Eigen::Index) {});
-    } else {
-      detail::PrzemiatajReferencyjnie(sily_, chwila, sila);
-    }
-  }
 
  private:
   template <typename S>
@@ -419,8 +273,8 @@ class TZbiorPunktowMaterialnych {
       return NiepoprawnyIndeks;
     const std::size_t n = LiczbaPunktow(), k = std::size_t(masy.size());
     // All or nothing: everything that allocates is built aside first.
-    uklad_.Rezerwuj(LiczbaSprezyn(), n + k, Sprezyny().Materialy().size());
-    Punkty nowe = p_.Powiekszone(masy, polozenia, predkosci);
+    przemiatanie_.Rezerwuj(LiczbaSprezyn(), n + k, Sprezyny().Materialy().size());
+    detail::TPunktyZbioru<T, D> nowe = p_.Powiekszone(masy, polozenia, predkosci);
     TSilaZewnetrzna<T, D> zewnetrzna = zewnetrzna_;
     zewnetrzna.ZmienLiczbePunktow(Eigen::Index(n + k));
     TPrzypiecia<T, D> przypiecia = przypiecia_;
@@ -428,45 +282,10 @@ class TZbiorPunktowMaterialnych {
     p_ = std::move(nowe);
     zewnetrzna_ = std::move(zewnetrzna);
     przypiecia_ = std::move(przypiecia);
-    ukladAktualny_ = false;
+    przemiatanie_.Zmieniono();
     Zmieniono();
     return n;
   }
-
-  /// Everything the set keeps per point, one column (or entry) each.
-  struct Punkty {
-    Macierz polozenie, predkosc, poprzedniePolozenie;  ///< The state.
-    TWiersz<T> masa, odwrotnaMasa;  ///< odwrotnaMasa is 0 on kinematic points: nothing moves them.
-    Macierz nastepnePolozenie, nastepnaPredkosc, predkoscPrzewidywana;  ///< Prepared; scratch.
-    Macierz sila, nastepnaSila, silaKroku;  ///< F of the state (kept by the Verlets), of the next.
-    std::vector<unsigned char> kontakt;     ///< Touched a plane in the last step.
-
-    /// A copy with the points (masy, r, v) appended.
-    Punkty Powiekszone(const TWiersz<T>& masy, const Macierz& r, const Macierz& v) const {
-      const Eigen::Index n = polozenie.cols(), k = masy.size();
-      Punkty p;
-      const auto dolacz = [n, k](Macierz& wynik, const Macierz& stare, const Macierz& nowe) {
-        wynik.resize(D, n + k);
-        wynik.leftCols(n) = stare;
-        wynik.rightCols(k) = nowe;
-      };
-      dolacz(p.polozenie, polozenie, r);
-      dolacz(p.predkosc, predkosc, v);
-      dolacz(p.poprzedniePolozenie, poprzedniePolozenie, r);
-      p.masa.resize(n + k);
-      p.masa.head(n) = masa;
-      p.masa.tail(k) = masy;
-      p.odwrotnaMasa.resize(n + k);
-      p.odwrotnaMasa.head(n) = odwrotnaMasa;
-      p.odwrotnaMasa.tail(k) = masy.inverse();
-      for (Macierz* m : {&p.nastepnePolozenie, &p.nastepnaPredkosc, &p.predkoscPrzewidywana, &p.sila,
-                         &p.nastepnaSila, &p.silaKroku})
-        m->resize(D, n + k);
-      p.kontakt = kontakt;
-      p.kontakt.resize(std::size_t(n + k), 0);
-      return p;
-    }
-  };
 
   /// What kroki::PrzygotujKrok drives (steppers.hpp describes each member).
   struct UkladKroku {
@@ -480,12 +299,13 @@ class TZbiorPunktowMaterialnych {
     template <typename Dalej>
     void PrzyspieszeniaTeraz(Dalej&& dalej) {
       // Into nastepnaSila: a discarded first-order step leaves the Verlets' F(t) untouched.
-      z.Przemiec(z.p_.polozenie, z.p_.predkosc, z.czas_, z.p_.nastepnaSila,
-             [&](Eigen::Index q0, Eigen::Index n) { z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej); });
+      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila, [&](Eigen::Index q0, Eigen::Index n) {
+        z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+      });
     }
     void PrzygotujPrzyspieszenieTeraz() {
       if (!z.silaAktualna_) {
-        z.Przemiec(z.p_.polozenie, z.p_.predkosc, z.czas_, z.p_.sila, [](Eigen::Index, Eigen::Index) {});
+        z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.sila, [](Eigen::Index, Eigen::Index) {});
         z.silaAktualna_ = true;
       }
       if (z.zewnetrzna_.Aktywna()) z.p_.silaKroku = z.p_.sila + z.zewnetrzna_.Sily();
@@ -499,8 +319,10 @@ class TZbiorPunktowMaterialnych {
     }
     template <typename Dalej>
     void PrzyspieszeniaPotem(const Macierz& r, const Macierz& v, T dt, Dalej&& dalej) {
-      z.Przemiec(r, v, z.czas_ + dt, z.p_.nastepnaSila,
-             [&](Eigen::Index q0, Eigen::Index n) { z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej); });
+      const TChwila<T, D> potem{r, v, z.czas_ + dt, z.p_.masa};
+      z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila, [&](Eigen::Index q0, Eigen::Index n) {
+        z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+      });
     }
     void Kinematyka(T dt) {
       z.przypiecia_.UstawNastepne(z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie,
@@ -512,27 +334,6 @@ class TZbiorPunktowMaterialnych {
                                            z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
     }
   };
-
-  const TSprezyny<T, D>& Sprezyny() const { return Sila<TSprezyny>(); }
-  TChwila<T, D> Teraz() const { return {p_.polozenie, p_.predkosc, czas_, p_.masa}; }
-  template <template <typename, int> class S>
-  T Energia() const { return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {}); }
-
-  /// The forces at (r, v, t) into sila, then koniec(q0, n) on each block as soon as it is final:
-  /// the fast sweep on the set's threads, or the reference loop.
-  template <typename Koniec>
-  void Przemiec(const Macierz& r, const Macierz& v, T t, Macierz& sila, Koniec&& koniec) {
-    const TChwila<T, D> chwila{r, v, t, p_.masa};
-    if (referencyjne_) {
-      detail::PrzemiatajReferencyjnie(sily_, chwila, sila);
-      koniec(Eigen::Index(0), r.cols());
-      return;
-    }
-    detail::NaCzesciach(pula_.Pula(), uklad_, LiczbaSprezyn(), sily_.TylkoJedenWatek(),
-                        [&](std::size_t p0, std::size_t p1) {
-                          detail::Przemiataj(uklad_, sily_, chwila, sila, p0, p1, koniec);
-                        });
-  }
 
   /// a = F / m as an unevaluated expression, fused into the formula's loop.
   auto Przyspieszenie(const Macierz& sila) const {
@@ -550,19 +351,6 @@ class TZbiorPunktowMaterialnych {
     }
   }
 
-  /// A contact or an external force changed velocity apart from the positions (a bounce, the
-  /// second half-kick of an impulse): Verlet's previous position of those points is rebuilt from
-  /// the new (r, v, a) by its second-order start, so that the next step carries the change.
-  void OdnowHistorieVerleta() {
-    for (Eigen::Index i = 0; i < p_.polozenie.cols(); ++i) {
-      if (!p_.kontakt[std::size_t(i)] && !zewnetrzna_.NaPunkcie(i)) continue;
-      Wektor start;
-      calkowanie::VerletPoczatek(Wektor(p_.polozenie.col(i)), Wektor(p_.predkosc.col(i)),
-                                 Wektor(p_.sila.col(i) * p_.odwrotnaMasa(i)), krokPoprzedni_, start);
-      p_.poprzedniePolozenie.col(i) = start;
-    }
-  }
-
   bool SprawdzKonce(const char* gdzie, std::size_t a, std::size_t b) const {
     if (!detail::WymagajIndeksu(gdzie, "a", a, LiczbaPunktow()) ||
         !detail::WymagajIndeksu(gdzie, "b", b, LiczbaPunktow()))
@@ -577,10 +365,6 @@ class TZbiorPunktowMaterialnych {
     Zmieniono();
     return true;
   }
-  std::size_t Sprawdzony(std::size_t i) const {
-    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i : 0;
-  }
-
   void Przypnij(std::size_t indeks, Sciezka sciezka) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";
     if (!detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
@@ -594,17 +378,6 @@ class TZbiorPunktowMaterialnych {
     Zmieniono();
   }
 
-  /// Per point, the forces' stiffness and damping row sums (K and C of Gershgorin's bound).
-  std::pair<TWiersz<T>, TWiersz<T>> SumyNaPunktach() const {
-    std::pair<TWiersz<T>, TWiersz<T>> sumy{TWiersz<T>::Zero(p_.masa.size()), TWiersz<T>::Zero(p_.masa.size())};
-    sily_.DlaKazdej([&](const auto& s) { s.DodajSztywnoscPunktow(sumy.first, sumy.second); });
-    return sumy;
-  }
-  /// Gershgorin's bound on the largest eigenvalue of M^-1 X from the per-point sums of X.
-  T Gershgorin(const TWiersz<T>& suma) const {
-    return p_.masa.size() ? (suma * p_.odwrotnaMasa).maxCoeff() : T(0);
-  }
-
   /// Any change of state or forces: the cached force and Verlet's history no longer hold.
   void Zmieniono() {
     silaAktualna_ = false;
@@ -612,56 +385,6 @@ class TZbiorPunktowMaterialnych {
     przygotowany_ = false;
   }
 
-  Punkty p_;
-  TSilyZbioru<T, D> sily_;
-  TSilaZewnetrzna<T, D> zewnetrzna_;
-  TPrzypiecia<T, D> przypiecia_;
-  std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
-  detail::TPasmaSprezyn uklad_;  ///< The sweep's layout, rebuilt by a step after building.
-  detail::TUchwytPuli pula_;     ///< Threads of UstawLiczbeWatkow (none by default).
-  T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
-  std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
-  Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
-  bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
-  bool ukladAktualny_ = true;
-#ifdef POINTMASS_REFERENCE_SWEEP
-  bool referencyjne_ = true;
-#else
-  bool referencyjne_ = false;
-#endif
-  // The energy ledger's hooks: read by diagnostics, never by the step itself.
-  T pracaZewnetrznaKroku_ = T(0);
-  bool zapisKontaktow_ = false;
-  std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
 };
-
-template <typename T, int D>
-TGranicaStabilnosci<T> TZbiorPunktowMaterialnych<T, D>::GranicaStabilnosci(Algorytm algorytm) const {
-  TGranicaStabilnosci<T> g;
-  if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm)) return g;
-  const auto [sztywnosc, tlumienie] = SumyNaPunktach();
-  const TChwila<T, D> teraz = Teraz();
-  const detail::TNajwyzszyMod<T, D> mod = detail::NajwyzszyMod<T, D>(
-      p_.odwrotnaMasa, [&](const Macierz& x, Macierz& y) {
-        sily_.DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(teraz, x, y); });
-      });
-  const T omega2 = std::min(mod.omega2, Gershgorin(sztywnosc));
-  g.omegaMax = std::sqrt(omega2);
-  if (omega2 > T(0)) {
-    // The top mode's damping rate x^T C x / x^T M x, with u = W^1/2 x its displacement.
-    const Macierz u = (mod.ksztalt.array().rowwise() * p_.odwrotnaMasa.sqrt()).matrix();
-    Macierz cu = Macierz::Zero(D, u.cols());
-    sily_.DlaKazdej([&](const auto& s) { s.DodajIloczynTlumienia(teraz, u, cu); });
-    g.tlumienieNajwyzszej = std::max(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
-  } else {
-    g.tlumienieNajwyzszej = Gershgorin(tlumienie);
-  }
-  g.krok = detail::KrokStabilnyOscylatora(algorytm, omega2, g.tlumienieNajwyzszej);
-  for (Eigen::Index i = 0; i < sztywnosc.size(); ++i)
-    if (sztywnosc(i) > T(0) && p_.odwrotnaMasa(i) > T(0))
-      g.stosunekTlumienia = std::min(g.stosunekTlumienia, tlumienie(i) / sztywnosc(i));
-  if (algorytm == Algorytm::Euler) g.krok = std::min(g.krok, g.stosunekTlumienia);
-  return g;
-}
 
 }  // namespace pointmass

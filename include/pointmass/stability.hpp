@@ -20,12 +20,14 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
 #include "algorithm.hpp"
+#include "forces/force.hpp"
 #include "steppers.hpp"
 #include "types.hpp"
 
@@ -200,6 +202,57 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   mod.omega2 = std::isfinite(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
   if (std::isfinite(wartosc)) przebieg(kroki, true);
   return mod;
+}
+
+/// Per point, the Gershgorin row sums of the stiffness (first) and damping (second) of `sily`.
+template <typename T, typename Sily>
+std::pair<TWiersz<T>, TWiersz<T>> SumyNaPunktach(const Sily& sily, Eigen::Index n) {
+  std::pair<TWiersz<T>, TWiersz<T>> sumy{TWiersz<T>::Zero(n), TWiersz<T>::Zero(n)};
+  sily.DlaKazdej([&](const auto& s) { s.DodajSztywnoscPunktow(sumy.first, sumy.second); });
+  return sumy;
+}
+
+/// Gershgorin's bound on the largest eigenvalue of M^-1 X from the per-point sums of X, with w the
+/// inverse masses (zero on kinematic points, which do not oscillate).
+template <typename T>
+T Gershgorin(const TWiersz<T>& suma, const TWiersz<T>& w) {
+  return w.size() ? (suma * w).maxCoeff() : T(0);
+}
+
+/// The undamped bound 2 / w_max of the file's comment [s]: infinite without stiffness.
+template <typename T, typename Sily>
+T KrokBezTlumienia(const Sily& sily, const TWiersz<T>& w) {
+  const T omega2 = Gershgorin(SumyNaPunktach<T>(sily, w.size()).first, w);
+  return omega2 > T(0) ? T(2) / std::sqrt(omega2) : std::numeric_limits<T>::infinity();
+}
+
+/// The sharp limit of the file's comment for the forces `sily` at the instant `teraz`, w the
+/// inverse masses.
+template <typename T, int D, typename Sily>
+TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm, const Sily& sily,
+                                          const TChwila<T, D>& teraz, const TWiersz<T>& w) {
+  TGranicaStabilnosci<T> g;
+  const auto [sztywnosc, tlumienie] = SumyNaPunktach<T>(sily, w.size());
+  const TNajwyzszyMod<T, D> mod = NajwyzszyMod<T, D>(w, [&](const TMacierz<T, D>& x, TMacierz<T, D>& y) {
+    sily.DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(teraz, x, y); });
+  });
+  const T omega2 = std::min(mod.omega2, Gershgorin(sztywnosc, w));
+  g.omegaMax = std::sqrt(omega2);
+  if (omega2 > T(0)) {
+    // The top mode's damping rate x^T C x / x^T M x, with u = W^1/2 x its displacement.
+    const TMacierz<T, D> u = (mod.ksztalt.array().rowwise() * w.sqrt()).matrix();
+    TMacierz<T, D> cu = TMacierz<T, D>::Zero(D, u.cols());
+    sily.DlaKazdej([&](const auto& s) { s.DodajIloczynTlumienia(teraz, u, cu); });
+    g.tlumienieNajwyzszej = std::max(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
+  } else {
+    g.tlumienieNajwyzszej = Gershgorin(tlumienie, w);
+  }
+  g.krok = KrokStabilnyOscylatora(algorytm, omega2, g.tlumienieNajwyzszej);
+  for (Eigen::Index i = 0; i < sztywnosc.size(); ++i)
+    if (sztywnosc(i) > T(0) && w(i) > T(0))
+      g.stosunekTlumienia = std::min(g.stosunekTlumienia, tlumienie(i) / sztywnosc(i));
+  if (algorytm == Algorytm::Euler) g.krok = std::min(g.krok, g.stosunekTlumienia);
+  return g;
 }
 
 }  // namespace detail

@@ -117,4 +117,21 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
                         });
 }
 
+/// After a committed Verlet step in which a contact or a one-step force changed some velocities
+/// apart from the positions (a bounce, the second half kick of an impulse): Verlet's previous
+/// position of each such point (zmieniony(i)) is rebuilt from its new (r, v, a) by the
+/// second-order start, so that the next step carries the change. a = F w, w the inverse masses.
+template <typename M, typename W, typename T, typename Zmieniony>
+void OdnowHistorieVerleta(const M& polozenie, const M& predkosc, const M& sila, const W& w, T dt,
+                          M& poprzedniePolozenie, Zmieniony&& zmieniony) {
+  using Wektor = Eigen::Matrix<typename M::Scalar, M::RowsAtCompileTime, 1>;
+  for (Eigen::Index i = 0; i < polozenie.cols(); ++i) {
+    if (!zmieniony(i)) continue;
+    Wektor start;
+    calkowanie::VerletPoczatek(Wektor(polozenie.col(i)), Wektor(predkosc.col(i)),
+                               Wektor(sila.col(i) * w(i)), dt, start);
+    poprzedniePolozenie.col(i) = start;
+  }
+}
+
 }  // namespace pointmass::kroki

@@ -1,0 +1,199 @@
+#pragma once
+/// \file
+/// TStanZbioru: the state of a set of point masses and everything that can be read of it (positions,
+/// velocities, its forces, energies, momenta, stability limits). TZbiorPunktowMaterialnych
+/// (point_set.hpp) derives from it and adds what changes the state: building and stepping. Every
+/// member here is const (but the energy ledger's record switch) and safe to call from several
+/// threads at once.
+
+#include <cstddef>
+#include <optional>
+#include <vector>
+
+#include "algorithm.hpp"
+#include "forces/forces.hpp"
+#include "pins.hpp"
+#include "plane_contact.hpp"
+#include "stability.hpp"
+#include "types.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/set_points.hpp"
+#include "detail/sweep.hpp"
+#include "detail/validation.hpp"
+
+namespace pointmass {
+
+/// What the set can tell about its own health without throwing (MuJoCo-style warnings).
+struct TDiagnoza {
+  bool stanSkonczony = true;            ///< Every position and velocity is finite.
+  bool krokWGranicyStabilnosci = true;  ///< The last dt is within GranicaStabilnosci(its algorithm).
+};
+
+/// The state of a set of point masses in D dimensions, and its queries (the article's
+/// TZbiorPunktowMaterialnych<T> is this plus building and stepping).
+template <typename T, int D = 3>
+class TStanZbioru {
+  static_assert(D == 2 || D == 3, "pointmass supports 2-D and 3-D");
+
+ public:
+  using Skalar = T;
+  using Wektor = TWektor<T, D>;
+  using Macierz = TMacierz<T, D>;
+  using SilaUzytkownika = typename TSilaUzytkownika<T, D>::Funkcja;
+  static constexpr int Wymiar = D;
+
+  // ---- State --------------------------------------------------------------------------------
+
+  std::size_t LiczbaPunktow() const { return std::size_t(p_.polozenie.cols()); }
+  std::size_t LiczbaSprezyn() const { return Sprezyny().Liczba(); }
+  Wektor Polozenie(std::size_t i) const { return p_.polozenie.col(Sprawdzony(i)); }  ///< [m]
+  Wektor Predkosc(std::size_t i) const { return p_.predkosc.col(Sprawdzony(i)); }    ///< [m/s]
+  T Masa(std::size_t i) const { return p_.masa(Sprawdzony(i)); }                     ///< [kg]
+  const Macierz& Polozenia() const { return p_.polozenie; }  ///< All positions, a column each [m].
+  const Macierz& Predkosci() const { return p_.predkosc; }   ///< All velocities [m/s].
+  const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
+  T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
+  std::size_t NumerKroku() const { return numerKroku_; }
+  const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
+  T OporLiniowy() const { return Sila<TOporLiniowy>().wspolczynnik; }  ///< gamma [N s/m].
+  const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return Sila<TSilaUzytkownika>().funkcja; }
+  std::size_t LiczbaKotwic() const { return Sila<TKotwice>().kotwice.size(); }
+  TKotwica<T, D> OpisKotwicy(std::size_t k) const {
+    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OpisKotwicy", "k", k, LiczbaKotwic()))
+      return {};
+    return Sila<TKotwice>().kotwice[k];
+  }
+  /// Points that touched a plane in the last step.
+  std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }
+  /// Indices of the pinned points (fixed or on a path).
+  std::vector<std::size_t> PunktyPrzypiete() const { return przypiecia_.Indeksy(); }
+  /// Work [J] of the one-step external forces on the free points over the last committed step,
+  /// F . (r(t+dt) - r(t)) (exact for a force constant over the step).
+  T PracaSilZewnetrznychKroku() const { return pracaZewnetrznaKroku_; }
+  /// Turns on (or off) the record of what contact resolution does to each touching free point,
+  /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra work.
+  void UstawZapisKontaktow(bool zapisuj) {
+    zapisKontaktow_ = zapisuj;
+    skokiKontaktow_.clear();
+  }
+  const std::vector<TSkokKontaktu<T, D>>& SkokiKontaktow() const { return skokiKontaktow_; }
+
+  TOpisSprezyny<T> Sprezyna(std::size_t s) const {
+    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
+      return {};
+    return Sprezyny().Opis(s);
+  }
+  /// Current length |r_b - r_a| of spring s [m].
+  T DlugoscSprezyny(std::size_t s) const {
+    const TOpisSprezyny<T> opis = Sprezyna(s);
+    return (p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a))).norm();
+  }
+  /// The sweep's spring layout: of the last step, or what the next step will build.
+  TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), LiczbaPunktow()); }
+
+  // ---- Diagnostics (all at the instant Czas(); const, safe to call from several threads) ----
+
+  /// K = sum m v^2 / 2 [J].
+  T EnergiaKinetyczna() const {
+    return (p_.predkosc.colwise().squaredNorm().array() * p_.masa).sum() / T(2);
+  }
+  T EnergiaPotencjalnaSprezyn() const { return Energia<TSprezyny>(); }     ///< sum k (|d| - L)^2 / 2 [J]
+  T EnergiaPotencjalnaGrawitacji() const { return Energia<TGrawitacja>(); }  ///< -sum m g . r [J]
+  T EnergiaPotencjalnaKotwic() const { return Energia<TKotwice>(); }       ///< sum k |r - r0|^2 / 2 [J]
+  T EnergiaPotencjalnaChwytu() const { return Energia<TChwyt>(); }         ///< k |r - cel|^2 / 2 [J]
+  /// The potential energy of every force that has one [J]; a user force has none known to the set.
+  T EnergiaPotencjalna() const {
+    T suma = T(0);
+    sily_.DlaKazdej([&](const auto& s) { suma += s.template EnergiaPotencjalna<T>(Teraz(), {}); });
+    return suma;
+  }
+  T EnergiaCalkowita() const { return EnergiaKinetyczna() + EnergiaPotencjalna(); }  ///< [J]
+  /// Momentum p = sum m v [kg m/s].
+  Wektor Ped() const { return p_.predkosc * p_.masa.matrix().transpose(); }
+  /// Angular momentum about the origin, L = sum m r x v [kg m^2/s] (z only in 2-D).
+  TMomentPedu<T, D> MomentPedu() const {
+    TMomentPedu<T, D> suma = TMomentPedu<T, D>::Zero();
+    for (Eigen::Index i = 0; i < p_.polozenie.cols(); ++i)
+      suma += p_.masa(i) * Iloczyn<T, D>(p_.polozenie.col(i), p_.predkosc.col(i));
+    return suma;
+  }
+  /// Centre of mass [m].
+  Wektor SrodekMasy() const { return p_.polozenie * p_.masa.matrix().transpose() / p_.masa.sum(); }
+
+  /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded when
+  /// nothing is damped: dt < 2 / w_max with Gershgorin's bound w_max^2 <= max_i k_i / m_i, k_i the
+  /// forces' stiffness row sums (2 sum_springs k + anchors + grab). Conservative without damping
+  /// (exact for one spring or one anchor); damping lowers the Verlets' limit below it, which
+  /// GranicaStabilnosci takes into account. Infinite for a set without stiffness.
+  T MaksymalnyStabilnyKrokBezTlumienia() const {
+    return detail::KrokBezTlumienia(sily_, p_.odwrotnaMasa);
+  }
+  /// The sharp stability limit of `algorytm` at the current state, with damping (stability.hpp).
+  TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const {
+    if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm)) return {};
+    return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), p_.odwrotnaMasa);
+  }
+  /// GranicaStabilnosci(algorytm).krok [s].
+  T MaksymalnyStabilnyKrok(Algorytm algorytm) const { return GranicaStabilnosci(algorytm).krok; }
+
+  /// Health of the state and of the last step (computed on request, never during a step).
+  TDiagnoza Diagnoza() const {
+    TDiagnoza d;
+    d.stanSkonczony = p_.polozenie.allFinite() && p_.predkosc.allFinite();
+    d.krokWGranicyStabilnosci =
+        numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
+    return d;
+  }
+
+  /// Every registered force [N] on every point at state (r, v, t), without the one-step external
+  /// forces: the forces a step evaluates (with the layout of the last step, or the reference loop
+  /// before the first step after building).
+  void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::ObliczSily";
+    if (std::size_t(r.cols()) != LiczbaPunktow() || v.cols() != r.cols()) {
+      detail::Odrzucono(gdzie, "r.cols(), v.cols()", r.cols() + v.cols(),
+                        "must both equal LiczbaPunktow()");
+      return;
+    }
+    sila.resize(D, r.cols());
+    przemiatanie_.ObliczNaMiejscu(sily_, TChwila<T, D>{r, v, t, p_.masa}, sila);
+  }
+  /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
+  template <template <typename, int> class S>
+  const S<T, D>& Sila() const { return sily_.template Pobierz<S<T, D>>(); }
+  /// Every registered force, for code that loops over them (the energy ledger).
+  const TSilyZbioru<T, D>& Sily() const { return sily_; }
+
+  bool CzyChwycony() const { return Sila<TChwyt>().opis.has_value(); }
+  /// The grab spring, or nullopt when nothing is grabbed.
+  const std::optional<TOpisChwytu<T, D>>& OpisChwytu() const { return Sila<TChwyt>().opis; }
+
+  std::size_t LiczbaWatkow() const { return przemiatanie_.LiczbaWatkow(); }  ///< Set by UstawLiczbeWatkow.
+
+ protected:
+  const TSprezyny<T, D>& Sprezyny() const { return Sila<TSprezyny>(); }
+  TChwila<T, D> Teraz() const { return {p_.polozenie, p_.predkosc, czas_, p_.masa}; }
+  template <template <typename, int> class S>
+  T Energia() const { return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {}); }
+
+  std::size_t Sprawdzony(std::size_t i) const {
+    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i : 0;
+  }
+
+  detail::TPunktyZbioru<T, D> p_;
+  TSilyZbioru<T, D> sily_;
+  TSilaZewnetrzna<T, D> zewnetrzna_;
+  TPrzypiecia<T, D> przypiecia_;
+  std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
+  detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
+  T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
+  std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
+  Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
+  bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
+  // The energy ledger's hooks: read by diagnostics, never by the step itself.
+  T pracaZewnetrznaKroku_ = T(0);
+  bool zapisKontaktow_ = false;
+  std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
+};
+
+}  // namespace pointmass
