@@ -1,6 +1,8 @@
 # Energy drift, accuracy and stability of every algorithm (issue 4). See docs/benchmarks.md.
 add_executable(energy_drift main.cpp)
 target_link_libraries(energy_drift PRIVATE pointmass::pointmass)
+# The closed forms of theory.hpp are shared with the tests.
+target_include_directories(energy_drift PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 pointmass_strict_warnings(energy_drift)
 
 # CI: the quick mode checks its own summary against the theory bounds and exits non-zero when one
