@@ -1,6 +1,5 @@
 // The smallest use of pointmass: a ball thrown on a spring, printed as a trajectory.
 #include <cstdio>
-
 #include <pointmass/pointmass.hpp>
 
 int main() {

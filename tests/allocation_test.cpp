@@ -4,8 +4,6 @@
 // Every allocation is counted at malloc, which Eigen (aligned_malloc) and operator new both reach:
 // under AddressSanitizer through its malloc hook, otherwise by interposing glibc's malloc.
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cstddef>
@@ -13,38 +11,32 @@
 #include <cstring>
 #include <vector>
 
-
-#include <pointmass/pointmass.hpp>
-
 #include "support/counting_malloc.hpp"
-
+#include "test_support.hpp"
 
 namespace {
 
 using pointmass::Algorytm;
 
+using pointmass_test::Set;
 template <typename T>
-using Set = pointmass::TZbiorPunktowMaterialnych<T, 3>;
-template <typename T>
-using V = pointmass::TWektor<T, 3>;
+using V = pointmass_test::Vector<T>;
 
 /// The jelly cube with every force and constraint the set has: gravity, drag, an anchor, a grab,
 /// a pinned point, a floor it lands on, a spin so the springs work.
 template <typename T>
 Set<T> BusyCube(std::size_t n) {
-  pointmass::sceny::TUstawieniaKostki<T> settings;
-  settings.liczbaNaKrawedz = n;
-  settings.srodek = V<T>(T(0), T(0.52), T(0));
-  Set<T> set = pointmass::sceny::Kostka(settings);
-  set.UstawGrawitacje(V<T>(T(0), T(-9.81), T(0)));
-  set.UstawOporLiniowy(T(0.001));
+  pointmass::sceny::TUstawieniaKostkiNadPodloga<T> scenario;
+  scenario.kostka.liczbaNaKrawedz = n;
+  scenario.kostka.srodek = V<T>(T(0), T(0.52), T(0));
+  scenario.oporLiniowy = T(0.001);
+  Set<T> set = pointmass::sceny::KostkaNadPodloga(scenario);
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
-    set.UstawPredkosc(i, V<T>(T(0.5) * set.Polozenie(i).y(), T(-1), T(-0.5) * set.Polozenie(i).x()));
+    set.UstawPredkosc(i,
+                      V<T>(T(0.5) * set.Polozenie(i).y(), T(-1), T(-0.5) * set.Polozenie(i).x()));
   set.DodajKotwice(1, T(10), set.Polozenie(1));
   set.ChwycPunkt(2, set.Polozenie(2) + V<T>(T(0), T(0.1), T(0)), T(50), T(1));
   set.PrzypnijPunkt(set.LiczbaPunktow() - 1);
-  pointmass::TPlaszczyzna<T, 3> floor;
-  set.DodajPlaszczyzne(floor);
   return set;
 }
 
@@ -55,8 +47,7 @@ T SafeStep(const Set<T>& set) {
 
 template <typename T>
 class AllocationTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(AllocationTest, Scalars);
+TYPED_TEST_SUITE(AllocationTest, pointmass_test::Scalars);
 
 TEST(AllocationCounter, CountsEigenAndStdAllocations) {
   // The counter itself must see both kinds of allocation, or the tests below prove nothing.

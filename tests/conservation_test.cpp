@@ -1,6 +1,6 @@
 // Integrals of motion (the article's section 7) and convergence orders, against theory:
 // the oscillator's energy laws per algorithm, stability limits, global error slopes; momentum and
-// angular momentum of a free spring network; order independence and bit-identical reruns.
+// angular momentum of a free spring network.
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -156,14 +156,17 @@ TZbiorPunktowMaterialnych<T, D> FreeNetwork(unsigned seed) {
                    Vec<T, D>(unit(random), unit(random), unit(random)));
   for (int i = 0; i < points; ++i)
     for (int j = i + 1; j < points; ++j)
-      if ((i + j) % 3 == 0) set.DodajSprezyne(std::size_t(i), std::size_t(j), T(40), T(0.3), T(0.5));
+      if ((i + j) % 3 == 0)
+        set.DodajSprezyne(std::size_t(i), std::size_t(j), T(40), T(0.3), T(0.5));
   return set;
 }
 
-/// Verlet's velocity is (r - r_prev)/dt + a dt/2: each step rounds it by eps |r| / dt, a random walk
-/// over the 2000 steps of dt = 2 ms below: sqrt(n) eps sum m |r|^power / dt. Zero for the others.
+/// Verlet's velocity is (r - r_prev)/dt + a dt/2: each step rounds it by eps |r| / dt, a random
+/// walk over the 2000 steps of dt = 2 ms below: sqrt(n) eps sum m |r|^power / dt. Zero for the
+/// others.
 template <typename T, int D>
-T VerletVelocityRounding(const TZbiorPunktowMaterialnych<T, D>& set, Algorytm algorithm, int power) {
+T VerletVelocityRounding(const TZbiorPunktowMaterialnych<T, D>& set, Algorytm algorithm,
+                         int power) {
   if (algorithm != Algorytm::Verlet) return T(0);
   T sum = 0;
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
@@ -182,7 +185,8 @@ TYPED_TEST(NetworkTest, MomentumIsConservedByEveryAlgorithm) {
     auto set = FreeNetwork<T, TypeParam::kDim>(7);
     const auto p0 = set.Ped();
     T scale = 0;
-    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) scale += set.Masa(i) * set.Predkosc(i).norm();
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+      scale += set.Masa(i) * set.Predkosc(i).norm();
     for (int i = 0; i < 2000; ++i) set.Krok(T(0.002), algorithm);
     EXPECT_LE((set.Ped() - p0).norm(), pointmass_test::Rounding<T>(2000) * scale +
                                            VerletVelocityRounding(set, algorithm, 1));
@@ -210,58 +214,6 @@ TEST(NetworkTest, ExplicitEulerDoesNotConserveAngularMomentum) {
   const auto l0 = set.MomentPedu();
   for (int i = 0; i < 2000; ++i) set.Krok(0.002, Algorytm::Euler);
   EXPECT_GT((set.MomentPedu() - l0).norm(), 1e-6);
-}
-
-TEST(Determinism, ResultsDoNotDependOnTheOrderOfPointsAndSprings) {
-  // The same cube built with its points and springs in reversed order agrees to rounding.
-  sceny::TUstawieniaKostki<double> u;
-  u.liczbaNaKrawedz = 3;
-  u.predkosc = Eigen::Vector3d(0.2, 0.1, -0.3);
-  const auto forward = sceny::Kostka(u);
-  TZbiorPunktowMaterialnych<double> reversed;
-  const std::size_t n = forward.LiczbaPunktow();
-  for (std::size_t i = 0; i < n; ++i)
-    reversed.DodajPunkt(forward.Masa(n - 1 - i), forward.Polozenie(n - 1 - i), forward.Predkosc(n - 1 - i));
-  for (std::size_t s = forward.LiczbaSprezyn(); s-- > 0;) {
-    const auto spring = forward.Sprezyna(s);
-    reversed.DodajSprezyne(n - 1 - spring.b, n - 1 - spring.a, spring.material.sztywnosc,
-                           spring.material.tlumienie, spring.material.dlugoscSwobodna);
-  }
-  // Squash it so that the springs work.
-  auto a = forward;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d r = forward.Polozenie(i);
-    a.UstawPolozenie(i, Eigen::Vector3d(r.x() * 1.2, r.y() * 0.7, r.z()));
-    reversed.UstawPolozenie(n - 1 - i, Eigen::Vector3d(r.x() * 1.2, r.y() * 0.7, r.z()));
-  }
-  // Explicit Euler is left out: it diverges here, and divergence amplifies any rounding difference.
-  for (Algorytm algorithm : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
-    for (int i = 0; i < 200; ++i) {
-      a.Krok(1e-3, algorithm);
-      reversed.Krok(1e-3, algorithm);
-    }
-  for (std::size_t i = 0; i < n; ++i)
-    EXPECT_LE((a.Polozenie(i) - reversed.Polozenie(n - 1 - i)).norm(), 1e-12) << "point " << i;
-}
-
-TEST(Determinism, RerunsAreBitIdentical) {
-  sceny::TUstawieniaKostki<double> u;
-  u.predkosc = Eigen::Vector3d(0.5, 0, 0);
-  const auto run = [&u] {
-    auto set = sceny::Kostka(u);
-    set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
-    set.DodajPlaszczyzne(TPlaszczyzna<double>{Eigen::Vector3d(0, -0.6, 0)});
-    set.ChwycPunkt(0, Eigen::Vector3d(1, 1, 1), 500, 20);
-    for (Algorytm algorithm : WszystkieAlgorytmy)
-      for (int i = 0; i < 300; ++i) set.Krok(1e-3, algorithm);
-    return set;
-  };
-  const auto a = run(), b = run();
-  ASSERT_EQ(a.Polozenia().size(), b.Polozenia().size());
-  EXPECT_EQ(0, std::memcmp(a.Polozenia().data(), b.Polozenia().data(),
-                           sizeof(double) * std::size_t(a.Polozenia().size())));
-  EXPECT_EQ(0, std::memcmp(a.Predkosci().data(), b.Predkosci().data(),
-                           sizeof(double) * std::size_t(a.Predkosci().size())));
 }
 
 }  // namespace

@@ -2,13 +2,11 @@
 // Oracles: the damped oscillator's closed form (dissipated = E0 - E(t) exactly), the convergence
 // order of the residual over a dt sweep, and the exact work of a one-step kick.
 
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <functional>
 #include <string>
 
-#include <pointmass/pointmass.hpp>
+#include "test_support.hpp"
 
 namespace {
 
@@ -16,7 +14,7 @@ using pointmass::Algorytm;
 using pointmass::TBilansEnergii;
 using pointmass::TZbiorPunktowMaterialnych;
 template <typename T>
-using Vec = pointmass::TWektor<T, 3>;
+using Vec = pointmass_test::Vector<T>;
 
 /// m x'' + gamma x' + k x = 0 from x(0) = 1, v(0) = 0 (underdamped): E(t) = m v^2/2 + k x^2/2.
 double DampedOscillatorEnergy(double m, double k, double gamma, double t) {
@@ -51,7 +49,8 @@ double DissipationError(Algorytm a, double dt, bool dashpot, double tEnd) {
     set.Krok(T(dt), a);
     ledger.Aktualizuj(set);
     const auto& s = ledger.Skladniki();
-    const double dissipated = double(dashpot ? s.template Rozproszona<pointmass::TSprezyny>() : s.template Rozproszona<pointmass::TOporLiniowy>());
+    const double dissipated = double(dashpot ? s.template Rozproszona<pointmass::TSprezyny>()
+                                             : s.template Rozproszona<pointmass::TOporLiniowy>());
     const double exact = e0 - DampedOscillatorEnergy(m, k, c, double(set.Czas()));
     worst = std::max(worst, std::abs(dissipated - exact));
   }
@@ -83,19 +82,19 @@ struct Extras {
 
 template <typename T>
 double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out = nullptr) {
-  pointmass::sceny::TUstawieniaKostki<T> u;
-  u.liczbaNaKrawedz = 3;
-  u.srodek = Vec<T>(T(0), T(0.8), T(0));
-  if (!x.damped) u.zeta = T(0);
-  auto set = pointmass::sceny::Kostka(u);
-  set.UstawGrawitacje(Vec<T>(T(0), T(-9.81), T(0)));
-  set.UstawOporLiniowy(T(0.02));
-  if (x.floor) set.DodajPlaszczyzne(pointmass::TPlaszczyzna<T, 3>{});
-  const std::size_t corner = set.LiczbaPunktow() - 1;
-  const Vec<T> start = set.Polozenie(corner);
-  set.ChwycPunkt(corner, start, T(100), T(1));
+  pointmass::sceny::TUstawieniaKostkiNadPodloga<T> scenario;
+  scenario.kostka.liczbaNaKrawedz = 3;
+  scenario.kostka.srodek = Vec<T>(T(0), T(0.8), T(0));
+  if (!x.damped) scenario.kostka.zeta = T(0);
+  scenario.oporLiniowy = T(0.02);
+  if (!x.floor) scenario.podloga.reset();
+  scenario.sztywnoscChwytu = T(100);
+  scenario.tlumienieChwytu = T(1);
+  auto set = pointmass::sceny::KostkaNadPodloga(scenario);
+  const Vec<T> start = set.Polozenie(pointmass::sceny::NaroznikGornyKostki(3));
   if (x.movingPin)
-    set.PrzypnijPunkt(0, [](T t) { return Vec<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
+    set.PrzypnijPunkt(
+        0, [](T t) { return Vec<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
   if (x.fixedPin) set.PrzypnijPunkt(1);
   TBilansEnergii<T, 3> ledger(set);
   double worst = 0;
@@ -126,7 +125,8 @@ void ExpectClosesAtOrder(Algorytm a, Extras x, double minimumOrder, double fineB
 
 TEST(EnergyLedger, GrabDragAndDampingCloseAtTheAlgorithmsOrder) {
   for (Algorytm a : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
-    ExpectClosesAtOrder(a, Extras{}, ExpectedOrder(a) - 0.3, a == Algorytm::EulerCromer ? 0.05 : 3e-4);
+    ExpectClosesAtOrder(a, Extras{}, ExpectedOrder(a) - 0.3,
+                        a == Algorytm::EulerCromer ? 0.05 : 3e-4);
 }
 
 TEST(EnergyLedger, MovingPinOnUndampedSpringsClosesAtSecondOrder) {

@@ -58,17 +58,6 @@ TEST(Integrators, KernelsWorkOnWholeSetsColumnByColumn) {
   }
 }
 
-TEST(Springs, HookePlusDashpotAlongTheAxis) {
-  const TMaterialSprezyny<double> m{100, 2, 1};
-  // Stretched to 2 along x, ends closing at 0.5 m/s: F_i = (100 * 1 + 2 * (-0.5)) x = 99 x.
-  const V f = SilaSprezyny(V(2, 0, 0), V(-0.5, 0.3, 0), m);
-  EXPECT_TRUE(f.isApprox(V(99, 0, 0)));
-  EXPECT_DOUBLE_EQ(EnergiaSprezyny(V(0, 2, 0), m), 50);
-  EXPECT_EQ(SilaSprezyny(V(0, 0, 0), V(1, 1, 1), m), V::Zero());
-  EXPECT_DOUBLE_EQ(TlumienieWzgledne(100.0, 0.25, 1.0), 10);
-  EXPECT_DOUBLE_EQ(MasaZredukowana(1.0, 3.0), 0.75);
-}
-
 TEST(Algorithms, NamesRoundTrip) {
   for (Algorytm a : WszystkieAlgorytmy) EXPECT_EQ(AlgorytmZNazwy(NazwaAlgorytmu(a)), a);
   EXPECT_FALSE(AlgorytmZNazwy("rk4").has_value());

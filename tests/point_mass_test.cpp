@@ -93,7 +93,8 @@ TYPED_TEST(PointMassTest, TimeCorrectedVerletStaysExactWhenDtChanges) {
     }
   const T t = p.Czas();
   const V expected = this->r0 + this->v0 * t + this->g * (t * t / T(2));
-  EXPECT_LE((p.Polozenie() - expected).norm(), pointmass_test::VerletRounding(60, expected.norm() + T(1)));
+  EXPECT_LE((p.Polozenie() - expected).norm(),
+            pointmass_test::VerletRounding(60, expected.norm() + T(1)));
 }
 
 TYPED_TEST(PointMassTest, PrepareDoesNotChangeTheCommittedState) {
@@ -131,7 +132,8 @@ TEST(PointMassOscillator, KineticEnergyUsesTheVelocityOfTheSameInstant) {
     const double potential = k * p.Polozenie().squaredNorm() / 2;
     const double energy = p.EnergiaKinetyczna(force) + potential;
     worst = std::max(worst, std::abs(energy / 2.0 - 1));
-    if (i > 0) worstLagging = std::max(worstLagging, std::abs((previousKinetic + potential) / 2.0 - 1));
+    if (i > 0)
+      worstLagging = std::max(worstLagging, std::abs((previousKinetic + potential) / 2.0 - 1));
     p.PrzygotujRuch(force, dt, Algorytm::Verlet);
     previousKinetic = p.EnergiaKinetyczna(force);  // v(t) paired with r(t+dt) after the commit
     p.WykonajRuch();

@@ -35,10 +35,12 @@ TEST(Scenes, CubeSpringsAreAtRestAndCritDampingMatchesZeta) {
   EXPECT_LT(forces.norm(), 1e-9);
   const auto spring = cube.Sprezyna(0);
   const double m = cube.Masa(0);
-  EXPECT_NEAR(spring.material.tlumienie, 2 * 0.3 * std::sqrt(spring.material.sztywnosc * m / 2), 1e-12);
+  EXPECT_NEAR(spring.material.tlumienie, 2 * 0.3 * std::sqrt(spring.material.sztywnosc * m / 2),
+              1e-12);
   // Lengths: edge, face diagonal and body diagonal of a lattice of spacing 1/3.
   double longest = 0;
-  for (std::size_t s = 0; s < cube.LiczbaSprezyn(); ++s) longest = std::max(longest, cube.DlugoscSprezyny(s));
+  for (std::size_t s = 0; s < cube.LiczbaSprezyn(); ++s)
+    longest = std::max(longest, cube.DlugoscSprezyny(s));
   EXPECT_NEAR(longest, std::sqrt(3.0) / 3, 1e-12);
 }
 

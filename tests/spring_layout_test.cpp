@@ -1,30 +1,24 @@
-// The sweep's spring layout (bands of SIMD packets plus a gathered list) computes the forces of
-// the obvious loop over the springs, for lattices, irregular networks, duplicate springs and more
-// than 256 materials, and gives the same bits on any number of threads.
-
-#include <gtest/gtest.h>
+// The sweep's spring layout (detail/spring_layout.hpp: bands of SIMD packets plus a gathered
+// list) and its kernel (detail/spring_sweep.hpp) compute the forces of the obvious loop over the
+// springs, for lattices, irregular networks, duplicate springs and more than 256 materials.
+// Their bit-identity on any number of threads is in determinism_test.cpp.
 
 #include <algorithm>
 #include <cstddef>
-#include <cstring>
 #include <limits>
 #include <random>
 
-#include <pointmass/pointmass.hpp>
+#include "test_support.hpp"
 
 namespace {
 
-using pointmass::Algorytm;
-
+using pointmass_test::Set;
 template <typename T>
-using Set = pointmass::TZbiorPunktowMaterialnych<T, 3>;
-template <typename T>
-using V = pointmass::TWektor<T, 3>;
+using V = pointmass_test::Vector<T>;
 
 template <typename T>
 class SpringLayoutTest : public ::testing::Test {};
-using Scalars = ::testing::Types<float, double>;
-TYPED_TEST_SUITE(SpringLayoutTest, Scalars);
+TYPED_TEST_SUITE(SpringLayoutTest, pointmass_test::Scalars);
 
 template <typename T>
 Set<T> Cube(std::size_t n) {
@@ -58,7 +52,9 @@ Set<T> RandomNetwork(std::size_t points, std::size_t springsPerPoint, unsigned s
 /// Gravity plus every spring through spring.hpp's SilaSprezyny, compared with ObliczSily at a
 /// stretched and spinning state, to the rounding of k L on a point.
 template <typename T>
-void ExpectPlainForces(const Set<T>& set) {
+void ExpectPlainForces(const Set<T>& original) {
+  Set<T> set = original;
+  set.UlozSprezyny();  // the fast sweep from here on (the reference loop before a layout exists)
   typename Set<T>::Macierz r = set.Polozenia() * T(1.05), v = set.Polozenia();
   v.row(0).swap(v.row(1));
   typename Set<T>::Macierz sila, plain;
@@ -113,37 +109,6 @@ TYPED_TEST(SpringLayoutTest, DuplicatesAndManyMaterialsAgree) {
   EXPECT_EQ(layout.sprezynyWPasmach + layout.sprezynyPozostale, set.LiczbaSprezyn());
   EXPECT_GE(layout.sprezynyPozostale, 300u);  // a band holds one spring a lower end
   ExpectPlainForces(set);
-}
-
-TYPED_TEST(SpringLayoutTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCount) {
-  using T = TypeParam;
-  // A cube (bands, cut by the part boundaries) with an irregular network's springs on top
-  // (gathered): above the size where the set starts using its threads.
-  Set<T> one = Cube<T>(14);
-  std::mt19937 random(3);
-  std::uniform_int_distribution<std::size_t> pick(0, one.LiczbaPunktow() - 1);
-  for (int s = 0; s < 5000; ++s) {
-    const std::size_t a = pick(random), b = pick(random);
-    if (a != b) one.DodajSprezyne(a, b, T(5), T(0.01));
-  }
-  for (std::size_t i = 0; i < one.LiczbaPunktow(); ++i)
-    one.UstawPredkosc(i, V<T>(one.Polozenie(i).y(), T(0), -one.Polozenie(i).x()));
-  ASSERT_GT(one.UkladSprezyn().sprezynyPozostale, 4000u);
-  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
-    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
-    Set<T> single = one, two = one, three = one;
-    two.UstawLiczbeWatkow(2);
-    three.UstawLiczbeWatkow(3);
-    const T dt = one.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
-    for (int s = 0; s < 20; ++s)
-      for (Set<T>* set : {&single, &two, &three}) set->Krok(dt, algorithm);
-    const std::size_t bytes = sizeof(T) * std::size_t(single.Polozenia().size());
-    for (const Set<T>* other : {&two, &three}) {
-      EXPECT_EQ(std::memcmp(single.Polozenia().data(), other->Polozenia().data(), bytes), 0);
-      EXPECT_EQ(std::memcmp(single.Predkosci().data(), other->Predkosci().data(), bytes), 0);
-    }
-    EXPECT_TRUE(single.Diagnoza().stanSkonczony);
-  }
 }
 
 }  // namespace

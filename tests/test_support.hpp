@@ -1,16 +1,26 @@
-// Shared by the tests: the scalar/dimension grid, tolerances, and a check of rejected calls that
-// works with exceptions on and off.
+// Shared by the tests: the type aliases, the scalar/dimension grid, tolerances, and a check of
+// rejected calls that works with exceptions on and off.
 #pragma once
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <pointmass/pointmass.hpp>
 #include <string>
 
-#include <gtest/gtest.h>
-#include <pointmass/pointmass.hpp>
-
 namespace pointmass_test {
+
+template <typename T, int D = 3>
+using Set = pointmass::TZbiorPunktowMaterialnych<T, D>;
+template <typename T, int D = 3>
+using Vector = pointmass::TWektor<T, D>;
+template <typename T, int D = 3>
+using Matrix = pointmass::TMacierz<T, D>;
+
+/// Both scalars, for tests that run in 3-D only.
+using Scalars = ::testing::Types<float, double>;
 
 /// A scalar type and a dimension, the axes of every TYPED_TEST.
 template <typename T, int D>
@@ -24,8 +34,8 @@ struct Config {
 // halves the slowest part of CI; the release build runs all four.
 using AllConfigs = ::testing::Types<Config<float, 2>, Config<double, 3>>;
 #else
-using AllConfigs = ::testing::Types<Config<float, 2>, Config<float, 3>, Config<double, 2>,
-                                    Config<double, 3>>;
+using AllConfigs =
+    ::testing::Types<Config<float, 2>, Config<float, 3>, Config<double, 2>, Config<double, 3>>;
 #endif
 
 /// Relative tolerance for results of ~n operations each rounding by eps.
@@ -35,13 +45,13 @@ T Rounding(double operations) {
 }
 
 /// EXPECT that `call` is rejected with a message mentioning every fragment.
-#define EXPECT_REJECTED(call, ...)                                                        \
-  do {                                                                                    \
-    const std::string message_ = ::pointmass_test::RejectionMessage([&] { call; });      \
-    EXPECT_FALSE(message_.empty()) << #call " was accepted";                             \
-    for (const char* fragment_ : {__VA_ARGS__})                                           \
-      EXPECT_NE(message_.find(fragment_), std::string::npos)                              \
-          << "message \"" << message_ << "\" lacks \"" << fragment_ << "\"";              \
+#define EXPECT_REJECTED(call, ...)                                                  \
+  do {                                                                              \
+    const std::string message_ = ::pointmass_test::RejectionMessage([&] { call; }); \
+    EXPECT_FALSE(message_.empty()) << #call " was accepted";                        \
+    for (const char* fragment_ : {__VA_ARGS__})                                     \
+      EXPECT_NE(message_.find(fragment_), std::string::npos)                        \
+          << "message \"" << message_ << "\" lacks \"" << fragment_ << "\"";        \
   } while (0)
 
 inline std::string& RecordedMessage() {

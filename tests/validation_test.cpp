@@ -32,9 +32,10 @@ class ValidationTest : public ::testing::Test {
 
   /// Everything observable about a set, to compare before and after a rejected call.
   static auto Snapshot(const Set& s) {
-    return std::make_tuple(typename Set::Macierz(s.Polozenia()), typename Set::Macierz(s.Predkosci()),
-                           Eigen::Matrix<Scalar, 1, Eigen::Dynamic>(s.Masy().matrix()), s.LiczbaSprezyn(), s.Czas(), s.NumerKroku(),
-                           s.EnergiaCalkowita(), s.CzyChwycony());
+    return std::make_tuple(
+        typename Set::Macierz(s.Polozenia()), typename Set::Macierz(s.Predkosci()),
+        Eigen::Matrix<Scalar, 1, Eigen::Dynamic>(s.Masy().matrix()), s.LiczbaSprezyn(), s.Czas(),
+        s.NumerKroku(), s.EnergiaCalkowita(), s.CzyChwycony());
   }
 
   /// The rejected call on a copy must leave it equal to the original, and the next step equal too.
@@ -68,8 +69,8 @@ TYPED_TEST(ValidationTest, PointsNeedPositiveFiniteMassAndFiniteVectors) {
   withNan(1) = qnan;
   this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPunkt(T(1), withNan); },
                                    {"polozenie", "nan"});
-  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPunkt(T(1), V::Zero(), V::Constant(infinity)); },
-                                   {"predkosc", "inf"});
+  this->ExpectRejectedAndUnchanged(
+      [&](S& s) { s.DodajPunkt(T(1), V::Zero(), V::Constant(infinity)); }, {"predkosc", "inf"});
 }
 
 TYPED_TEST(ValidationTest, SpringsNeedTwoDistinctPointsInRangeAndNonNegativeParameters) {
@@ -139,8 +140,7 @@ TYPED_TEST(ValidationTest, ForcesAndConstraintsRejectBadValues) {
   this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPlaszczyzne(flat); }, {"normalna"});
   TPlaszczyzna<T, TestFixture::D> bouncy;
   bouncy.restytucja = T(1.5);
-  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPlaszczyzne(bouncy); },
-                                   {"restytucja = 1.5"});
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPlaszczyzne(bouncy); }, {"restytucja = 1.5"});
 }
 
 TYPED_TEST(ValidationTest, PointMassRejectsBadInputAndKeepsItsState) {

@@ -1,11 +1,11 @@
 #include "bullet_peer.hpp"
 
-#include <vector>
-
 #include <BulletSoftBody/btSoftBody.h>
 #include <BulletSoftBody/btSoftBodyRigidBodyCollisionConfiguration.h>
 #include <BulletSoftBody/btSoftRigidDynamicsWorld.h>
 #include <btBulletDynamicsCommon.h>
+
+#include <vector>
 
 namespace speed {
 

@@ -5,7 +5,6 @@
 
 #include <cstddef>
 #include <memory>
-
 #include <pointmass/pointmass.hpp>
 
 namespace speed {

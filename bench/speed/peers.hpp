@@ -10,13 +10,12 @@
 // they step the same scene; verification against the library is in speed_bench.cpp.
 // (Bullet's soft body is in bullet_peer.cpp: it needs BT_USE_DOUBLE_PRECISION in its own unit.)
 
+#include <boost/numeric/odeint/stepper/symplectic_euler.hpp>
 #include <cmath>
 #include <cstddef>
+#include <pointmass/pointmass.hpp>
 #include <utility>
 #include <vector>
-
-#include <boost/numeric/odeint/stepper/symplectic_euler.hpp>
-#include <pointmass/pointmass.hpp>
 
 namespace speed {
 
@@ -34,8 +33,8 @@ inline std::vector<PlainSpring> PlainSprings(const Set& set) {
   springs.reserve(set.LiczbaSprezyn());
   for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
     const pointmass::TOpisSprezyny<double> d = set.Sprezyna(s);
-    springs.push_back({d.a, d.b, d.material.sztywnosc, d.material.tlumienie,
-                       d.material.dlugoscSwobodna});
+    springs.push_back(
+        {d.a, d.b, d.material.sztywnosc, d.material.tlumienie, d.material.dlugoscSwobodna});
   }
   return springs;
 }
@@ -86,8 +85,9 @@ class ArticlePeer {
         Point& p = points_[i];
         const Vec a = force_[i] / p.masa;
         if (algorithm == Algorytm::Verlet) {
-          const Vec previous =
-              verletHistory_ ? p.poprzedniePolozenie : Vec(p.polozenie - p.predkosc * dt + a * (dt * dt / 2));
+          const Vec previous = verletHistory_
+                                   ? p.poprzedniePolozenie
+                                   : Vec(p.polozenie - p.predkosc * dt + a * (dt * dt / 2));
           p.nastepnePolozenie = 2 * p.polozenie - previous + a * (dt * dt);
           p.nastepnaPredkosc = (p.nastepnePolozenie - p.polozenie) / dt;  // v(t + dt/2)
         } else {
@@ -193,8 +193,10 @@ class OdeintPeer {
     for (std::size_t i = 0; i < n; ++i)
       for (int d = 0; d < 3; ++d) a[3 * i + d] = gravity_(d);  // m g / m
     for (const PlainSpring& s : springs_) {
-      const Vec d(q[3 * s.b] - q[3 * s.a], q[3 * s.b + 1] - q[3 * s.a + 1], q[3 * s.b + 2] - q[3 * s.a + 2]);
-      const Vec dv(v[3 * s.b] - v[3 * s.a], v[3 * s.b + 1] - v[3 * s.a + 1], v[3 * s.b + 2] - v[3 * s.a + 2]);
+      const Vec d(q[3 * s.b] - q[3 * s.a], q[3 * s.b + 1] - q[3 * s.a + 1],
+                  q[3 * s.b + 2] - q[3 * s.a + 2]);
+      const Vec dv(v[3 * s.b] - v[3 * s.a], v[3 * s.b + 1] - v[3 * s.a + 1],
+                   v[3 * s.b + 2] - v[3 * s.a + 2]);
       const Vec f = PlainSpringForce(d, dv, s);
       for (int k = 0; k < 3; ++k) {
         a[3 * s.a + k] += f(k) * inverseMass_[s.a];

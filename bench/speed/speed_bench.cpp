@@ -4,9 +4,9 @@
 //
 // Scene: the jelly cube of sceny::Kostka (n^3 points, 26-neighbour springs), centred at (1, 2, 3),
 // gravity, a sheared and spinning initial velocity field (so that every spring works from the
-// first step), dt = MaksymalnyStabilnyKrokBezTlumienia() / 4, double precision unless said otherwise.
-// Before anything is timed, every peer that uses the library's algorithm must reproduce the
-// library's state after 100 steps to 1e-9 relative (checksums of the positions' centroid and of
+// first step), dt = MaksymalnyStabilnyKrokBezTlumienia() / 4, double precision unless said
+// otherwise. Before anything is timed, every peer that uses the library's algorithm must reproduce
+// the library's state after 100 steps to 1e-9 relative (checksums of the positions' centroid and of
 // their spread about it; the largest point deviation is printed too), and two threads must give
 // the same bits as one; otherwise the run fails (exit 1). --smoke: tiny sizes, the same checks,
 // a token timing (what ctest runs). --huge: also builds and steps 216^3 > 10^7 points.
@@ -65,8 +65,8 @@ SetT<T> Cube(std::size_t n) {
   return set;
 }
 
-/// A quarter of the cube's MaksymalnyStabilnyKrokBezTlumienia(): 2 / sqrt(2 * 26 k / m) / 4, m = 1 kg / n^3,
-/// k = 1000 N/m (written out, to avoid building the big cubes once more).
+/// A quarter of the cube's MaksymalnyStabilnyKrokBezTlumienia(): 2 / sqrt(2 * 26 k / m) / 4, m = 1
+/// kg / n^3, k = 1000 N/m (written out, to avoid building the big cubes once more).
 double TimeStep(std::size_t n) { return 0.5 / std::sqrt(52.0 * 1000.0 * double(n * n * n)); }
 
 // ---- Checksums -------------------------------------------------------------------------------
@@ -128,12 +128,12 @@ void Verify(std::size_t n) {
     const std::string tag = "n=" + std::to_string(n) + " " + std::string(NazwaAlgorytmu(algorithm));
     const std::vector<Vec> r = article.Positions();
     Compare(tag + " article", library, [&](std::size_t i) { return r[i]; });
-    const bool same =
-        std::memcmp(library.Polozenia().data(), twoThreads.Polozenia().data(),
-                    sizeof(double) * std::size_t(library.Polozenia().size())) == 0 &&
-        std::memcmp(library.Predkosci().data(), twoThreads.Predkosci().data(),
-                    sizeof(double) * std::size_t(library.Predkosci().size())) == 0;
-    std::printf("verify %-34s %s\n", (tag + " 2 threads, same bits").c_str(), same ? "ok" : "FAILED");
+    const bool same = std::memcmp(library.Polozenia().data(), twoThreads.Polozenia().data(),
+                                  sizeof(double) * std::size_t(library.Polozenia().size())) == 0 &&
+                      std::memcmp(library.Predkosci().data(), twoThreads.Predkosci().data(),
+                                  sizeof(double) * std::size_t(library.Predkosci().size())) == 0;
+    std::printf("verify %-34s %s\n", (tag + " 2 threads, same bits").c_str(),
+                same ? "ok" : "FAILED");
     g_verdicts.push_back({tag + " 2 threads bits", 0, 0, 0, same});
     if (algorithm == Algorytm::EulerCromer) {
       Set reference = Cube<double>(n);
@@ -180,7 +180,8 @@ double Triad(int threads) {
       });
     }
     for (std::thread& w : workers) w.join();
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (rep > 0) best = std::min(best, s);  // the first pass faults the pages in
   }
   benchmark::DoNotOptimize(a.data());
@@ -207,8 +208,10 @@ class Capture : public benchmark::ConsoleReporter {
 };
 
 void Counters(benchmark::State& state, double points, double springs, double bytes) {
-  state.counters["point_steps/s"] = benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["springs/s"] = benchmark::Counter(springs, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["point_steps/s"] =
+      benchmark::Counter(points, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["springs/s"] =
+      benchmark::Counter(springs, benchmark::Counter::kIsIterationInvariantRate);
   if (bytes > 0) state.counters["bytes/point_step"] = bytes;
 }
 
@@ -227,21 +230,29 @@ std::shared_ptr<SetT<T>> SharedCube(std::size_t n) {
 template <typename T>
 void RegisterLibrary(std::size_t n, double dt, Algorytm algorithm, int threads) {
   const std::string who = std::string("pointmass_") + (sizeof(T) == 4 ? "float" : "double") + "_" +
-                          std::string(NazwaAlgorytmu(algorithm)) + "_" + std::to_string(threads) + "t";
-  benchmark::RegisterBenchmark(Name(who, n).c_str(), [=](benchmark::State& state) {
-    SetT<T>& set = *SharedCube<T>(n);
-    set.UstawLiczbeWatkow(std::size_t(threads));
-    for (int i = 0; i < 2; ++i) set.Krok(T(dt), algorithm);  // layout built, force cached
-    const long before = pointmass_test::AllocationCount().load();
-    for (auto _ : state) set.Krok(T(dt), algorithm);
-    g_stepAllocations[Name(who, n)] += pointmass_test::AllocationCount().load() - before;
-    Counters(state, double(set.LiczbaPunktow()), double(set.LiczbaSprezyn()), BytesPerPointStep(set));
-  })->Unit(benchmark::kMicrosecond)->UseRealTime();
+                          std::string(NazwaAlgorytmu(algorithm)) + "_" + std::to_string(threads) +
+                          "t";
+  benchmark::RegisterBenchmark(Name(who, n).c_str(),
+                               [=](benchmark::State& state) {
+                                 SetT<T>& set = *SharedCube<T>(n);
+                                 set.UstawLiczbeWatkow(std::size_t(threads));
+                                 for (int i = 0; i < 2; ++i)
+                                   set.Krok(T(dt), algorithm);  // layout built, force cached
+                                 const long before = pointmass_test::AllocationCount().load();
+                                 for (auto _ : state) set.Krok(T(dt), algorithm);
+                                 g_stepAllocations[Name(who, n)] +=
+                                     pointmass_test::AllocationCount().load() - before;
+                                 Counters(state, double(set.LiczbaPunktow()),
+                                          double(set.LiczbaSprezyn()), BytesPerPointStep(set));
+                               })
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
 }
 
 /// A peer built on first use and kept for the repetitions of its benchmark.
 template <typename Peer>
-std::shared_ptr<Peer> SharedPeer(std::size_t n, const std::function<std::shared_ptr<Peer>()>& build) {
+std::shared_ptr<Peer> SharedPeer(std::size_t n,
+                                 const std::function<std::shared_ptr<Peer>()>& build) {
   static std::map<std::size_t, std::shared_ptr<Peer>> peers;
   std::shared_ptr<Peer>& peer = peers[n];
   if (!peer) peer = build();
@@ -250,30 +261,44 @@ std::shared_ptr<Peer> SharedPeer(std::size_t n, const std::function<std::shared_
 
 void RegisterPeers(std::size_t n, double dt, bool bullet) {
   const double points = double(n * n * n);
-  const double springs = double(3 * n * n * (n - 1) + 6 * n * (n - 1) * (n - 1) + 4 * (n - 1) * (n - 1) * (n - 1));
-  benchmark::RegisterBenchmark(Name("article_euler-cromer", n).c_str(), [=](benchmark::State& state) {
-    speed::ArticlePeer& peer = *SharedPeer<speed::ArticlePeer>(
-        n, [n] { return std::make_shared<speed::ArticlePeer>(Cube<double>(n)); });
-    for (auto _ : state) peer.Step(dt, Algorytm::EulerCromer);
-    Counters(state, points, springs, 0);
-  })->Unit(benchmark::kMicrosecond)->UseRealTime();
-  benchmark::RegisterBenchmark(Name("odeint_symplectic_euler", n).c_str(), [=](benchmark::State& state) {
-    speed::OdeintPeer& peer = *SharedPeer<speed::OdeintPeer>(n, [n, dt] {
-      auto built = std::make_shared<speed::OdeintPeer>(Cube<double>(n));
-      built->Start(dt);
-      return built;
-    });
-    for (auto _ : state) peer.Step();
-    Counters(state, points, springs, 0);
-  })->Unit(benchmark::kMicrosecond)->UseRealTime();
+  const double springs =
+      double(3 * n * n * (n - 1) + 6 * n * (n - 1) * (n - 1) + 4 * (n - 1) * (n - 1) * (n - 1));
+  benchmark::RegisterBenchmark(Name("article_euler-cromer", n).c_str(),
+                               [=](benchmark::State& state) {
+                                 speed::ArticlePeer& peer = *SharedPeer<speed::ArticlePeer>(n, [n] {
+                                   return std::make_shared<speed::ArticlePeer>(Cube<double>(n));
+                                 });
+                                 for (auto _ : state) peer.Step(dt, Algorytm::EulerCromer);
+                                 Counters(state, points, springs, 0);
+                               })
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
+  benchmark::RegisterBenchmark(
+      Name("odeint_symplectic_euler", n).c_str(),
+      [=](benchmark::State& state) {
+        speed::OdeintPeer& peer = *SharedPeer<speed::OdeintPeer>(n, [n, dt] {
+          auto built = std::make_shared<speed::OdeintPeer>(Cube<double>(n));
+          built->Start(dt);
+          return built;
+        });
+        for (auto _ : state) peer.Step();
+        Counters(state, points, springs, 0);
+      })
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
   if (!bullet) return;
-  benchmark::RegisterBenchmark(Name("bullet_softbody", n).c_str(), [=](benchmark::State& state) {
-    speed::BulletPeer& peer = *SharedPeer<speed::BulletPeer>(
-        n, [n] { return std::make_shared<speed::BulletPeer>(Cube<double>(n)); });
-    for (auto _ : state) peer.Step(dt);
-    if (!std::isfinite(peer.CentreY())) state.SkipWithError("Bullet's body blew up");
-    Counters(state, points, springs, 0);
-  })->Unit(benchmark::kMicrosecond)->UseRealTime();
+  benchmark::RegisterBenchmark(Name("bullet_softbody", n).c_str(),
+                               [=](benchmark::State& state) {
+                                 speed::BulletPeer& peer = *SharedPeer<speed::BulletPeer>(n, [n] {
+                                   return std::make_shared<speed::BulletPeer>(Cube<double>(n));
+                                 });
+                                 for (auto _ : state) peer.Step(dt);
+                                 if (!std::isfinite(peer.CentreY()))
+                                   state.SkipWithError("Bullet's body blew up");
+                                 Counters(state, points, springs, 0);
+                               })
+      ->Unit(benchmark::kMicrosecond)
+      ->UseRealTime();
 }
 
 // ---- Summary ---------------------------------------------------------------------------------
@@ -324,8 +349,10 @@ HugeRun RunHuge(int steps) {
 }
 
 void PrintHuge(const HugeRun& run) {
-  std::printf("10^7 points: %.0f points, %.0f springs, %.0f MiB resident, %.2f s/step (1 thread), %.2f s/step (2), finite: %s\n",
-              run.points, run.springs, run.mib, run.step1, run.step2, run.finite ? "yes" : "no");
+  std::printf(
+      "10^7 points: %.0f points, %.0f springs, %.0f MiB resident, %.2f s/step (1 thread), %.2f "
+      "s/step (2), finite: %s\n",
+      run.points, run.springs, run.mib, run.step1, run.step2, run.finite ? "yes" : "no");
 }
 
 }  // namespace
@@ -335,11 +362,13 @@ int main(int argc, char** argv) {
   bool smoke = false, huge = false, hugeOnly = false;
   std::string csvPath, markdownPath;
   std::vector<char*> rest{argv[0]};
-  static char repetitions[] = "--benchmark_repetitions=3", aggregates[] = "--benchmark_report_aggregates_only=true",
+  static char repetitions[] = "--benchmark_repetitions=3",
+              aggregates[] = "--benchmark_report_aggregates_only=true",
               minTime[] = "--benchmark_min_time=0.3";
   bool smokeFlag = false;
   for (int i = 1; i < argc; ++i) smokeFlag = smokeFlag || std::string(argv[i]) == "--smoke";
-  if (!smokeFlag) rest.insert(rest.end(), {repetitions, aggregates, minTime});  // flags given later win
+  if (!smokeFlag)
+    rest.insert(rest.end(), {repetitions, aggregates, minTime});  // flags given later win
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--smoke") {
@@ -367,15 +396,20 @@ int main(int argc, char** argv) {
 
   // 1. Verification, before any timing.
   for (std::size_t n : sizes) Verify(n);
-  const bool verified = std::all_of(g_verdicts.begin(), g_verdicts.end(), [](const Verdict& v) { return v.ok; });
+  const bool verified =
+      std::all_of(g_verdicts.begin(), g_verdicts.end(), [](const Verdict& v) { return v.ok; });
   if (!verified) {
-    std::printf("VERIFICATION FAILED: a peer or the two-thread run does not reproduce the library; nothing timed.\n");
+    std::printf(
+        "VERIFICATION FAILED: a peer or the two-thread run does not reproduce the library; nothing "
+        "timed.\n");
     return 1;
   }
 
   // 2. The bandwidth ceiling.
   const double triad1 = smoke ? 0 : Triad(1), triad2 = smoke ? 0 : Triad(2);
-  if (!smoke) std::printf("STREAM-like triad: %.1f GB/s on 1 thread, %.1f GB/s on 2\n", triad1 / 1e9, triad2 / 1e9);
+  if (!smoke)
+    std::printf("STREAM-like triad: %.1f GB/s on 1 thread, %.1f GB/s on 2\n", triad1 / 1e9,
+                triad2 / 1e9);
 
   // 3. Memory per size (resident growth while building the double set).
   std::map<std::size_t, double> mib;
@@ -396,8 +430,10 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   for (std::size_t n : sizes) {
     const double dt = TimeStep(n);
-    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) RegisterLibrary<double>(n, dt, algorithm, 1);
-    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) RegisterLibrary<double>(n, dt, algorithm, 2);
+    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy)
+      RegisterLibrary<double>(n, dt, algorithm, 1);
+    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy)
+      RegisterLibrary<double>(n, dt, algorithm, 2);
     RegisterLibrary<float>(n, dt, Algorytm::EulerCromer, 1);
     RegisterLibrary<float>(n, dt, Algorytm::EulerCromer, 2);
     RegisterPeers(n, dt, true);
@@ -423,8 +459,10 @@ int main(int argc, char** argv) {
     return it == g_seconds.end() ? std::nan("") : it->second;
   };
   std::string table =
-      "| n | points | springs | MiB | B/point-step | springs/s EC 1t | pointmass EC 1t | EC 2t | float EC 1t | float EC 2t | Euler 1t | Verlet 1t | "
-      "velocity Verlet 1t | article EC | odeint | Bullet | vs article | vs odeint | vs Bullet | 2t/1t | float/double |\n"
+      "| n | points | springs | MiB | B/point-step | springs/s EC 1t | pointmass EC 1t | EC 2t | "
+      "float EC 1t | float EC 2t | Euler 1t | Verlet 1t | "
+      "velocity Verlet 1t | article EC | odeint | Bullet | vs article | vs odeint | vs Bullet | "
+      "2t/1t | float/double |\n"
       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   std::string csv = "n,points,springs,implementation,seconds_per_step,point_steps_per_second\n";
   std::vector<Target> targets;
@@ -440,20 +478,22 @@ int main(int argc, char** argv) {
     auto rate = [&](double s) { return Sci(points / s); };
     table += "| " + std::to_string(n) + " | " + std::to_string(std::size_t(points)) + " | " +
              std::to_string(std::size_t(springsOf[n])) + " | " + Fixed(mib[n], 0) + " | " +
-             Fixed(bytesOf[n], 0) + " | " + Sci(springsOf[n] / lib1) +
-             " | " + rate(lib1) +
-             " | " + rate(lib2) + " | " + rate(f1) + " | " + rate(f2) + " | " +
-             rate(seconds("pointmass_double_euler_1t", n)) + " | " + rate(seconds("pointmass_double_verlet_1t", n)) +
-             " | " + rate(seconds("pointmass_double_velocity-verlet_1t", n)) + " | " + rate(article) + " | " +
-             rate(odeint) + " | " + rate(bullet) + " | " + Fixed(article / lib1, 1) + "x | " +
-             Fixed(odeint / lib1, 1) + "x | " + Fixed(bullet / lib1, 0) + "x | " + Fixed(lib1 / lib2, 2) +
-             "x | " + Fixed(lib1 / f1, 2) + "x |\n";
+             Fixed(bytesOf[n], 0) + " | " + Sci(springsOf[n] / lib1) + " | " + rate(lib1) + " | " +
+             rate(lib2) + " | " + rate(f1) + " | " + rate(f2) + " | " +
+             rate(seconds("pointmass_double_euler_1t", n)) + " | " +
+             rate(seconds("pointmass_double_verlet_1t", n)) + " | " +
+             rate(seconds("pointmass_double_velocity-verlet_1t", n)) + " | " + rate(article) +
+             " | " + rate(odeint) + " | " + rate(bullet) + " | " + Fixed(article / lib1, 1) +
+             "x | " + Fixed(odeint / lib1, 1) + "x | " + Fixed(bullet / lib1, 0) + "x | " +
+             Fixed(lib1 / lib2, 2) + "x | " + Fixed(lib1 / f1, 2) + "x |\n";
     for (const auto& [name, s] : g_seconds) {
       const std::string suffix = "/n:" + std::to_string(n);
-      if (name.size() > suffix.size() && name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
+      if (name.size() > suffix.size() &&
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) == 0)
         csv += std::to_string(n) + "," + std::to_string(std::size_t(points)) + "," +
-               std::to_string(std::size_t(springsOf[n])) + "," + name.substr(0, name.size() - suffix.size()) +
-               "," + Sci(s) + "," + Sci(points / s) + "\n";
+               std::to_string(std::size_t(springsOf[n])) + "," +
+               name.substr(0, name.size() - suffix.size()) + "," + Sci(s) + "," + Sci(points / s) +
+               "\n";
     }
     const std::string at = " (n = " + std::to_string(n) + ")";
     const double need = n >= 46 ? 5.0 : 2.5;
@@ -461,18 +501,26 @@ int main(int argc, char** argv) {
       targets.push_back({"1 thread vs article" + at, article / lib1, need, article / lib1 >= need});
       targets.push_back({"1 thread vs odeint" + at, odeint / lib1, need, odeint / lib1 >= need});
     }
-    if (n >= 10) targets.push_back({"1 thread vs Bullet" + at, bullet / lib1, 10, bullet / lib1 >= 10});
+    if (n >= 10)
+      targets.push_back({"1 thread vs Bullet" + at, bullet / lib1, 10, bullet / lib1 >= 10});
     if (n >= 22) targets.push_back({"2 threads vs 1" + at, lib1 / lib2, 1.8, lib1 / lib2 >= 1.8});
-    if (n == 10) targets.push_back({"2 threads no slower than 1 (3% noise band)" + at, lib1 / lib2, 0.97, lib1 / lib2 >= 0.97});
+    if (n == 10)
+      targets.push_back({"2 threads no slower than 1 (3% noise band)" + at, lib1 / lib2, 0.97,
+                         lib1 / lib2 >= 0.97});
     if (n == 100) {
       const double bytes = bytesOf[n] * points;
       const double ceiling1 = bytes / triad1, ceiling2 = bytes / triad2;
-      std::printf("n = 100: the layout moves %.1f MB a step (%.1f B per point-step): bandwidth-bound ceiling "
-                  "%.2f ms (1 thread), %.2f ms (2); measured %.2f ms, %.2f ms: %.0f%%, %.0f%% of the ceiling\n",
-                  bytes / 1e6, bytes / points, ceiling1 * 1e3, ceiling2 * 1e3, lib1 * 1e3, lib2 * 1e3,
-                  100 * ceiling1 / lib1, 100 * ceiling2 / lib2);
-      targets.push_back({"fraction of the bandwidth ceiling, 1 thread" + at, ceiling1 / lib1, 0.9, ceiling1 / lib1 >= 0.9});
-      targets.push_back({"fraction of the bandwidth ceiling, 2 threads" + at, ceiling2 / lib2, 0.8, ceiling2 / lib2 >= 0.8});
+      std::printf(
+          "n = 100: the layout moves %.1f MB a step (%.1f B per point-step): bandwidth-bound "
+          "ceiling "
+          "%.2f ms (1 thread), %.2f ms (2); measured %.2f ms, %.2f ms: %.0f%%, %.0f%% of the "
+          "ceiling\n",
+          bytes / 1e6, bytes / points, ceiling1 * 1e3, ceiling2 * 1e3, lib1 * 1e3, lib2 * 1e3,
+          100 * ceiling1 / lib1, 100 * ceiling2 / lib2);
+      targets.push_back({"fraction of the bandwidth ceiling, 1 thread" + at, ceiling1 / lib1, 0.9,
+                         ceiling1 / lib1 >= 0.9});
+      targets.push_back({"fraction of the bandwidth ceiling, 2 threads" + at, ceiling2 / lib2, 0.8,
+                         ceiling2 / lib2 >= 0.8});
       targets.push_back({"float vs double, 1 thread" + at, lib1 / f1, 1.4, lib1 / f1 >= 1.4});
     }
   }
@@ -489,10 +537,12 @@ int main(int argc, char** argv) {
   bool all = true;
   for (const Target& t : targets) {
     all = all && t.met;
-    summary += "| " + t.what + " | " + (t.needed > 0 ? Fixed(t.needed, 2) : std::string("-")) + " | " +
-               Fixed(t.figure, 3) + " | " + (t.met ? "met" : "NOT MET") + " |\n";
+    summary += "| " + t.what + " | " + (t.needed > 0 ? Fixed(t.needed, 2) : std::string("-")) +
+               " | " + Fixed(t.figure, 3) + " | " + (t.met ? "met" : "NOT MET") + " |\n";
   }
-  std::printf("\nPoint-steps per second (median of the repetitions), Euler-Cromer unless named:\n%s\n", table.c_str());
+  std::printf(
+      "\nPoint-steps per second (median of the repetitions), Euler-Cromer unless named:\n%s\n",
+      table.c_str());
   if (smoke) {
     std::printf("Smoke run: peers verified; token timings, targets not judged.\n");
     benchmark::Shutdown();
@@ -500,10 +550,13 @@ int main(int argc, char** argv) {
   }
   std::printf("Targets:\n%s\n", summary.c_str());
   if (!smoke) {
-    std::printf("Bandwidth: triad %.1f GB/s (1 thread), %.1f GB/s (2 threads)\n", triad1 / 1e9, triad2 / 1e9);
+    std::printf("Bandwidth: triad %.1f GB/s (1 thread), %.1f GB/s (2 threads)\n", triad1 / 1e9,
+                triad2 / 1e9);
     if (huge)
-      std::printf("10^7 points: %.0f points, %.0f springs, %.0f MiB, %.2f s/step (1 thread), %.2f s/step (2 threads)\n",
-                  hugePoints, hugeSprings, hugeBuildMiB, hugeStep, hugeStep2);
+      std::printf(
+          "10^7 points: %.0f points, %.0f springs, %.0f MiB, %.2f s/step (1 thread), %.2f s/step "
+          "(2 threads)\n",
+          hugePoints, hugeSprings, hugeBuildMiB, hugeStep, hugeStep2);
   }
   std::printf("%s\n", all ? "ALL TARGETS MET" : "SOME TARGETS NOT MET (see the table)");
   if (!csvPath.empty()) std::ofstream(csvPath) << csv;
@@ -514,9 +567,10 @@ int main(int argc, char** argv) {
       md << "Triad: " << Fixed(triad1 / 1e9, 1) << " GB/s on 1 thread, " << Fixed(triad2 / 1e9, 1)
          << " GB/s on 2.\n";
       if (huge)
-        md << "\n10^7 points: " << std::size_t(hugePoints) << " points, " << std::size_t(hugeSprings)
-           << " springs, " << Fixed(hugeBuildMiB, 0) << " MiB resident, " << Fixed(hugeStep, 2)
-           << " s per step on 1 thread, " << Fixed(hugeStep2, 2) << " s on 2.\n";
+        md << "\n10^7 points: " << std::size_t(hugePoints) << " points, "
+           << std::size_t(hugeSprings) << " springs, " << Fixed(hugeBuildMiB, 0)
+           << " MiB resident, " << Fixed(hugeStep, 2) << " s per step on 1 thread, "
+           << Fixed(hugeStep2, 2) << " s on 2.\n";
     }
   }
   benchmark::Shutdown();

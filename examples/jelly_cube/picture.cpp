@@ -7,11 +7,11 @@
 namespace jelly {
 namespace {
 
-const Eigen::Vector3f kNeutral(0.30f, 0.30f, 0.30f);   // a spring at rest
+const Eigen::Vector3f kNeutral(0.30f, 0.30f, 0.30f);  // a spring at rest
 const Eigen::Vector3f kStretched(0.90f, 0.04f, 0.02f);
 const Eigen::Vector3f kCompressed(0.03f, 0.16f, 0.95f);
 const Eigen::Vector3f kPinned(0.10f, 0.10f, 0.11f);
-const Eigen::Vector3f kGrab(1.00f, 0.62f, 0.05f);      // the hand and its spring
+const Eigen::Vector3f kGrab(1.00f, 0.62f, 0.05f);  // the hand and its spring
 
 Eigen::Vector3f ToFloat(const Vec& v) { return v.cast<float>(); }
 
@@ -88,7 +88,8 @@ render::Scene MakeFrame(const Simulation& simulation, const View& view) {
     const double rest = spring.material.dlugoscSwobodna;
     const double strain = rest > 0 ? set.DlugoscSprezyny(s) / rest - 1.0 : 0.0;
     const Eigen::Vector3f c = StrainColor(strain, view.strainScale);
-    frame.lines.push_back({ToFloat(set.Polozenie(spring.a)), ToFloat(set.Polozenie(spring.b)), c, c});
+    frame.lines.push_back(
+        {ToFloat(set.Polozenie(spring.a)), ToFloat(set.Polozenie(spring.b)), c, c});
   }
   if (const auto grabbed = simulation.GrabbedPoint()) {
     const Eigen::Vector3f target = ToFloat(*simulation.GrabTarget());

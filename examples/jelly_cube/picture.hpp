@@ -3,10 +3,9 @@
 /// Turns a simulated scene into a render::Scene: points as lit spheres, springs as lines coloured
 /// by strain, the grab spring and its target, a camera that frames the scene's stage.
 
+#include <Eigen/Core>
 #include <string_view>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "renderer.hpp"
 #include "scene.hpp"
@@ -24,10 +23,10 @@ enum class Springs { Main, All, None };
 struct View {
   Framing frame = Framing::Points;
   Vec lo = Vec::Zero(), hi = Vec::Ones();  ///< The box of Framing::Box [m].
-  float azimuthDeg = 30;    ///< Around +y; 0 looks from +z, 90 from +x.
-  float elevationDeg = 15;  ///< Above the horizon, in [-90, 90].
+  float azimuthDeg = 30;                   ///< Around +y; 0 looks from +z, 90 from +x.
+  float elevationDeg = 15;                 ///< Above the horizon, in [-90, 90].
   Springs springs = Springs::All;
-  double strainScale = 0.15;  ///< Strain (|d| - L)/L drawn fully red (+) or fully blue (-).
+  double strainScale = 0.15;       ///< Strain (|d| - L)/L drawn fully red (+) or fully blue (-).
   int width = 1280, height = 720;  ///< Of the image, for the aspect ratio and line width [px].
 };
 

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdarg>
@@ -17,8 +18,6 @@
 #include <string>
 #include <system_error>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "picture.hpp"
 #include "renderer.hpp"
@@ -86,12 +85,15 @@ std::string WithExtension(const fs::path& output, const char* extension) {
 
 void RequireWritableDirectory(const fs::path& output) {
   std::error_code ec;
-  if (fs::is_directory(output, ec)) throw UsageError("--output " + output.string() + " is a directory");
+  if (fs::is_directory(output, ec))
+    throw UsageError("--output " + output.string() + " is a directory");
   const fs::path dir = output.has_parent_path() ? output.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec))
-    throw UsageError("--output " + output.string() + ": directory " + dir.string() + " does not exist");
+    throw UsageError("--output " + output.string() + ": directory " + dir.string() +
+                     " does not exist");
   if (access(dir.c_str(), W_OK) != 0)
-    throw UsageError("--output " + output.string() + ": directory " + dir.string() + " is not writable");
+    throw UsageError("--output " + output.string() + ": directory " + dir.string() +
+                     " is not writable");
 }
 
 // The first executable `name` on PATH, or empty.
@@ -126,8 +128,8 @@ int RunCommand(const std::vector<std::string>& args) {
 bool Encode(const std::string& ffmpeg, const std::string& pattern, double fps,
             const std::string& format, const std::string& path, std::ostream& err) {
   const std::string temporary = path + ".tmp";
-  std::vector<std::string> args = {ffmpeg, "-hide_banner", "-loglevel", "error", "-y",
-                                   "-framerate", Format("%.6g", fps), "-i", pattern};
+  std::vector<std::string> args = {ffmpeg,       "-hide_banner",      "-loglevel", "error", "-y",
+                                   "-framerate", Format("%.6g", fps), "-i",        pattern};
   if (format == "mp4") {
     // yuv420p for players that know nothing else; it needs even sides.
     for (const char* a : {"-vf", "scale=trunc(iw/2)*2:trunc(ih/2)*2", "-c:v", "libx264", "-pix_fmt",
@@ -136,7 +138,8 @@ bool Encode(const std::string& ffmpeg, const std::string& pattern, double fps,
   } else {
     // One palette for the whole clip; at most 640 px wide to keep the file small.
     args.push_back("-filter_complex");
-    args.push_back("scale='min(640,iw)':-2:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse");
+    args.push_back(
+        "scale='min(640,iw)':-2:flags=lanczos,split[a][b];[a]palettegen[p];[b][p]paletteuse");
   }
   for (const std::string& a : {std::string("-f"), format, temporary}) args.push_back(a);
   const int status = RunCommand(args);
@@ -169,8 +172,8 @@ void PrintEnergies(std::ostream& out, const char* label, double t, const Energie
 std::string BlownUp(const Simulation& simulation) {
   return Format("the simulation blew up at t = %.4g s (the state is no longer finite): ",
                 *simulation.BlownUpAt()) +
-         std::string(pointmass::NazwaAlgorytmu(simulation.Used().algorithm)) + " at dt = " +
-         Duration(simulation.TimeStep()) + " (stability limit " +
+         std::string(pointmass::NazwaAlgorytmu(simulation.Used().algorithm)) +
+         " at dt = " + Duration(simulation.TimeStep()) + " (stability limit " +
          Duration(simulation.Limit().seconds) + "); nothing was written";
 }
 
@@ -195,59 +198,90 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
 
   std::vector<std::string> cameraNames;
   for (const CameraPreset& p : CameraPresets()) cameraNames.emplace_back(p.name);
-  app.add_option("--scene", sceneName, "What to simulate: cube (the jelly cube), rope (a braid "
+  app.add_option("--scene", sceneName,
+                 "What to simulate: cube (the jelly cube), rope (a braid "
                  "on a moving head) or cloth (pinned at two corners)")
-      ->check(CLI::IsMember({"cube", "rope", "cloth"}))->capture_default_str();
+      ->check(CLI::IsMember({"cube", "rope", "cloth"}))
+      ->capture_default_str();
   const Settings cube = DefaultSettings(SceneKind::Cube), rope = DefaultSettings(SceneKind::Rope),
                  cloth = DefaultSettings(SceneKind::Cloth);
-  auto* pointsOption = app.add_option("-n,--points", points,
+  auto* pointsOption = app.add_option(
+      "-n,--points", points,
       Format("Points per cube edge (default %zu), along the rope (%zu) or per cloth side (%zu)",
              cube.points, rope.points, cloth.points));
   app.add_option("-a,--algorithm", algorithmName,
                  "Integrator: euler, euler-cromer, verlet, velocity-verlet")
       ->check(CLI::IsMember({"euler", "euler-cromer", "verlet", "velocity-verlet"}))
       ->capture_default_str();
-  auto* dtOption = app.add_option("--dt", dt, "Time step [s] (default: automatic, at most 1 ms "
+  auto* dtOption = app.add_option("--dt", dt,
+                                  "Time step [s] (default: automatic, at most 1 ms "
                                   "and below 40 % of the stability limit)")
-      ->check(CLI::PositiveNumber);
+                       ->check(CLI::PositiveNumber);
   app.add_flag("--allow-unstable", allowUnstable,
                "Run a --dt above the algorithm's stability limit (to watch it blow up)");
-  auto* stiffnessOption = app.add_option("-k,--stiffness", stiffness,
-      Format("Spring stiffness k [N/m] (default: cube %g, rope %g, cloth %g)", cube.stiffness,
-             rope.stiffness, cloth.stiffness))->check(CLI::PositiveNumber);
-  auto* zetaOption = app.add_option("-z,--zeta", zeta,
-      Format("Spring damping as a fraction of critical (default: cube %g, rope %g, cloth %g)",
-             cube.zeta, rope.zeta, cloth.zeta))->check(CLI::Range(0.0, 10.0));
-  auto* timeOption = app.add_option("-t,--time", duration,
-      Format("Simulated time [s] (default: cube %g, rope %g, cloth %g)", cube.duration,
-             rope.duration, cloth.duration))->check(CLI::Range(1e-6, 3600.0));
-  auto* atOption = app.add_option("--at", at, "Simulated time of the picture [s] (default: cube "
-      "2.5, hanging from the grab; rope 1.15; cloth 3)")->check(CLI::NonNegativeNumber);
-  app.add_option("-W,--width", width, "Image width [px]")->check(CLI::Range(16, 8192))
+  auto* stiffnessOption =
+      app.add_option("-k,--stiffness", stiffness,
+                     Format("Spring stiffness k [N/m] (default: cube %g, rope %g, cloth %g)",
+                            cube.stiffness, rope.stiffness, cloth.stiffness))
+          ->check(CLI::PositiveNumber);
+  auto* zetaOption =
+      app.add_option(
+             "-z,--zeta", zeta,
+             Format(
+                 "Spring damping as a fraction of critical (default: cube %g, rope %g, cloth %g)",
+                 cube.zeta, rope.zeta, cloth.zeta))
+          ->check(CLI::Range(0.0, 10.0));
+  auto* timeOption =
+      app.add_option("-t,--time", duration,
+                     Format("Simulated time [s] (default: cube %g, rope %g, cloth %g)",
+                            cube.duration, rope.duration, cloth.duration))
+          ->check(CLI::Range(1e-6, 3600.0));
+  auto* atOption = app.add_option("--at", at,
+                                  "Simulated time of the picture [s] (default: cube "
+                                  "2.5, hanging from the grab; rope 1.15; cloth 3)")
+                       ->check(CLI::NonNegativeNumber);
+  app.add_option("-W,--width", width, "Image width [px]")
+      ->check(CLI::Range(16, 8192))
       ->capture_default_str();
-  app.add_option("-H,--height", height, "Image height [px]")->check(CLI::Range(16, 8192))
+  app.add_option("-H,--height", height, "Image height [px]")
+      ->check(CLI::Range(16, 8192))
       ->capture_default_str();
   app.add_option("--msaa", msaa, "Anti-aliasing samples per pixel (0 or 1: off)")
-      ->check(CLI::IsMember({0, 1, 2, 4, 8}))->capture_default_str();
-  app.add_option("-o,--output", output, "PNG to write (default: jelly_cube.png, rope.png or "
+      ->check(CLI::IsMember({0, 1, 2, 4, 8}))
+      ->capture_default_str();
+  app.add_option("-o,--output", output,
+                 "PNG to write (default: jelly_cube.png, rope.png or "
                  "cloth.png in the current directory)");
-  auto* framesOption = app.add_option("--frames", frames, "Write a sequence of N frames evenly "
-      "over the simulated time, <output>_0000.png ..., and with ffmpeg on PATH <output>.mp4 and "
-      "<output>.gif, played in real time")->check(CLI::Range(2, 100000));
+  auto* framesOption = app.add_option("--frames", frames,
+                                      "Write a sequence of N frames evenly "
+                                      "over the simulated time, <output>_0000.png ..., and with "
+                                      "ffmpeg on PATH <output>.mp4 and "
+                                      "<output>.gif, played in real time")
+                           ->check(CLI::Range(2, 100000));
   app.add_flag("--no-video", noVideo, "With --frames: do not run ffmpeg");
   app.add_option("--camera", camera, "Camera direction: corner, front, side, top")
-      ->check(CLI::IsMember(cameraNames))->capture_default_str();
+      ->check(CLI::IsMember(cameraNames))
+      ->capture_default_str();
   auto* azimuthOption = app.add_option("--azimuth", azimuth,
-      "Camera azimuth [deg] around the vertical, 0 from the front (+z), 90 from the right (+x); "
-      "overrides --camera")->check(CLI::Range(-360.0, 360.0));
-  auto* elevationOption = app.add_option("--elevation", elevation,
-      "Camera elevation [deg] above the horizon; overrides --camera")->check(CLI::Range(-90.0, 90.0));
+                                       "Camera azimuth [deg] around the vertical, 0 from the front "
+                                       "(+z), 90 from the right (+x); "
+                                       "overrides --camera")
+                            ->check(CLI::Range(-360.0, 360.0));
+  auto* elevationOption =
+      app.add_option("--elevation", elevation,
+                     "Camera elevation [deg] above the horizon; overrides --camera")
+          ->check(CLI::Range(-90.0, 90.0));
   std::string springs = "all";
-  app.add_option("--springs", springs, "Springs drawn: main (the cube's faces, the rope's and "
+  app.add_option("--springs", springs,
+                 "Springs drawn: main (the cube's faces, the rope's and "
                  "cloth's structural springs), all, none")
-      ->check(CLI::IsMember({"main", "all", "none"}))->capture_default_str();
-  app.add_option("--strain-scale", strainScale, "Spring strain drawn fully red (stretched) or "
-                 "blue (compressed)")->check(CLI::Range(1e-4, 10.0))->capture_default_str();
+      ->check(CLI::IsMember({"main", "all", "none"}))
+      ->capture_default_str();
+  app.add_option("--strain-scale", strainScale,
+                 "Spring strain drawn fully red (stretched) or "
+                 "blue (compressed)")
+      ->check(CLI::Range(1e-4, 10.0))
+      ->capture_default_str();
   atOption->excludes(framesOption);
   framesOption->excludes(atOption);
   app.parse(argc, argv);
@@ -276,7 +310,9 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   if (azimuthOption->count()) r.view.azimuthDeg = azimuth;
   if (elevationOption->count()) r.view.elevationDeg = elevation;
   r.view.strainScale = strainScale;
-  r.view.springs = springs == "all" ? Springs::All : springs == "none" ? Springs::None : Springs::Main;
+  r.view.springs = springs == "all"    ? Springs::All
+                   : springs == "none" ? Springs::None
+                                       : Springs::Main;
   r.view.width = width;
   r.view.height = height;
   r.output = output.empty() ? fs::path(DefaultOutput(scene)) : fs::path(output);
@@ -292,7 +328,8 @@ void CheckTimeStep(const Request& r, const Simulation& simulation, std::ostream&
     const std::string why = "--dt " + Duration(simulation.TimeStep()) +
                             " is above the stability limit of " + name + " for this scene, " +
                             Duration(limit.seconds) + " (" + limit.reason + ")";
-    if (!r.allowUnstable) throw UsageError(why + "; use a smaller --dt, or --allow-unstable to watch it blow up");
+    if (!r.allowUnstable)
+      throw UsageError(why + "; use a smaller --dt, or --allow-unstable to watch it blow up");
     err << "jelly_cube: warning: " << why << "; expect it to blow up\n";
   }
   if (r.settings.algorithm == pointmass::Algorytm::Euler)
@@ -320,12 +357,13 @@ int Run(const Request& r, std::ostream& out, std::ostream& err) {
   const auto steps = static_cast<long long>(std::llround(s.duration / s.timeStep));
   out << "jelly_cube: " << simulation.Describe() << "\n"
       << "  script: " << simulation.DescribeScript() << "\n"
-      << "  algorithm " << pointmass::NazwaAlgorytmu(s.algorithm) << ", dt = "
-      << Duration(s.timeStep) << (r.dtGiven ? "" : " (automatic)") << ", stability limit "
-      << Duration(simulation.Limit().seconds) << " (" << simulation.Limit().reason << "), "
-      << steps << " steps over " << Duration(s.duration) << "\n"
-      << Format("  %-16s %10s %10s %10s %10s %11s\n", "energy [J]", "kinetic", "springs",
-                "gravity", "grab", "total");
+      << "  algorithm " << pointmass::NazwaAlgorytmu(s.algorithm)
+      << ", dt = " << Duration(s.timeStep) << (r.dtGiven ? "" : " (automatic)")
+      << ", stability limit " << Duration(simulation.Limit().seconds) << " ("
+      << simulation.Limit().reason << "), " << steps << " steps over " << Duration(s.duration)
+      << "\n"
+      << Format("  %-16s %10s %10s %10s %10s %11s\n", "energy [J]", "kinetic", "springs", "gravity",
+                "grab", "total");
   PrintEnergies(out, "", simulation.Points().Czas(), EnergiesOf(simulation.Points()));
 
   double simulating = 0, rendering = 0;
@@ -373,7 +411,8 @@ int Run(const Request& r, std::ostream& out, std::ostream& err) {
       const Vec reach = Vec::Constant(dry.PointRadius());
       const Vec lo = p.rowwise().minCoeff() - reach, hi = p.rowwise().maxCoeff() + reach;
       // A cube that is blowing up leaves the stage: the camera stays with the stage then.
-      if ((lo.array() < (stageLo - slack).array()).any() || (hi.array() > (stageHi + slack).array()).any())
+      if ((lo.array() < (stageLo - slack).array()).any() ||
+          (hi.array() > (stageHi + slack).array()).any())
         break;
       view.lo = view.lo.cwiseMin(lo);
       view.hi = view.hi.cwiseMax(hi);
@@ -422,15 +461,17 @@ int Run(const Request& r, std::ostream& out, std::ostream& err) {
 }  // namespace
 
 int RunProgram(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-  CLI::App app{"jelly_cube: the article's elastic cube of point masses, grabbed and dragged "
-               "through a damped spring, simulated with pointmass and rendered off-screen "
-               "(OSMesa) to PNG.",
-               "jelly_cube"};
-  app.footer("Examples:\n"
-             "  jelly_cube                                  writes jelly_cube.png\n"
-             "  jelly_cube -a euler --zeta 0.05 --dt 0.002 --allow-unstable --time 0.6 --at 0.6\n"
-             "  jelly_cube --frames 161 --width 640 --height 360   PNGs, MP4, GIF at 20 frames/s\n"
-             "  jelly_cube --scene cloth --camera side");
+  CLI::App app{
+      "jelly_cube: the article's elastic cube of point masses, grabbed and dragged "
+      "through a damped spring, simulated with pointmass and rendered off-screen "
+      "(OSMesa) to PNG.",
+      "jelly_cube"};
+  app.footer(
+      "Examples:\n"
+      "  jelly_cube                                  writes jelly_cube.png\n"
+      "  jelly_cube -a euler --zeta 0.05 --dt 0.002 --allow-unstable --time 0.6 --at 0.6\n"
+      "  jelly_cube --frames 161 --width 640 --height 360   PNGs, MP4, GIF at 20 frames/s\n"
+      "  jelly_cube --scene cloth --camera side");
   Request request;
   try {
     request = Parse(app, argc, argv);

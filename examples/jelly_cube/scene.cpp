@@ -94,7 +94,7 @@ Settings DefaultSettings(SceneKind scene) {
 std::size_t MinPoints(SceneKind scene) { return scene == SceneKind::Cube ? 2 : 3; }
 std::size_t MaxPoints(SceneKind scene) {
   switch (scene) {
-    case SceneKind::Cube: return 30;    // 27 000 points, ~350 000 springs
+    case SceneKind::Cube: return 30;  // 27 000 points, ~350 000 springs
     case SceneKind::Rope: return 2000;
     case SceneKind::Cloth: return 200;  // 40 000 points
   }
@@ -153,8 +153,8 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
 
   // The limit holds for the worst moment of the script: with the grab spring attached.
   Set worst = set_;
-  if (grab_) worst.ChwycPunkt(grab_->point, worst.Polozenie(grab_->point), grab_->stiffness,
-                              grab_->damping);
+  if (grab_)
+    worst.ChwycPunkt(grab_->point, worst.Polozenie(grab_->point), grab_->stiffness, grab_->damping);
   limit_ = StableStepLimit(worst, s.algorithm);
   if (settings_.timeStep == 0) {
     settings_.timeStep = AutomaticTimeStep(limit_.seconds);
@@ -163,9 +163,9 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
   }
   Require(settings_.timeStep <= s.duration,
           "dt = " + Number(settings_.timeStep) + " s is longer than the simulated time");
-  Require(s.duration / settings_.timeStep <= 5e7,
-          "time / dt = " + Number(s.duration / settings_.timeStep) +
-              " steps is more than 50 million");
+  Require(
+      s.duration / settings_.timeStep <= 5e7,
+      "time / dt = " + Number(s.duration / settings_.timeStep) + " steps is more than 50 million");
 }
 
 void Simulation::Build() {
@@ -242,7 +242,8 @@ void Simulation::Build() {
       u.naroznik = Vec(-0.5, 1.45, -0.5);  // horizontal at first: it falls and hangs
       set_ = sceny::Tkanina(u);
       size_ = u.szerokosc;
-      pinned_ = {sceny::IndeksTkaniny(s.points, 0, 0), sceny::IndeksTkaniny(s.points, s.points - 1, 0)};
+      pinned_ = {sceny::IndeksTkaniny(s.points, 0, 0),
+                 sceny::IndeksTkaniny(s.points, s.points - 1, 0)};
       pointRadius_ = std::clamp(0.28 * u.szerokosc / double(s.points - 1), 0.004, 0.03);
       set_.UstawOporLiniowy(0.02 * u.masaCalkowita);
       Grab g;
@@ -336,8 +337,8 @@ std::string Simulation::Describe() const {
     case SceneKind::Rope: out << "rope (a braid) of " << n << " points"; break;
     case SceneKind::Cloth: out << "cloth " << n << "x" << n << " pinned at two corners"; break;
   }
-  out << ": " << set_.LiczbaPunktow() << " points, " << set_.LiczbaSprezyn() << " springs (k = "
-      << Number(s.stiffness) << " N/m, zeta = " << Number(s.zeta) << "), mass "
+  out << ": " << set_.LiczbaPunktow() << " points, " << set_.LiczbaSprezyn()
+      << " springs (k = " << Number(s.stiffness) << " N/m, zeta = " << Number(s.zeta) << "), mass "
       << Number(TotalMass()) << " kg";
   return out.str();
 }
@@ -348,14 +349,15 @@ std::string Simulation::DescribeScript() const {
   if (s.scene == SceneKind::Cube) out << "falls 0.7 m onto the floor";
   if (s.scene == SceneKind::Rope) out << "hangs from its pinned head";
   if (s.scene == SceneKind::Cloth) out << "falls from horizontal and hangs";
-  if (s.scene == SceneKind::Rope && s.script) out << "; the head moves 0.6 m at 0.5-0.95 s and back at 2-2.6 s";
+  if (s.scene == SceneKind::Rope && s.script)
+    out << "; the head moves 0.6 m at 0.5-0.95 s and back at 2-2.6 s";
   if (grab_) {
     const Grab& g = *grab_;
-    out << "; point " << g.point << " grabbed at " << Number(g.grabAt) << " s (k = "
-        << Number(g.stiffness) << " N/m, c = " << Number(g.damping) << " N s/m), dragged by ("
-        << Number(g.offset.x()) << ", " << Number(g.offset.y()) << ", " << Number(g.offset.z())
-        << ") m until " << Number(g.dragUntil) << " s, released at " << Number(g.releaseAt)
-        << " s";
+    out << "; point " << g.point << " grabbed at " << Number(g.grabAt)
+        << " s (k = " << Number(g.stiffness) << " N/m, c = " << Number(g.damping)
+        << " N s/m), dragged by (" << Number(g.offset.x()) << ", " << Number(g.offset.y()) << ", "
+        << Number(g.offset.z()) << ") m until " << Number(g.dragUntil) << " s, released at "
+        << Number(g.releaseAt) << " s";
   }
   if (!s.gravity) out << "; no gravity";
   if (!s.floor) out << "; no floor";

@@ -5,11 +5,10 @@
 
 #include <cstddef>
 #include <optional>
+#include <pointmass/pointmass.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <pointmass/pointmass.hpp>
 
 namespace jelly {
 
@@ -109,7 +108,7 @@ class Simulation {
   struct Grab {
     std::size_t point = 0;
     double grabAt = 0, dragUntil = 0, releaseAt = 0;  ///< [s]
-    Vec offset = Vec::Zero();  ///< Target moves from the point's position by this [m].
+    Vec offset = Vec::Zero();           ///< Target moves from the point's position by this [m].
     double stiffness = 0, damping = 0;  ///< The article's strongly damped grab spring [N/m, N s/m].
   };
   const std::optional<Grab>& ScriptedGrab() const { return grab_; }

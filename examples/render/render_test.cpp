@@ -257,8 +257,9 @@ TEST(Render, LinesCoverTheirLengthTimesTheirWidth) {
     const double excess = image.rgba[i + 1] - 0.5 * (image.rgba[i] + image.rgba[i + 2]);
     covered += std::clamp(excess / 150.0, 0.0, 1.0);
   }
-  const float length = (Project(scene.camera, b, kWidth, kHeight) -
-                        Project(scene.camera, a, kWidth, kHeight)).norm();
+  const float length =
+      (Project(scene.camera, b, kWidth, kHeight) - Project(scene.camera, a, kWidth, kHeight))
+          .norm();
   EXPECT_NEAR(covered / (length * scene.lineWidthPixels), 1.0, 0.3);
 }
 

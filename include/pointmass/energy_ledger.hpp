@@ -41,16 +41,22 @@ struct TSkladnikiBilansu {
 
   /// Dissipated by force S, e.g. Rozproszona<TSprezyny>() for the dashpots [J].
   template <template <typename, int> class S>
-  T Rozproszona() const { return rozproszonaSilami[Sily::template kIndeks<S<T, D>>]; }
+  T Rozproszona() const {
+    return rozproszonaSilami[Sily::template kIndeks<S<T, D>>];
+  }
   /// Supplied by force S, e.g. Praca<TChwyt>() for the mouse [J].
   template <template <typename, int> class S>
-  T Praca() const { return pracaSil[Sily::template kIndeks<S<T, D>>]; }
+  T Praca() const {
+    return pracaSil[Sily::template kIndeks<S<T, D>>];
+  }
   /// D: everything the dampers took [J].
   T Rozproszona() const { return Suma(rozproszonaSilami) + rozproszonaKontaktami; }
   /// W: everything done on the set from outside [J].
   T Praca() const { return Suma(pracaSil) + pracaZewnetrzna + pracaKinematyczna + pracaZmian; }
   /// K + U + D - W - E0 [J]: zero up to the integrator's error.
-  T Niedomkniecie() const { return kinetyczna + potencjalna + Rozproszona() - Praca() - energiaPoczatkowa; }
+  T Niedomkniecie() const {
+    return kinetyczna + potencjalna + Rozproszona() - Praca() - energiaPoczatkowa;
+  }
 
  private:
   static T Suma(const std::array<T, Sily::kLiczba>& a) {
@@ -72,7 +78,8 @@ struct TSkladnikiBilansu {
 /// int P dt ~ (P(t) + P(t + dt)) dt / 2: the only rule that uses just the two states of one
 /// instant the step provides, second order (local error O(dt^3)) like Verlet and velocity Verlet,
 /// so the quadrature never hides the integrator's error behind its own, and symmetric in time like
-/// them, so it adds no drift of its own to a periodic power. Exceptions, each exact or second order:
+/// them, so it adds no drift of its own to a periodic power. Exceptions, each exact or second
+/// order:
 ///  - one-step external forces are constant over their step: their work is exactly F . dr, taken
 ///    by the set itself (PracaSilZewnetrznychKroku);
 ///  - a pinned point's velocity is its mean over the step, not a velocity of one instant, so the
@@ -250,7 +257,8 @@ class TBilansEnergii {
       for (std::size_t i : przypiete_) {
         const Eigen::Index c = Eigen::Index(i);
         const Suma dK = Suma(zbior.Masa(i)) *
-                        (Suma(v.col(c).squaredNorm()) - Suma(predkosc_.col(c).squaredNorm())) / Suma(2);
+                        (Suma(v.col(c).squaredNorm()) - Suma(predkosc_.col(c).squaredNorm())) /
+                        Suma(2);
         const Wektor przesuniecie = r.col(c) - polozenie_.col(c);
         praca += dK - Suma((sila_.col(c) + silaNowa_.col(c)).dot(przesuniecie)) / Suma(2);
       }
@@ -260,8 +268,8 @@ class TBilansEnergii {
   }
 
   Suma NiedomkniecieSumy() const {
-    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ - pracaZewnetrzna_ - pracaKinematyczna_ -
-                pracaZmian_ - energiaPoczatkowa_;
+    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ - pracaZewnetrzna_ -
+                pracaKinematyczna_ - pracaZmian_ - energiaPoczatkowa_;
     for (std::size_t k = 0; k < Sily::kLiczba; ++k) suma += rozproszona_[k] - praca_[k];
     return suma;
   }

@@ -35,9 +35,10 @@ void EulerCromer(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v,
 }
 
 /// Stormer-Verlet, the article's eq. (15), time-corrected for a step dt that follows a step
-/// dtPoprzedni: r(t+dt) = r(t) + (r(t) - r(t-dtPoprzedni)) dt/dtPoprzedni + a(t) dt (dt + dtPoprzedni)/2.
-/// With equal steps it is exactly 2 r(t) - r(t-dt) + a(t) dt^2. The correction follows from the
-/// Taylor expansions (16)-(17) taken with unequal steps; it keeps second order when dt changes.
+/// dtPoprzedni: r(t+dt) = r(t) + (r(t) - r(t-dtPoprzedni)) dt/dtPoprzedni + a(t) dt (dt +
+/// dtPoprzedni)/2. With equal steps it is exactly 2 r(t) - r(t-dt) + a(t) dt^2. The correction
+/// follows from the Taylor expansions (16)-(17) taken with unequal steps; it keeps second order
+/// when dt changes.
 template <typename R, typename RP, typename A, typename RN, typename T>
 void VerletPolozenie(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RP>& rPoprzednie,
                      const Eigen::MatrixBase<A>& a, T dt, T dtPoprzedni,

@@ -18,7 +18,8 @@ namespace pointmass {
 ///
 /// Stepping is two-phase, as in the article: PrzygotujRuch(sila, krokCzasowy, algorytm) computes
 /// the next state from the force at the current state; WykonajRuch() commits it. The article's
-/// PrzygotujRuch_Euler and PrzygotujRuch_Verlet run the phases of steppers.hpp, shared with the set.
+/// PrzygotujRuch_Euler and PrzygotujRuch_Verlet run the phases of steppers.hpp, shared with the
+/// set.
 ///
 /// Instants. Polozenie() always belongs to Czas(). Predkosc() belongs to Czas() after Euler and
 /// Euler-Cromer steps. After Verlet and velocity-Verlet steps it is the half-step velocity
@@ -76,7 +77,9 @@ class TPunktMaterialny {
   /// PrzygotujRuch came since the last commit.
   void WykonajRuch() {
     if (!(przygotowanyKrok > T(0))) {
-      detail::Odrzuc("pointmass: TPunktMaterialny::WykonajRuch: no prepared motion (call PrzygotujRuch first)");
+      detail::Odrzuc(
+          "pointmass: TPunktMaterialny::WykonajRuch: no prepared motion (call PrzygotujRuch "
+          "first)");
       return;
     }
     poprzedniePolozenie = polozenie;
@@ -93,7 +96,7 @@ class TPunktMaterialny {
   const Wektor& Polozenie() const { return polozenie; }  ///< r(Czas()) [m].
   /// [m/s]; belongs to Czas() + OpoznieniePredkosci() (see the class comment).
   const Wektor& Predkosc() const { return predkosc; }
-  T Masa() const { return masa; }                         ///< [kg].
+  T Masa() const { return masa; }                        ///< [kg].
   std::size_t NumerKroku() const { return numerKroku; }  ///< Committed steps.
   T Czas() const { return czas; }                        ///< Sum of committed time steps [s].
 
@@ -158,10 +161,11 @@ class TPunktMaterialny {
   void OtworzKrok(Algorytm algorytm, const Wektor& przyspieszenie, T krokCzasowy) {
     const Wektor v = PredkoscSynchroniczna(przyspieszenie);
     Wektor schowek;
-    const kroki::TStanKroku<Wektor> stan{polozenie, v, poprzedniePolozenie, nastepnePolozenie,
-                                         nastepnaPredkosc, schowek};
-    kroki::OtworzDrugiegoRzedu(algorytm, stan, przyspieszenie, przyspieszenie, krokCzasowy,
-                               krokPoprzedni, historiaVerleta, [](Wektor&) {}, [] {});
+    const kroki::TStanKroku<Wektor> stan{
+        polozenie, v, poprzedniePolozenie, nastepnePolozenie, nastepnaPredkosc, schowek};
+    kroki::OtworzDrugiegoRzedu(
+        algorytm, stan, przyspieszenie, przyspieszenie, krokCzasowy, krokPoprzedni, historiaVerleta,
+        [](Wektor&) {}, [] {});
   }
 
   // The article's Listing 1.
@@ -173,9 +177,9 @@ class TPunktMaterialny {
   T masa = T(1);                                ///< m [kg].
   std::size_t numerKroku = 0;
   // Beyond the article: what a correct Verlet and honest instants need.
-  T czas = T(0);                  ///< [s].
-  T krokPoprzedni = T(0);         ///< Last committed dt [s].
-  T przygotowanyKrok = T(0);      ///< dt of the prepared step, 0 when none [s].
+  T czas = T(0);              ///< [s].
+  T krokPoprzedni = T(0);     ///< Last committed dt [s].
+  T przygotowanyKrok = T(0);  ///< dt of the prepared step, 0 when none [s].
   Algorytm przygotowanyAlgorytm = Algorytm::EulerCromer;
   bool predkoscPolKroku = false;  ///< predkosc is v(t - dt/2).
   bool historiaVerleta = false;   ///< poprzedniePolozenie comes from a Verlet step.

@@ -8,8 +8,8 @@
 #include <cstddef>
 #include <limits>
 #include <optional>
-#include <type_traits>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -37,11 +37,11 @@ namespace pointmass {
 template <typename T, int D = 3>
 class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan = TStanZbioru<T, D>;
-  using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
-  using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
   using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
+  using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
+  using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::Sprezyny, Stan::Teraz;
 
  public:
@@ -61,19 +61,22 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
   /// Adds many points: masy [kg] > 0, one column of polozenia [m] and of predkosci [m/s] each.
   /// All or none are added, also when memory runs out; returns the index of the first.
-  std::size_t DodajPunkty(const TWiersz<T>& masy, const Macierz& polozenia, const Macierz& predkosci) {
+  std::size_t DodajPunkty(const TWiersz<T>& masy, const Macierz& polozenia,
+                          const Macierz& predkosci) {
     return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkty", masy, polozenia, predkosci);
   }
 
   /// Joins points a and b with a damped spring whose rest length is their current distance.
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie) {
     if (!SprawdzKonce("TZbiorPunktowMaterialnych::DodajSprezyne", a, b)) return NiepoprawnyIndeks;
-    return DodajSprezyne(a, b, sztywnosc, tlumienie, (p_.polozenie.col(b) - p_.polozenie.col(a)).norm());
+    return DodajSprezyne(a, b, sztywnosc, tlumienie,
+                         (p_.polozenie.col(b) - p_.polozenie.col(a)).norm());
   }
 
   /// Joins a and b with a damped spring: sztywnosc k [N/m] >= 0, tlumienie c [N s/m] >= 0,
   /// dlugoscSwobodna L [m] >= 0. Returns the spring's index.
-  std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie, T dlugoscSwobodna) {
+  std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie,
+                            T dlugoscSwobodna) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
     if (!SprawdzKonce(gdzie, a, b) || !detail::WymagajNieujemnej(gdzie, "sztywnosc", sztywnosc) ||
         !detail::WymagajNieujemnej(gdzie, "tlumienie", tlumienie) ||
@@ -110,7 +113,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// A force F(i, r, v, t) [N] added on every point at every force evaluation; an empty function
   /// removes it. It must return finite values.
   void UstawSileUzytkownika(SilaUzytkownika sila) {
-    UstawSileZ("TZbiorPunktowMaterialnych::UstawSileUzytkownika", TSilaUzytkownika<T, D>{std::move(sila)});
+    UstawSileZ("TZbiorPunktowMaterialnych::UstawSileUzytkownika",
+               TSilaUzytkownika<T, D>{std::move(sila)});
   }
   /// The article's mouse: joins point indeks to a target through a strongly damped zero-length
   /// spring, F = -k (r_i - cel) - c (v_i - v_cel) [N]. One grab at a time; a new one replaces it.
@@ -188,7 +192,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (!detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
         !detail::WymagajAlgorytmu(gdzie, algorytm))
       return;
-    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+    UlozSprezyny();
     UkladKroku u{*this};
     kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
     przygotowany_ = true;
@@ -200,12 +204,15 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// set was changed after PrzygotujRuch.
   void WykonajRuch() {
     if (!przygotowany_) {
-      detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call PrzygotujRuch after the last change)");
+      detail::Odrzuc(
+          "pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call "
+          "PrzygotujRuch after the last change)");
       return;
     }
-    pracaZewnetrznaKroku_ = zewnetrzna_.Aktywna() ? zewnetrzna_.Praca(p_.polozenie, p_.nastepnePolozenie,
-                                                                     przypiecia_.Przypiete())
-                                                  : T(0);
+    pracaZewnetrznaKroku_ =
+        zewnetrzna_.Aktywna()
+            ? zewnetrzna_.Praca(p_.polozenie, p_.nastepnePolozenie, przypiecia_.Przypiete())
+            : T(0);
     p_.poprzedniePolozenie.swap(p_.polozenie);
     p_.polozenie.swap(p_.nastepnePolozenie);
     p_.predkosc.swap(p_.nastepnaPredkosc);
@@ -214,8 +221,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     silaAktualna_ = drugiegoRzedu;
     historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet;
     if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
-      kroki::OdnowHistorieVerleta(p_.polozenie, p_.predkosc, p_.sila, p_.odwrotnaMasa, przygotowanyKrok_,
-                                  p_.poprzedniePolozenie, [&](Eigen::Index i) {
+      kroki::OdnowHistorieVerleta(p_.polozenie, p_.predkosc, p_.sila, p_.odwrotnaMasa,
+                                  przygotowanyKrok_, p_.poprzedniePolozenie, [&](Eigen::Index i) {
                                     return p_.kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
                                   });
     zewnetrzna_.Wyczysc();
@@ -231,6 +238,10 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     PrzygotujRuch(krokCzasowy, algorytm);
     if (przygotowany_) WykonajRuch();
   }
+
+  /// Builds the sweep's spring layout now (otherwise the first step after springs or points were
+  /// added does): a game can pay for it while loading a level rather than in its first frame.
+  void UlozSprezyny() { przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow()); }
 
   /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;
   /// at most 64). The result is bit-identical for every thread count (detail/spring_sweep.hpp).
@@ -248,7 +259,6 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   void UstawPrzemiatanieReferencyjne(bool referencyjne) {
     przemiatanie_.UstawReferencyjne(referencyjne);
   }
-
 
  private:
   template <typename S>
@@ -291,17 +301,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   struct UkladKroku {
     TZbiorPunktowMaterialnych& z;
     kroki::TStanKroku<Macierz> Stan() {
-      return {z.p_.polozenie, z.p_.predkosc, z.p_.poprzedniePolozenie, z.p_.nastepnePolozenie,
-              z.p_.nastepnaPredkosc, z.p_.predkoscPrzewidywana};
+      return {z.p_.polozenie,         z.p_.predkosc,         z.p_.poprzedniePolozenie,
+              z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc, z.p_.predkoscPrzewidywana};
     }
     T KrokPoprzedni() const { return z.krokPoprzedni_; }
     bool HistoriaVerleta() const { return z.historiaVerleta_; }
     template <typename Dalej>
     void PrzyspieszeniaTeraz(Dalej&& dalej) {
       // Into nastepnaSila: a discarded first-order step leaves the Verlets' F(t) untouched.
-      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila, [&](Eigen::Index q0, Eigen::Index n) {
-        z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
-      });
+      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
+                             [&](Eigen::Index q0, Eigen::Index n) {
+                               z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                             });
     }
     void PrzygotujPrzyspieszenieTeraz() {
       if (!z.silaAktualna_) {
@@ -320,18 +331,19 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     template <typename Dalej>
     void PrzyspieszeniaPotem(const Macierz& r, const Macierz& v, T dt, Dalej&& dalej) {
       const TChwila<T, D> potem{r, v, z.czas_ + dt, z.p_.masa};
-      z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila, [&](Eigen::Index q0, Eigen::Index n) {
-        z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
-      });
+      z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
+                             [&](Eigen::Index q0, Eigen::Index n) {
+                               z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                             });
     }
     void Kinematyka(T dt) {
       z.przypiecia_.UstawNastepne(z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie,
                                   z.p_.nastepnaPredkosc);
     }
     void Kontakty() {
-      z.liczbaKontaktow_ = RozwiazKontakty(z.plaszczyzny_, z.przypiecia_.Maska(), z.p_.nastepnePolozenie,
-                                           z.p_.nastepnaPredkosc, z.p_.kontakt,
-                                           z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
+      z.liczbaKontaktow_ = RozwiazKontakty(
+          z.plaszczyzny_, z.przypiecia_.Maska(), z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc,
+          z.p_.kontakt, z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
     }
   };
 
@@ -344,7 +356,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   void PrzyspieszenieBloku(const Macierz& sila, Eigen::Index q0, Eigen::Index n, Dalej& dalej) {
     const auto w = p_.odwrotnaMasa.segment(q0, n);
     if (zewnetrzna_.Aktywna()) {
-      p_.silaKroku.middleCols(q0, n) = sila.middleCols(q0, n) + zewnetrzna_.Sily().middleCols(q0, n);
+      p_.silaKroku.middleCols(q0, n) =
+          sila.middleCols(q0, n) + zewnetrzna_.Sily().middleCols(q0, n);
       dalej(q0, n, (p_.silaKroku.middleCols(q0, n).array().rowwise() * w).matrix());
     } else {
       dalej(q0, n, (sila.middleCols(q0, n).array().rowwise() * w).matrix());
@@ -355,10 +368,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (!detail::WymagajIndeksu(gdzie, "a", a, LiczbaPunktow()) ||
         !detail::WymagajIndeksu(gdzie, "b", b, LiczbaPunktow()))
       return false;
-    return a != b || detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
+    return a != b ||
+           detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
   }
   /// Checks an edit of point indeks to `wartosc`; on success the state is about to change.
-  bool SprawdzPunkt(const char* gdzie, const char* nazwa, std::size_t indeks, const Wektor& wartosc) {
+  bool SprawdzPunkt(const char* gdzie, const char* nazwa, std::size_t indeks,
+                    const Wektor& wartosc) {
     if (!detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
       return false;
@@ -384,7 +399,6 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     historiaVerleta_ = false;
     przygotowany_ = false;
   }
-
 };
 
 }  // namespace pointmass

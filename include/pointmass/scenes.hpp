@@ -61,7 +61,8 @@ TZbiorPunktowMaterialnych<T, 3> Kostka(const TUstawieniaKostki<T>& u) {
   for (std::size_t k = 0; k < n; ++k)
     for (std::size_t j = 0; j < n; ++j)
       for (std::size_t i = 0; i < n; ++i)
-        polozenia.col(Eigen::Index(IndeksKostki(n, i, j, k))) = naroznik + odstep * Wektor(T(i), T(j), T(k));
+        polozenia.col(Eigen::Index(IndeksKostki(n, i, j, k))) =
+            naroznik + odstep * Wektor(T(i), T(j), T(k));
   zbior.DodajPunkty(TWiersz<T>::Constant(liczba, masa), polozenia, u.predkosc.replicate(1, liczba));
   const T tlumienie = TlumienieWzgledne(u.sztywnosc, MasaZredukowana(masa, masa), u.zeta);
   // The 13 "forward" neighbour offsets: with their opposites, all 26 neighbours, each pair once.
@@ -76,8 +77,8 @@ TZbiorPunktowMaterialnych<T, 3> Kostka(const TUstawieniaKostki<T>& u) {
           if (!wSiatce(i, s[0]) || !wSiatce(j, s[1]) || !wSiatce(k, s[2])) continue;
           const T dlugosc = odstep * std::sqrt(T(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]));
           zbior.DodajSprezyne(IndeksKostki(n, i, j, k),
-                              IndeksKostki(n, i + s[0], j + s[1], k + s[2]), u.sztywnosc,
-                              tlumienie, dlugosc);
+                              IndeksKostki(n, i + s[0], j + s[1], k + s[2]), u.sztywnosc, tlumienie,
+                              dlugosc);
         }
   return zbior;
 }
@@ -110,7 +111,8 @@ TZbiorPunktowMaterialnych<T, D> Lina(const TUstawieniaLiny<T, D>& u) {
     zbior.DodajPunkt(masa, u.poczatek + T(i) * odstep * kierunek);
   const T mRed = MasaZredukowana(masa, masa);
   for (std::size_t i = 0; i + 1 < u.liczbaPunktow; ++i)
-    zbior.DodajSprezyne(i, i + 1, u.sztywnosc, TlumienieWzgledne(u.sztywnosc, mRed, u.zeta), odstep);
+    zbior.DodajSprezyne(i, i + 1, u.sztywnosc, TlumienieWzgledne(u.sztywnosc, mRed, u.zeta),
+                        odstep);
   if (u.sztywnoscZginania > T(0)) {
     const T c = TlumienieWzgledne(u.sztywnoscZginania, mRed, u.zeta);
     for (std::size_t i = 0; i + 2 < u.liczbaPunktow; ++i)
@@ -152,7 +154,8 @@ TZbiorPunktowMaterialnych<T, 3> Tkanina(const TUstawieniaTkaniny<T>& u) {
   const T dx = u.szerokosc / T(nx - 1), dz = u.glebokosc / T(nz - 1);
   const T masa = u.masaCalkowita / T(nx * nz);
   for (std::size_t j = 0; j < nz; ++j)
-    for (std::size_t i = 0; i < nx; ++i) zbior.DodajPunkt(masa, u.naroznik + Wektor(T(i) * dx, T(0), T(j) * dz));
+    for (std::size_t i = 0; i < nx; ++i)
+      zbior.DodajPunkt(masa, u.naroznik + Wektor(T(i) * dx, T(0), T(j) * dz));
   const T mRed = MasaZredukowana(masa, masa);
   const auto polacz = [&](std::size_t i, std::size_t j, std::size_t i2, std::size_t j2, T k) {
     zbior.DodajSprezyne(IndeksTkaniny(nx, i, j), IndeksTkaniny(nx, i2, j2), k,
@@ -175,14 +178,16 @@ TZbiorPunktowMaterialnych<T, 3> Tkanina(const TUstawieniaTkaniny<T>& u) {
 }
 
 /// Index of the cube's top corner (n - 1, n - 1, n - 1), the one the mouse grabs.
-inline std::size_t NaroznikGornyKostki(std::size_t n) { return IndeksKostki(n, n - 1, n - 1, n - 1); }
+inline std::size_t NaroznikGornyKostki(std::size_t n) {
+  return IndeksKostki(n, n - 1, n - 1, n - 1);
+}
 
 /// Settings of the jelly cube over a floor, SI units: the article's demo.
 template <typename T>
 struct TUstawieniaKostkiNadPodloga {
   TUstawieniaKostki<T> kostka;  ///< The cube; put its centre above the floor.
-  TWektor<T, 3> grawitacja = TWektor<T, 3>(T(0), T(-9.81), T(0));  ///< g [m/s^2].
-  T oporLiniowy = T(0);         ///< Air drag gamma [N s/m].
+  TWektor<T, 3> grawitacja = TWektor<T, 3>(T(0), T(-9.81), T(0));    ///< g [m/s^2].
+  T oporLiniowy = T(0);                                              ///< Air drag gamma [N s/m].
   std::optional<TPlaszczyzna<T, 3>> podloga = TPlaszczyzna<T, 3>{};  ///< The floor; none: nullopt.
   /// The mouse's grab spring on the top corner, its target at the corner: k [N/m], c [N s/m];
   /// k = 0: nothing is grabbed.
@@ -206,15 +211,15 @@ TZbiorPunktowMaterialnych<T, 3> KostkaNadPodloga(const TUstawieniaKostkiNadPodlo
 /// The jelly cube squashed (each coordinate of every point scaled by skala) and spinning at omega
 /// [rad/s] about the origin: v = omega x r. With the undamped cube of default settings, the
 /// energy benchmark's test of energy and angular momentum.
-template <typename T>
+template <typename T, typename S, typename W>
 TZbiorPunktowMaterialnych<T, 3> WirujacaKostka(const TUstawieniaKostki<T>& u,
-                                               const TWektor<T, 3>& skala,
-                                               const TWektor<T, 3>& omega) {
+                                               const Eigen::MatrixBase<S>& skala,
+                                               const Eigen::MatrixBase<W>& omega) {
   TZbiorPunktowMaterialnych<T, 3> zbior = Kostka(u);
   for (std::size_t i = 0; i < zbior.LiczbaPunktow(); ++i) {
-    const TWektor<T, 3> r = zbior.Polozenie(i).cwiseProduct(skala);
+    const TWektor<T, 3> r = zbior.Polozenie(i).cwiseProduct(TWektor<T, 3>(skala));
     zbior.UstawPolozenie(i, r);
-    zbior.UstawPredkosc(i, omega.cross(r));
+    zbior.UstawPredkosc(i, TWektor<T, 3>(omega).cross(r));
   }
   return zbior;
 }

@@ -1,10 +1,10 @@
 #pragma once
 /// \file
-/// TStanZbioru: the state of a set of point masses and everything that can be read of it (positions,
-/// velocities, its forces, energies, momenta, stability limits). TZbiorPunktowMaterialnych
-/// (point_set.hpp) derives from it and adds what changes the state: building and stepping. Every
-/// member here is const (but the energy ledger's record switch) and safe to call from several
-/// threads at once.
+/// TStanZbioru: the state of a set of point masses and everything that can be read of it
+/// (positions, velocities, its forces, energies, momenta, stability limits).
+/// TZbiorPunktowMaterialnych (point_set.hpp) derives from it and adds what changes the state:
+/// building and stepping. Every member here is const (but the energy ledger's record switch) and
+/// safe to call from several threads at once.
 
 #include <cstddef>
 #include <optional>
@@ -25,8 +25,9 @@ namespace pointmass {
 
 /// What the set can tell about its own health without throwing (MuJoCo-style warnings).
 struct TDiagnoza {
-  bool stanSkonczony = true;            ///< Every position and velocity is finite.
-  bool krokWGranicyStabilnosci = true;  ///< The last dt is within GranicaStabilnosci(its algorithm).
+  bool stanSkonczony = true;  ///< Every position and velocity is finite.
+  bool krokWGranicyStabilnosci =
+      true;  ///< The last dt is within GranicaStabilnosci(its algorithm).
 };
 
 /// The state of a set of point masses in D dimensions, and its queries (the article's
@@ -71,7 +72,8 @@ class TStanZbioru {
   /// F . (r(t+dt) - r(t)) (exact for a force constant over the step).
   T PracaSilZewnetrznychKroku() const { return pracaZewnetrznaKroku_; }
   /// Turns on (or off) the record of what contact resolution does to each touching free point,
-  /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra work.
+  /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra
+  /// work.
   void UstawZapisKontaktow(bool zapisuj) {
     zapisKontaktow_ = zapisuj;
     skokiKontaktow_.clear();
@@ -97,10 +99,12 @@ class TStanZbioru {
   T EnergiaKinetyczna() const {
     return (p_.predkosc.colwise().squaredNorm().array() * p_.masa).sum() / T(2);
   }
-  T EnergiaPotencjalnaSprezyn() const { return Energia<TSprezyny>(); }     ///< sum k (|d| - L)^2 / 2 [J]
+  T EnergiaPotencjalnaSprezyn() const {
+    return Energia<TSprezyny>();
+  }  ///< sum k (|d| - L)^2 / 2 [J]
   T EnergiaPotencjalnaGrawitacji() const { return Energia<TGrawitacja>(); }  ///< -sum m g . r [J]
-  T EnergiaPotencjalnaKotwic() const { return Energia<TKotwice>(); }       ///< sum k |r - r0|^2 / 2 [J]
-  T EnergiaPotencjalnaChwytu() const { return Energia<TChwyt>(); }         ///< k |r - cel|^2 / 2 [J]
+  T EnergiaPotencjalnaKotwic() const { return Energia<TKotwice>(); }  ///< sum k |r - r0|^2 / 2 [J]
+  T EnergiaPotencjalnaChwytu() const { return Energia<TChwyt>(); }    ///< k |r - cel|^2 / 2 [J]
   /// The potential energy of every force that has one [J]; a user force has none known to the set.
   T EnergiaPotencjalna() const {
     T suma = T(0);
@@ -130,7 +134,8 @@ class TStanZbioru {
   }
   /// The sharp stability limit of `algorytm` at the current state, with damping (stability.hpp).
   TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const {
-    if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm)) return {};
+    if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm))
+      return {};
     return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), p_.odwrotnaMasa);
   }
   /// GranicaStabilnosci(algorytm).krok [s].
@@ -160,7 +165,9 @@ class TStanZbioru {
   }
   /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
   template <template <typename, int> class S>
-  const S<T, D>& Sila() const { return sily_.template Pobierz<S<T, D>>(); }
+  const S<T, D>& Sila() const {
+    return sily_.template Pobierz<S<T, D>>();
+  }
   /// Every registered force, for code that loops over them (the energy ledger).
   const TSilyZbioru<T, D>& Sily() const { return sily_; }
 
@@ -168,16 +175,21 @@ class TStanZbioru {
   /// The grab spring, or nullopt when nothing is grabbed.
   const std::optional<TOpisChwytu<T, D>>& OpisChwytu() const { return Sila<TChwyt>().opis; }
 
-  std::size_t LiczbaWatkow() const { return przemiatanie_.LiczbaWatkow(); }  ///< Set by UstawLiczbeWatkow.
+  std::size_t LiczbaWatkow() const {
+    return przemiatanie_.LiczbaWatkow();
+  }  ///< Set by UstawLiczbeWatkow.
 
  protected:
   const TSprezyny<T, D>& Sprezyny() const { return Sila<TSprezyny>(); }
   TChwila<T, D> Teraz() const { return {p_.polozenie, p_.predkosc, czas_, p_.masa}; }
   template <template <typename, int> class S>
-  T Energia() const { return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {}); }
+  T Energia() const {
+    return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {});
+  }
 
   std::size_t Sprawdzony(std::size_t i) const {
-    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i : 0;
+    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i
+                                                                                             : 0;
   }
 
   detail::TPunktyZbioru<T, D> p_;

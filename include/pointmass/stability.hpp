@@ -16,15 +16,14 @@
 /// Both are limits of the linearisation: contact and large strains stiffen a set, so a game keeps
 /// a margin below them.
 
+#include <Eigen/Core>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <limits>
 #include <utility>
 #include <vector>
-
-#include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 
 #include "algorithm.hpp"
 #include "forces/force.hpp"
@@ -199,7 +198,8 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   };
   const int kroki = przebieg(kIteracje, false);
   const double wartosc = NajwiekszaWartoscRitza(alfa, beta, kroki, &wektorRitza);
-  mod.omega2 = std::isfinite(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
+  mod.omega2 =
+      std::isfinite(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
   if (std::isfinite(wartosc)) przebieg(kroki, true);
   return mod;
 }
@@ -233,9 +233,10 @@ TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm, const Sily& sily,
                                           const TChwila<T, D>& teraz, const TWiersz<T>& w) {
   TGranicaStabilnosci<T> g;
   const auto [sztywnosc, tlumienie] = SumyNaPunktach<T>(sily, w.size());
-  const TNajwyzszyMod<T, D> mod = NajwyzszyMod<T, D>(w, [&](const TMacierz<T, D>& x, TMacierz<T, D>& y) {
-    sily.DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(teraz, x, y); });
-  });
+  const TNajwyzszyMod<T, D> mod =
+      NajwyzszyMod<T, D>(w, [&](const TMacierz<T, D>& x, TMacierz<T, D>& y) {
+        sily.DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(teraz, x, y); });
+      });
   const T omega2 = std::min(mod.omega2, Gershgorin(sztywnosc, w));
   g.omegaMax = std::sqrt(omega2);
   if (omega2 > T(0)) {
@@ -243,7 +244,8 @@ TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm, const Sily& sily,
     const TMacierz<T, D> u = (mod.ksztalt.array().rowwise() * w.sqrt()).matrix();
     TMacierz<T, D> cu = TMacierz<T, D>::Zero(D, u.cols());
     sily.DlaKazdej([&](const auto& s) { s.DodajIloczynTlumienia(teraz, u, cu); });
-    g.tlumienieNajwyzszej = std::max(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
+    g.tlumienieNajwyzszej =
+        std::max(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
   } else {
     g.tlumienieNajwyzszej = Gershgorin(tlumienie, w);
   }

@@ -27,8 +27,8 @@ struct TStanKroku {
   const M& predkosc;             ///< v(t) [m/s].
   const M& poprzedniePolozenie;  ///< r(t - dtPoprzedni) [m]: Verlet's history.
   M& nastepnePolozenie;          ///< r(t + dt) [m], prepared.
-  M& nastepnaPredkosc;           ///< v(t + dt) [m/s], prepared (v(t + dt/2) between phases 2 and 3).
-  M& schowek;                    ///< Scratch: Verlet's start, then the predicted velocity.
+  M& nastepnaPredkosc;  ///< v(t + dt) [m/s], prepared (v(t + dt/2) between phases 2 and 3).
+  M& schowek;           ///< Scratch: Verlet's start, then the predicted velocity.
 };
 
 /// Phase 1: Euler, eqs. (11) and (13), or Euler-Cromer, eq. (14), on a block of columns.
@@ -96,8 +96,8 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
     u.PrzyspieszeniaTeraz([&](Eigen::Index q0, Eigen::Index n, const auto& a) {
       auto rN = s.nastepnePolozenie.middleCols(q0, n);
       auto vN = s.nastepnaPredkosc.middleCols(q0, n);
-      PierwszegoRzedu(algorytm, s.polozenie.middleCols(q0, n), s.predkosc.middleCols(q0, n), a,
-                      dt, rN, vN);
+      PierwszegoRzedu(algorytm, s.polozenie.middleCols(q0, n), s.predkosc.middleCols(q0, n), a, dt,
+                      rN, vN);
     });
     u.Kinematyka(dt);
     u.Kontakty();

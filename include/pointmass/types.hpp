@@ -3,11 +3,10 @@
 /// The Eigen types every concept shares: TWektor (the article's vector template) for one point,
 /// TMacierz (structure of arrays, one column per point) for a set.
 
-#include <cstddef>
-#include <cstdint>
-
 #include <Eigen/Core>
 #include <Eigen/Geometry>  // cross products of angular momentum
+#include <cstddef>
+#include <cstdint>
 
 namespace pointmass {
 

@@ -5,11 +5,11 @@
 #include <cstddef>
 #include <cstdlib>
 
-
 #if defined(__SANITIZE_ADDRESS__)
 // GCC ships the runtime's hook but not its header (sanitizer/allocator_interface.h).
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, std::size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
 // Only the test's own thread is counted here: the sanitizer runtime allocates bookkeeping for each
 // new thread through these hooks. (The build without sanitizers counts every thread.)
@@ -19,7 +19,8 @@ void CountMalloc(const volatile void*, std::size_t) {
   if (t_counted) pointmass_test::AllocationCount().fetch_add(1);
 }
 void IgnoreFree(const volatile void*) {}
-[[maybe_unused]] const int g_hooks = __sanitizer_install_malloc_and_free_hooks(&CountMalloc, &IgnoreFree);
+[[maybe_unused]] const int g_hooks =
+    __sanitizer_install_malloc_and_free_hooks(&CountMalloc, &IgnoreFree);
 }  // namespace
 #else
 extern "C" void* __libc_malloc(std::size_t);

@@ -68,9 +68,9 @@ double Difference(const Decoded& a, const Decoded& b) {
 class Picture : public testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("jelly_cube_image_test_" + std::to_string(::getpid()) + "_" +
-            testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() / ("jelly_cube_image_test_" + std::to_string(::getpid()) + "_" +
+                                     testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -121,7 +121,8 @@ TEST_F(Picture, FramesAtDifferentTimesDiffer) {
 TEST_F(Picture, RopeAndClothRender) {
   for (const char* scene : {"rope", "cloth"}) {
     const fs::path png = dir_ / (std::string(scene) + ".png");
-    ASSERT_EQ(Run({"--scene", scene, "-W", "160", "-H", "90", "-o", png.string()}), 0) << err_.str();
+    ASSERT_EQ(Run({"--scene", scene, "-W", "160", "-H", "90", "-o", png.string()}), 0)
+        << err_.str();
     const Decoded image = ReadPng(png);
     EXPECT_EQ(image.width, 160);
     EXPECT_EQ(CubeShare(image), 0.0) << scene;  // no lime: their points have colours of their own

@@ -40,7 +40,8 @@ TEST_P(StableAlgorithm, CubeComesToRestOnTheFloor) {
   // On a face: the centre of mass half an edge up (less the sag), the bottom layer on the floor.
   EXPECT_NEAR(set.SrodekMasy().y(), 0.5 * simulation.Size(), 0.03 * simulation.Size());
   EXPECT_LT(set.Polozenia().row(1).minCoeff(), 1e-9);
-  EXPECT_LT(set.EnergiaPotencjalnaSprezyn(), 0.01 * simulation.TotalMass() * kG * simulation.Size());
+  EXPECT_LT(set.EnergiaPotencjalnaSprezyn(),
+            0.01 * simulation.TotalMass() * kG * simulation.Size());
 }
 
 INSTANTIATE_TEST_SUITE_P(JellyCube, StableAlgorithm,
@@ -66,7 +67,8 @@ TEST_P(EveryAlgorithm, NoPointEverBelowTheFloor) {
   EXPECT_GT(contacts, 0u);  // it did reach the floor
 }
 
-INSTANTIATE_TEST_SUITE_P(JellyCube, EveryAlgorithm, testing::ValuesIn(pointmass::WszystkieAlgorytmy), Name);
+INSTANTIATE_TEST_SUITE_P(JellyCube, EveryAlgorithm,
+                         testing::ValuesIn(pointmass::WszystkieAlgorytmy), Name);
 
 // The script's grab: during the drag the point follows its moving target, and while the target
 // rests (after the drag) the distance falls to the static sag of the grab spring, at most the
@@ -89,7 +91,8 @@ TEST(JellyCube, GrabPullsThePointToItsTarget) {
     farthest = std::max(farthest, distance());
   }
   EXPECT_LT(farthest, 2 * sag);  // it kept up with a target that moved 0.84 m
-  EXPECT_GT((simulation.Points().Polozenie(grab.point) - start).norm(), grab.offset.norm() - 2 * sag);
+  EXPECT_GT((simulation.Points().Polozenie(grab.point) - start).norm(),
+            grab.offset.norm() - 2 * sag);
   simulation.AdvanceTo(grab.releaseAt - 0.01);
   ASSERT_EQ(simulation.GrabbedPoint(), grab.point);
   EXPECT_LT(distance(), 1.2 * sag);
@@ -136,11 +139,13 @@ TEST_P(EveryAlgorithm, UndampedCubeInFreeFlightKeepsItsMomentum) {
   const Vec centre = set.SrodekMasy();
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) {
     const Vec r = set.Polozenie(i) - centre;
-    set.UstawPredkosc(i, Vec(drift + spin.cross(r) + 0.3 * Vec(std::sin(7.0 * i), std::cos(3.0 * i), 0)));
+    set.UstawPredkosc(
+        i, Vec(drift + spin.cross(r) + 0.3 * Vec(std::sin(7.0 * i), std::cos(3.0 * i), 0)));
   }
   const Vec p0 = set.Ped();
   double scale = 0;  // sum of |m v|: what rounding acts on
-  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) scale += set.Masa(i) * set.Predkosc(i).norm();
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+    scale += set.Masa(i) * set.Predkosc(i).norm();
   double springs = 0;
   while (set.Czas() < s.duration) {
     set.Krok(s.timeStep, s.algorithm);
@@ -191,7 +196,8 @@ TEST(Scenes, RopeAndClothSettleWithTheirPinsInPlace) {
     const Vec pinned = simulation.Points().Polozenie(simulation.PinnedPoints().back());
     ASSERT_TRUE(simulation.AdvanceTo(s.duration)) << SceneName(scene);
     const Set& set = simulation.Points();
-    EXPECT_LT(set.EnergiaKinetyczna(), 0.5 * simulation.TotalMass() * 1e-2 * 1e-2) << SceneName(scene);
+    EXPECT_LT(set.EnergiaKinetyczna(), 0.5 * simulation.TotalMass() * 1e-2 * 1e-2)
+        << SceneName(scene);
     EXPECT_LT((set.Polozenie(simulation.PinnedPoints().back()) - pinned).norm(), 1e-12);
     EXPECT_GE(set.Polozenia().row(1).minCoeff(), -1e-12);
   }

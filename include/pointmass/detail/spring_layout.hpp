@@ -47,8 +47,8 @@ void Rezerwuj(W& v, std::size_t n) {
 
 class TPasmaSprezyn {
  public:
-  static constexpr std::size_t kPunktyBloku = 64;  ///< Lower ends finished together.
-  static constexpr int kTory = 16;                 ///< Lanes of a SIMD packet of a band.
+  static constexpr std::size_t kPunktyBloku = 64;       ///< Lower ends finished together.
+  static constexpr int kTory = 16;                      ///< Lanes of a SIMD packet of a band.
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
   static constexpr int kKandydaci = 32;  ///< Distinct (offset, material) pairs a block may band.
 
@@ -173,7 +173,8 @@ class TPasmaSprezyn {
     materialWaski_.assign(inny.materialWaski_.begin(), inny.materialWaski_.end());
     pasma_.assign(inny.pasma_.begin(), inny.pasma_.end());
     pasmoBloku_.assign(inny.pasmoBloku_.begin(), inny.pasmoBloku_.end());
-    sprezynyPrzedBlokiem_.assign(inny.sprezynyPrzedBlokiem_.begin(), inny.sprezynyPrzedBlokiem_.end());
+    sprezynyPrzedBlokiem_.assign(inny.sprezynyPrzedBlokiem_.begin(),
+                                 inny.sprezynyPrzedBlokiem_.end());
   }
 
   void UstawMaterial(std::size_t pozycja, std::uint32_t material) {

@@ -18,12 +18,11 @@
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
 #endif
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
-
-#include <Eigen/Core>
 
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
@@ -159,8 +158,8 @@ struct TZebraneSprezyny {
 /// The sweep over points [p0, p1) with the list's materials of type M (8 or 32 bits).
 template <typename M, typename T, int D, typename Sily, typename Koniec>
 void PrzemiatajZ(const M* material, const TPasmaSprezyn& uklad, const Sily& sily,
-                 const TChwila<T, D>& chwila, TMacierz<T, D>& sila, std::size_t p0,
-                 std::size_t p1, Koniec& koniec) {
+                 const TChwila<T, D>& chwila, TMacierz<T, D>& sila, std::size_t p0, std::size_t p1,
+                 Koniec& koniec) {
   if (p0 >= p1) return;
   using Sprezyny = TSprezyny<T, D>;
   const std::uint32_t* pierwsza = uklad.Pierwsza();

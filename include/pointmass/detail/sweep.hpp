@@ -40,7 +40,8 @@ class TPrzemiatanie {
   /// soon as it is final (from several threads at once for disjoint blocks): the fast sweep on the
   /// threads, or the reference loop (then one block). Needs Przygotuj first.
   template <typename Sily, typename Koniec>
-  void Oblicz(const Sily& sily, const TChwila<T, D>& chwila, TMacierz<T, D>& sila, Koniec&& koniec) {
+  void Oblicz(const Sily& sily, const TChwila<T, D>& chwila, TMacierz<T, D>& sila,
+              Koniec&& koniec) {
     if (referencyjne_) {
       PrzemiatajReferencyjnie(sily, chwila, sila);
       koniec(Eigen::Index(0), chwila.polozenie.cols());

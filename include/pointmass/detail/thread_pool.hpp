@@ -91,7 +91,8 @@ class TPulaWatkow {
       }
       if (teraz == widziane) {
         std::unique_lock<std::mutex> blokada(mutex_);
-        budzik_.wait(blokada, [&] { return pokolenie_.load(std::memory_order_acquire) != widziane; });
+        budzik_.wait(blokada,
+                     [&] { return pokolenie_.load(std::memory_order_acquire) != widziane; });
         teraz = pokolenie_.load(std::memory_order_acquire);
       }
       widziane = teraz;

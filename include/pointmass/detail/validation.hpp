@@ -7,13 +7,12 @@
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
 #endif
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 #include <sstream>
 #include <string>
 #include <type_traits>
-
-#include <Eigen/Core>
 
 #include "../algorithm.hpp"
 #include "../error.hpp"

@@ -50,8 +50,8 @@ struct TKotwice {
     S suma = S(0);
     for (const TKotwica<T, D>& k : kotwice)
       if (wybor(k.indeks))
-        suma += S(k.sztywnosc * (c.polozenie.col(Eigen::Index(k.indeks)) - k.polozenie).squaredNorm() /
-                  T(2));
+        suma += S(k.sztywnosc *
+                  (c.polozenie.col(Eigen::Index(k.indeks)) - k.polozenie).squaredNorm() / T(2));
     return suma;
   }
 

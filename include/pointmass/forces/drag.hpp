@@ -38,7 +38,8 @@ struct TOporLiniowy {
   TMoc<S> Moc(const TChwila<T, D>& c, TWyborPunktow wolne) const {
     TMoc<S> moc;
     for (Eigen::Index i = 0; i < c.predkosc.cols(); ++i)
-      if (wolne(std::size_t(i))) moc.rozproszona += S(wspolczynnik * c.predkosc.col(i).squaredNorm());
+      if (wolne(std::size_t(i)))
+        moc.rozproszona += S(wspolczynnik * c.predkosc.col(i).squaredNorm());
     return moc;
   }
 

@@ -9,21 +9,25 @@
 ///       It adds anything at all; the set skips it otherwise.
 ///   bool Sprawdz(const char* gdzie, std::size_t liczbaPunktow) const
 ///       Its parameters at the boundary (UstawSile): false after reporting the bad one.
-///   void DodajSily(const TChwila<T, D>&, Eigen::Index q0, Eigen::Index n, TMacierz<T, D>& sila) const
+///   void DodajSily(const TChwila<T, D>&, Eigen::Index q0, Eigen::Index n, TMacierz<T, D>& sila)
+///   const
 ///       Adds its force [N] on points q0 .. q0 + n - 1. For the springs this is the plain loop;
 ///       the set's sweep evaluates them faster (detail/spring_sweep.hpp).
 ///   template <typename S> S EnergiaPotencjalna(const TChwila<T, D>&, TWyborPunktow) const
 ///       Its potential energy U [J] over the elements touching the chosen points; 0 if none.
 ///   void DodajSileZachowawcza(const TChwila<T, D>&, TWyborPunktow, TMacierz<T, D>& sila) const
-///       -grad U [N] on the chosen points (the energy ledger's work of the pins).
+///       -grad U [N] on the chosen points (the energy ledger's work of the pins); nothing if no U.
 ///   template <typename S> TMoc<S> Moc(const TChwila<T, D>&, TWyborPunktow wolne) const
-///       Its power on the chosen points [W], split into dissipated and supplied (the ledger).
+///       Its power on the chosen points [W] that U does not account for, (F + grad U) . v (all of
+///       F . v for an outside agent), split into dissipated and supplied (the ledger).
 ///   void DodajSztywnoscPunktow(TWiersz<T>& k, TWiersz<T>& c) const
 ///       Per point, the Gershgorin row sums of its stiffness K = -dF/dr [N/m] and damping
 ///       C = -dF/dv [N s/m] (the cheap stability bound).
-///   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T, D>& y) const
-///   void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T, D>& y) const
-///       y += K x and y += C x at the instant (the sharp stability estimate).
+///   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T, D>& y)
+///   const void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T,
+///   D>& y) const
+///       y += K x and y += C x at the instant (the sharp stability estimate). K is taken at zero
+///       velocity: a dashpot's force turning with its axis is left out, as Baraff and Witkin do.
 ///   bool TylkoJedenWatek() const
 ///       It calls the user's code, which may not be thread-safe: the set steps on one thread.
 ///   static constexpr bool zewnetrzna

@@ -57,10 +57,15 @@ struct TChwyt {
   template <typename S>
   S EnergiaPotencjalna(const TChwila<T, D>& c, TWyborPunktow wybor) const {
     if (!opis || !wybor(opis->indeks)) return S(0);
-    return S(opis->sztywnosc * (c.polozenie.col(Eigen::Index(opis->indeks)) - opis->cel).squaredNorm() /
-             T(2));
+    return S(opis->sztywnosc *
+             (c.polozenie.col(Eigen::Index(opis->indeks)) - opis->cel).squaredNorm() / T(2));
   }
-  void DodajSileZachowawcza(const TChwila<T, D>&, TWyborPunktow, TMacierz<T, D>&) const {}
+  void DodajSileZachowawcza(const TChwila<T, D>& c, TWyborPunktow wybor,
+                            TMacierz<T, D>& sila) const {
+    if (!opis || !wybor(opis->indeks)) return;
+    const Eigen::Index i = Eigen::Index(opis->indeks);
+    sila.col(i) -= opis->sztywnosc * (c.polozenie.col(i) - opis->cel);
+  }
 
   template <typename S>
   TMoc<S> Moc(const TChwila<T, D>& c, TWyborPunktow wolne) const {
@@ -79,11 +84,13 @@ struct TChwyt {
   }
   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x,
                               TMacierz<T, D>& y) const {
-    if (opis) y.col(Eigen::Index(opis->indeks)) += opis->sztywnosc * x.col(Eigen::Index(opis->indeks));
+    if (opis)
+      y.col(Eigen::Index(opis->indeks)) += opis->sztywnosc * x.col(Eigen::Index(opis->indeks));
   }
   void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x,
                              TMacierz<T, D>& y) const {
-    if (opis) y.col(Eigen::Index(opis->indeks)) += opis->tlumienie * x.col(Eigen::Index(opis->indeks));
+    if (opis)
+      y.col(Eigen::Index(opis->indeks)) += opis->tlumienie * x.col(Eigen::Index(opis->indeks));
   }
 };
 

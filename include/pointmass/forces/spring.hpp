@@ -5,6 +5,7 @@
 /// velocity. The law once (SilaSprezyny, its packet form MnoznikSilySprezyny, EnergiaSprezyny),
 /// and TSprezyny, the springs of a set as one force.
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -12,8 +13,6 @@
 #include <map>
 #include <tuple>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "force.hpp"
 
@@ -46,8 +45,8 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
   const T dlugosc = d.norm();
   if (!(dlugosc > T(0))) return Wektor::Zero(d.rows());
   const Wektor os = d / dlugosc;
-  const T sila = material.sztywnosc * (dlugosc - material.dlugoscSwobodna) +
-                 material.tlumienie * dv.dot(os);
+  const T sila =
+      material.sztywnosc * (dlugosc - material.dlugoscSwobodna) + material.tlumienie * dv.dot(os);
   return sila * os;
 }
 
@@ -119,8 +118,9 @@ class TSprezyny {
     // Room first, so that nothing below can fail half way.
     if (sprezyny_.size() == sprezyny_.capacity()) sprezyny_.reserve(2 * sprezyny_.size() + 1);
     if (materialy_.size() == materialy_.capacity()) materialy_.reserve(2 * materialy_.size() + 1);
-    const auto [pozycja, nowy] = indeksMaterialu_.try_emplace(
-        std::make_tuple(m.sztywnosc, m.tlumienie, m.dlugoscSwobodna), std::uint32_t(materialy_.size()));
+    const auto [pozycja, nowy] =
+        indeksMaterialu_.try_emplace(std::make_tuple(m.sztywnosc, m.tlumienie, m.dlugoscSwobodna),
+                                     std::uint32_t(materialy_.size()));
     if (nowy) materialy_.push_back(m);
     sprezyny_.push_back({std::uint32_t(a), std::uint32_t(b), pozycja->second});
     return sprezyny_.size() - 1;
@@ -133,9 +133,9 @@ class TSprezyny {
       const Eigen::Index a = s.a, b = s.b;
       const bool maA = a >= q0 && a < q0 + n, maB = b >= q0 && b < q0 + n;
       if (!maA && !maB) continue;
-      const TWektor<T, D> f =
-          SilaSprezyny(TWektor<T, D>(c.polozenie.col(b) - c.polozenie.col(a)),
-                       TWektor<T, D>(c.predkosc.col(b) - c.predkosc.col(a)), materialy_[s.material]);
+      const TWektor<T, D> f = SilaSprezyny(TWektor<T, D>(c.polozenie.col(b) - c.polozenie.col(a)),
+                                           TWektor<T, D>(c.predkosc.col(b) - c.predkosc.col(a)),
+                                           materialy_[s.material]);
       if (maA) sila.col(a) += f;
       if (maB) sila.col(b) -= f;
     }
@@ -146,7 +146,8 @@ class TSprezyny {
     S suma = S(0);
     for (const TSprezyna& s : sprezyny_)
       if (wybor(s.a) || wybor(s.b))
-        suma += S(EnergiaSprezyny(c.polozenie.col(s.b) - c.polozenie.col(s.a), materialy_[s.material]));
+        suma +=
+            S(EnergiaSprezyny(c.polozenie.col(s.b) - c.polozenie.col(s.a), materialy_[s.material]));
     return suma;
   }
 
@@ -154,8 +155,9 @@ class TSprezyny {
                             TMacierz<T, D>& sila) const {
     for (const TSprezyna& s : sprezyny_) {
       if (!wybor(s.a) && !wybor(s.b)) continue;
-      const TWektor<T, D> f = SilaSprezyny(TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
-                                           TWektor<T, D>::Zero(), materialy_[s.material]);
+      const TWektor<T, D> f =
+          SilaSprezyny(TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
+                       TWektor<T, D>::Zero(), materialy_[s.material]);
       if (wybor(s.a)) sila.col(s.a) += f;
       if (wybor(s.b)) sila.col(s.b) -= f;
     }
@@ -208,9 +210,10 @@ class TSprezyny {
       if (!(dlugosc > T(0))) continue;
       const TWektor<T, D> os = d / dlugosc, dx = x.col(s.a) - x.col(s.b);
       const TWektor<T, D> wzdluz = os * os.dot(dx);
-      const TWektor<T, D> k = sztywnosc ? TWektor<T, D>(m.sztywnosc * (wzdluz + (T(1) - m.dlugoscSwobodna / dlugosc) *
-                                                                          (dx - wzdluz)))
-                                        : TWektor<T, D>(m.tlumienie * wzdluz);
+      const TWektor<T, D> k =
+          sztywnosc ? TWektor<T, D>(m.sztywnosc *
+                                    (wzdluz + (T(1) - m.dlugoscSwobodna / dlugosc) * (dx - wzdluz)))
+                    : TWektor<T, D>(m.tlumienie * wzdluz);
       y.col(s.a) += k;
       y.col(s.b) -= k;
     }

@@ -1,0 +1,170 @@
+// Determinism: reruns give the same bits, and so do 1, 2 and 3 threads; the order in which
+// points and springs are added changes only rounding; the plain reference sweep
+// (detail/reference_sweep.hpp) gives the fast sweep's motion, to rounding, for every scene and
+// every force.
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+
+#include "test_support.hpp"
+
+namespace {
+
+using namespace pointmass;
+using pointmass_test::Set;
+using pointmass_test::Vec;
+using pointmass_test::Vector;
+
+template <typename T>
+class ThreadTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ThreadTest, pointmass_test::Scalars);
+
+TEST(Determinism, ResultsDoNotDependOnTheOrderOfPointsAndSprings) {
+  // The same cube built with its points and springs in reversed order agrees to rounding.
+  sceny::TUstawieniaKostki<double> u;
+  u.liczbaNaKrawedz = 3;
+  u.predkosc = Eigen::Vector3d(0.2, 0.1, -0.3);
+  const auto forward = sceny::Kostka(u);
+  TZbiorPunktowMaterialnych<double> reversed;
+  const std::size_t n = forward.LiczbaPunktow();
+  for (std::size_t i = 0; i < n; ++i)
+    reversed.DodajPunkt(forward.Masa(n - 1 - i), forward.Polozenie(n - 1 - i),
+                        forward.Predkosc(n - 1 - i));
+  for (std::size_t s = forward.LiczbaSprezyn(); s-- > 0;) {
+    const auto spring = forward.Sprezyna(s);
+    reversed.DodajSprezyne(n - 1 - spring.b, n - 1 - spring.a, spring.material.sztywnosc,
+                           spring.material.tlumienie, spring.material.dlugoscSwobodna);
+  }
+  // Squash it so that the springs work.
+  auto a = forward;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d r = forward.Polozenie(i);
+    a.UstawPolozenie(i, Eigen::Vector3d(r.x() * 1.2, r.y() * 0.7, r.z()));
+    reversed.UstawPolozenie(n - 1 - i, Eigen::Vector3d(r.x() * 1.2, r.y() * 0.7, r.z()));
+  }
+  // Explicit Euler is left out: it diverges here, and divergence amplifies any rounding difference.
+  for (Algorytm algorithm : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
+    for (int i = 0; i < 200; ++i) {
+      a.Krok(1e-3, algorithm);
+      reversed.Krok(1e-3, algorithm);
+    }
+  for (std::size_t i = 0; i < n; ++i)
+    EXPECT_LE((a.Polozenie(i) - reversed.Polozenie(n - 1 - i)).norm(), 1e-12) << "point " << i;
+}
+
+TEST(Determinism, RerunsAreBitIdentical) {
+  sceny::TUstawieniaKostki<double> u;
+  u.predkosc = Eigen::Vector3d(0.5, 0, 0);
+  const auto run = [&u] {
+    auto set = sceny::Kostka(u);
+    set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+    set.DodajPlaszczyzne(TPlaszczyzna<double>{Eigen::Vector3d(0, -0.6, 0)});
+    set.ChwycPunkt(0, Eigen::Vector3d(1, 1, 1), 500, 20);
+    for (Algorytm algorithm : WszystkieAlgorytmy)
+      for (int i = 0; i < 300; ++i) set.Krok(1e-3, algorithm);
+    return set;
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.Polozenia().size(), b.Polozenia().size());
+  EXPECT_EQ(0, std::memcmp(a.Polozenia().data(), b.Polozenia().data(),
+                           sizeof(double) * std::size_t(a.Polozenia().size())));
+  EXPECT_EQ(0, std::memcmp(a.Predkosci().data(), b.Predkosci().data(),
+                           sizeof(double) * std::size_t(a.Predkosci().size())));
+}
+
+TYPED_TEST(ThreadTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCount) {
+  using T = TypeParam;
+  // A cube (bands, cut by the part boundaries) with an irregular network's springs on top
+  // (gathered): above the size where the set starts using its threads.
+  sceny::TUstawieniaKostki<T> settings;
+  settings.liczbaNaKrawedz = 14;
+  Set<T> one = sceny::Kostka(settings);
+  one.UstawGrawitacje(Vec<T, 3>(0, -9.81, 0));
+  std::mt19937 random(3);
+  std::uniform_int_distribution<std::size_t> pick(0, one.LiczbaPunktow() - 1);
+  for (int s = 0; s < 5000; ++s) {
+    const std::size_t a = pick(random), b = pick(random);
+    if (a != b) one.DodajSprezyne(a, b, T(5), T(0.01));
+  }
+  for (std::size_t i = 0; i < one.LiczbaPunktow(); ++i)
+    one.UstawPredkosc(i, Vector<T>(one.Polozenie(i).y(), T(0), -one.Polozenie(i).x()));
+  ASSERT_GT(one.UkladSprezyn().sprezynyPozostale, 4000u);
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
+    Set<T> single = one, two = one, three = one;
+    two.UstawLiczbeWatkow(2);
+    three.UstawLiczbeWatkow(3);
+    const T dt = one.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
+    for (int s = 0; s < 20; ++s)
+      for (Set<T>* set : {&single, &two, &three}) set->Krok(dt, algorithm);
+    const std::size_t bytes = sizeof(T) * std::size_t(single.Polozenia().size());
+    for (const Set<T>* other : {&two, &three}) {
+      EXPECT_EQ(std::memcmp(single.Polozenia().data(), other->Polozenia().data(), bytes), 0);
+      EXPECT_EQ(std::memcmp(single.Predkosci().data(), other->Predkosci().data(), bytes), 0);
+    }
+    EXPECT_TRUE(single.Diagnoza().stanSkonczony);
+  }
+}
+
+/// Scenes for the sweeps' comparison, each with every force it can hold.
+std::vector<std::pair<std::string, Set<double, 3>>> Scenes() {
+  std::vector<std::pair<std::string, Set<double, 3>>> scenes;
+  scenes.emplace_back("oscillator", sceny::Oscylator<double, 3>(1, 40, Eigen::Vector3d(0.3, 0, 0)));
+  sceny::TUstawieniaKostkiNadPodloga<double> floor;
+  floor.kostka.liczbaNaKrawedz = 6;
+  floor.kostka.srodek = Eigen::Vector3d(0, 0.55, 0);
+  floor.kostka.predkosc = Eigen::Vector3d(0.3, -1, 0.2);
+  floor.oporLiniowy = 0.01;
+  floor.sztywnoscChwytu = 300;
+  floor.tlumienieChwytu = 3;
+  scenes.emplace_back("grabbed cube over a floor", sceny::KostkaNadPodloga(floor));
+  Set<double, 3>& cube = scenes.back().second;
+  cube.DodajKotwice(3, 50, Eigen::Vector3d(0, 0.2, 0));
+  cube.PrzypnijPunkt(10, [](double t) { return Eigen::Vector3d(0.1 * std::sin(4 * t), 0.5, 0); });
+  cube.UstawSileUzytkownika(
+      [](std::size_t i, const Eigen::Vector3d& r, const Eigen::Vector3d&, double) {
+        return Eigen::Vector3d(0.01 * double(i % 3), 0, -0.2 * r.x());
+      });
+  scenes.emplace_back("rope", sceny::Lina(sceny::TUstawieniaLiny<double, 3>{}));
+  scenes.back().second.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+  scenes.emplace_back("cloth", sceny::Tkanina(sceny::TUstawieniaTkaniny<double>{}));
+  scenes.back().second.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+  // An irregular network: nothing for the bands, everything gathered.
+  std::mt19937 random(1);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Set<double, 3> network;
+  for (int i = 0; i < 300; ++i)
+    network.DodajPunkt(0.01, Eigen::Vector3d(unit(random), unit(random), unit(random)));
+  for (std::size_t i = 0; i < 300; ++i)
+    for (std::size_t k = 1; k <= 3; ++k) network.DodajSprezyne(i, (i * 7 + k * 31) % 300, 20, 0.02);
+  network.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+  scenes.emplace_back("random network", network);
+  return scenes;
+}
+
+TEST(ReferenceSweep, GivesTheFastSweepsMotionForEverySceneAndForce) {
+  for (const auto& [name, scene] : Scenes()) {
+    for (Algorytm algorithm : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet}) {
+      SCOPED_TRACE(name + ", " + std::string(NazwaAlgorytmu(algorithm)));
+      Set<double, 3> fast = scene, plain = scene;
+      fast.UstawPrzemiatanieReferencyjne(false);
+      plain.UstawPrzemiatanieReferencyjne(true);
+      const double dt = 0.2 * scene.MaksymalnyStabilnyKrokBezTlumienia();
+      for (int i = 0; i < 200; ++i) {
+        const std::size_t kicked = scene.LiczbaPunktow() - 1;
+        fast.DodajSileZewnetrzna(kicked, Eigen::Vector3d(0.5, 0, 0));
+        plain.DodajSileZewnetrzna(kicked, Eigen::Vector3d(0.5, 0, 0));
+        fast.Krok(dt, algorithm);
+        plain.Krok(dt, algorithm);
+      }
+      const double scale = 1 + fast.Polozenia().cwiseAbs().maxCoeff();
+      EXPECT_LE((fast.Polozenia() - plain.Polozenia()).cwiseAbs().maxCoeff(), 1e-11 * scale);
+      EXPECT_LE((fast.Predkosci() - plain.Predkosci()).cwiseAbs().maxCoeff(), 1e-11 * scale / dt);
+      EXPECT_GT((fast.Polozenia() - scene.Polozenia()).cwiseAbs().maxCoeff(), 1e-4);  // it moved
+    }
+  }
+}
+
+}  // namespace
