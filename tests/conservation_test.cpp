@@ -34,6 +34,11 @@ std::vector<double> EnergyErrors(Algorytm algorithm, T omega, T dt, long steps) 
   return errors;
 }
 
+/// The fitted order of errors over a dt sweep (every point counts).
+double Slope(const std::vector<double>& dt, const std::vector<double>& errors) {
+  return pointmass_theory::FitOrder(dt, errors, 0, INFINITY).order;
+}
+
 double MaxOver(const std::vector<double>& v, std::size_t from, std::size_t to) {
   return *std::max_element(v.begin() + long(from), v.begin() + long(to));
 }
@@ -69,7 +74,7 @@ TYPED_TEST(OscillatorTest, EulerCromerEnergyErrorStaysNearHalfWDtWithoutGrowth) 
   // The modified energy 2H = v^2 + w^2 x^2 - w^2 h x v is conserved exactly; from x0 at rest it
   // bounds the error by 1/(1 - w dt/2) - 1 = w dt/2 + O(dt^2), reached twice a period.
   const double wdt = double(this->omega * this->h);
-  const double bound = 1 / (1 - wdt / 2) - 1;
+  const double bound = pointmass_theory::TheoryOscillator(Algorytm::EulerCromer, wdt, 1);
   const std::size_t n = errors.size();
   EXPECT_NEAR(MaxOver(errors, 0, n), bound, 0.01 * bound);
   // No secular growth: the worst error late in the run equals the worst early on.
@@ -84,7 +89,7 @@ TYPED_TEST(OscillatorTest, VerletFamilyEnergyErrorStaysNearQuarterWDtSquaredWith
     const double wdt = double(this->omega * this->h);
     // 2H = v^2 + w^2 x^2 (1 - (w dt)^2/4) is conserved: from x0 at rest the error is at most
     // (w dt)^2 / 4, reached twice a period.
-    const double bound = wdt * wdt / 4;
+    const double bound = pointmass_theory::TheoryOscillator(algorithm, wdt, 1);
     const std::size_t n = errors.size();
     EXPECT_NEAR(MaxOver(errors, 0, n), bound, 0.02 * bound);
     EXPECT_NEAR(MaxOver(errors, n * 9 / 10, n), MaxOver(errors, n / 10, n / 5), 0.05 * bound);
@@ -99,8 +104,7 @@ TYPED_TEST(OscillatorTest, SymplecticMethodsAreBoundedBelowWDtTwoAndDivergeAbove
     // Euler-Cromer's 2H = v^2 + w^2 x^2 - w^2 h x v gives E/E0 <= 1/(1 - h/2) = 200 at h = 1.99;
     // Verlet's 2H = v^2 + w^2 x^2 (1 - h^2/4) gives E/E0 in [1 - h^2/4, 1] from x0 at rest.
     const T limit = T(1.99);
-    const double bound = algorithm == Algorytm::EulerCromer ? 1 / (1 - double(limit) / 2) - 1
-                                                            : double(limit * limit) / 4;
+    const double bound = pointmass_theory::TheoryOscillator(algorithm, double(limit), 1);
     const auto below = EnergyErrors<T, TestFixture::D>(algorithm, T(1), limit, 10000);
     EXPECT_LT(MaxOver(below, 0, below.size()), 1.001 * bound);
     EXPECT_GT(MaxOver(below, 0, below.size()), 0.9 * bound);
@@ -126,7 +130,7 @@ TEST(OscillatorConvergence, GlobalErrorSlopesAreOneOneTwoTwo) {
       steps.push_back(t / double(n));
       errors.push_back(std::abs(set.Polozenie(0).x() - std::cos(omega * t)));
     }
-    EXPECT_NEAR(pointmass_test::LogLogSlope(steps, errors), order, 0.1);
+    EXPECT_NEAR(Slope(steps, errors), order, 0.1);
   }
 }
 
@@ -141,7 +145,7 @@ TEST(OscillatorConvergence, TimeCorrectedVerletKeepsSecondOrderWithAlternatingDt
     hs.push_back(h);
     errors.push_back(std::abs(set.Polozenie(0).x() - std::cos(omega * set.Czas())));
   }
-  EXPECT_NEAR(pointmass_test::LogLogSlope(hs, errors), 2.0, 0.1);
+  EXPECT_NEAR(Slope(hs, errors), 2.0, 0.1);
 }
 
 /// A free network of random masses and damped springs, moving and spinning.

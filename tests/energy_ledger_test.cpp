@@ -59,7 +59,7 @@ double DissipationError(Algorytm a, double dt, bool dashpot, double tEnd) {
 
 double Order(double coarse, double fine) { return std::log2(coarse / fine); }
 
-int ExpectedOrder(Algorytm a) { return pointmass::CzyDrugiegoRzedu(a) ? 2 : 1; }
+using pointmass_theory::ExpectedOrder;
 
 TEST(EnergyLedger, DampedOscillatorDissipationMatchesClosedForm) {
   for (bool dashpot : {false, true}) {
@@ -171,10 +171,8 @@ TEST(EnergyLedger, KickWorkIsExactForVelocityVerletAndOffByHalfJSquaredForFirstO
     set.DodajSileZewnetrzna(0, Vec<double>(impulse / dt, 0, 0));
     set.Krok(dt, a);
     ledger.Aktualizuj(set);
-    const double half = impulse * impulse / 2;
-    EXPECT_NEAR(ledger.Skladniki().kinetyczna, half, 1e-12);
-    const double expected = a == Algorytm::Euler ? half : a == Algorytm::EulerCromer ? -half : 0.0;
-    EXPECT_NEAR(ledger.Niedomkniecie(), expected, 1e-12);
+    EXPECT_NEAR(ledger.Skladniki().kinetyczna, pointmass_theory::KickEnergy(impulse, 1), 1e-12);
+    EXPECT_NEAR(ledger.Niedomkniecie(), pointmass_theory::KickLedgerJump(a, impulse, 1), 1e-12);
   }
 }
 

@@ -8,6 +8,8 @@
 #include <functional>
 #include <limits>
 #include <pointmass/pointmass.hpp>
+
+#include "support/theory.hpp"  // closed forms and fits, shared with the energy-drift benchmark
 #include <string>
 
 namespace pointmass_test {
@@ -93,18 +95,6 @@ pointmass::TWektor<T, D> Vec(double x, double y, double z = 0) {
   pointmass::TWektor<T, D> v;
   for (int i = 0; i < D; ++i) v(i) = T(all[i]);
   return v;
-}
-
-/// Least-squares slope of log(y) against log(x): the convergence order of an error sweep.
-template <typename Container>
-double LogLogSlope(const Container& x, const Container& y) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = double(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    const double lx = std::log(double(x[i])), ly = std::log(double(y[i]));
-    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
-  }
-  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
 }
 
 }  // namespace pointmass_test
