@@ -90,8 +90,9 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     return s;
   }
 
-  /// Replaces a registered force (forces/forces.hpp) after checking it, e.g. a wind:
-  /// zbior.UstawSile(TWiatr<double>{0.1, {5, 0, 0}}). Springs are added with DodajSprezyne.
+  /// Replaces a registered force (forces/forces.hpp) after checking it, e.g. after
+  /// TOporLiniowy<double> opor; opor.wspolczynnik = 0.1; zbior.UstawSile(opor). A rejected force
+  /// changes nothing. Springs are added with DodajSprezyne.
   template <template <typename, int> class S>
   void UstawSile(S<T, D> sila) {
     UstawSileZ("TZbiorPunktowMaterialnych::UstawSile", std::move(sila));
