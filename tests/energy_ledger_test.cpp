@@ -207,6 +207,33 @@ TEST(EnergyLedger, EditsAreBookedByUwzglednijZmiane) {
   EXPECT_FALSE(ledger.CzyCiagly());
 }
 
+TEST(EnergyLedger, WindWorkAndDragCloseAtSecondOrder) {
+  // A rope in a gusting wind field: the air does the work gamma w . v and its drag takes
+  // gamma |v|^2; the ledger books both (it learns of the wind only from the force's own facets).
+  const auto residual = [](double dt, pointmass::TSkladnikiBilansu<double, 3>* terms) {
+    auto rope = pointmass::sceny::Lina(pointmass::sceny::TUstawieniaLiny<double, 3>{});
+    rope.UstawGrawitacje(Vec<double>(0, -9.81, 0));
+    rope.UstawSile(
+        pointmass::TWiatr<double, 3>{0.05, Vec<double>::Zero(), [](const Vec<double>& r, double t) {
+                                       return Vec<double>(2 + std::sin(3 * t + r.x()), 0, 1);
+                                     }});
+    TBilansEnergii<double, 3> ledger(rope);
+    double worst = 0;
+    for (int n = 0; n < int(std::lround(1.0 / dt)); ++n) {
+      rope.Krok(dt, Algorytm::VelocityVerlet);
+      ledger.Aktualizuj(rope);
+      worst = std::max(worst, std::abs(ledger.Niedomkniecie()));
+    }
+    if (terms) *terms = ledger.Skladniki();
+    return worst;
+  };
+  pointmass::TSkladnikiBilansu<double, 3> terms;
+  const double coarse = residual(2e-4, nullptr), fine = residual(1e-4, &terms);
+  EXPECT_GE(Order(coarse, fine), 1.7) << coarse << " " << fine;
+  EXPECT_GT(terms.Rozproszona<pointmass::TWiatr>(), 0.0);
+  EXPECT_LT(fine, 1e-4 * std::abs(terms.Praca<pointmass::TWiatr>()));
+}
+
 // Two defects of the set that the ledger once exposed, kept as regression tests:
 //  - a pin with damped springs: in second-order steps the closing force must see the pinned point
 //    with its path velocity, or velocity Verlet drops to first order;

@@ -16,7 +16,8 @@ using pointmass_test::Vec;
 
 /// Six points with every registered force active: gravity, drag, two anchors, springs off their
 /// rest length (so that the transverse stiffness works), the grab, a user force of (i, t) only
-/// (the set is told no stiffness and no damping of it), and one pinned point.
+/// (the set is told no stiffness and no damping of it), a gusting wind (its field is uniform: the
+/// set knows no stiffness of a field), and one pinned point.
 template <int D>
 Set<double, D> EveryForce() {
   std::mt19937 random(5);
@@ -38,6 +39,10 @@ Set<double, D> EveryForce() {
       [](std::size_t i, const TWektor<double, D>&, const TWektor<double, D>&, double t) {
         return Vec<double, D>(std::sin(double(i) + t), 0.2, 0.1);
       });
+  TWiatr<double, D> wind;
+  wind.wspolczynnik = 0.2;
+  wind.pole = [](const TWektor<double, D>&, double t) { return Vec<double, D>(2 + t, 0.5, 0); };
+  set.UstawSile(wind);
   set.PrzypnijPunkt(5);
   return set;
 }
@@ -218,6 +223,26 @@ TYPED_TEST(ForceTest, CoincidentSpringEndsGiveZeroForceNotNaN) {
   for (Algorytm algorithm : WszystkieAlgorytmy) set.Krok(T(0.01), algorithm);
   EXPECT_TRUE(set.Diagnoza().stanSkonczony);
   EXPECT_EQ(set.Polozenie(0), (Vec<T, TestFixture::D>(1, 1, 1)));
+}
+
+TYPED_TEST(ForceTest, APointInAUniformWindReachesTheWindsVelocity) {
+  // m v' = -gamma (v - w) from rest: v(t) = w (1 - exp(-gamma t / m)), second order in dt for
+  // velocity Verlet (its damping sees the predicted velocity).
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  Set<T, TestFixture::D> set;
+  const T m = T(2), gamma = T(0.5);
+  const V w = Vec<T, TestFixture::D>(3, 0, -1);
+  set.DodajPunkt(m, V::Zero());
+  TWiatr<T, TestFixture::D> wind;
+  wind.wspolczynnik = gamma;
+  wind.predkosc = w;
+  set.UstawSile(wind);
+  for (int i = 0; i < 4000; ++i) set.Krok(T(1e-3), Algorytm::VelocityVerlet);
+  const V expected = w * (T(1) - std::exp(-gamma * set.Czas() / m));
+  EXPECT_LE((set.Predkosc(0) - expected).norm(),
+            T(std::is_same_v<T, float> ? 1e-4 : 1e-7) * w.norm());
+  EXPECT_GT(expected.norm(), T(0.6) * w.norm());  // well on its way
 }
 
 TEST(Springs, HookePlusDashpotAlongTheAxis) {

@@ -14,6 +14,7 @@
 #include "gravity.hpp"
 #include "spring.hpp"
 #include "user.hpp"
+#include "wind.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "../detail/force_list.hpp"
 
@@ -23,7 +24,8 @@ namespace pointmass {
 /// of points and are evaluated by the set's sweep; every other force acts point by point, those
 /// before the springs as a point's force is started, those after as it is finished.
 template <typename T, int D>
-using TSilyZbioru = detail::TListaSil<TGrawitacja<T, D>, TOporLiniowy<T, D>, TKotwice<T, D>,
-                                      TSprezyny<T, D>, TChwyt<T, D>, TSilaUzytkownika<T, D>>;
+using TSilyZbioru =
+    detail::TListaSil<TGrawitacja<T, D>, TOporLiniowy<T, D>, TKotwice<T, D>, TSprezyny<T, D>,
+                      TChwyt<T, D>, TSilaUzytkownika<T, D>, TWiatr<T, D>>;
 
 }  // namespace pointmass
