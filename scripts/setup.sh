@@ -12,6 +12,7 @@ packages=(
   libosmesa6-dev libpng-dev        # off-screen rendering of the examples to PNG
   libboost-dev libbullet-dev       # peers measured by the speed benchmark
   python3-matplotlib               # plots of the benchmarks (runs with /usr/bin/python3)
+  clang-format                     # the format check of CI (scripts/check_format.sh)
   ffmpeg                           # MP4 and GIF from --frames sequences
 )
 

@@ -8,9 +8,9 @@
 #include <functional>
 #include <limits>
 #include <pointmass/pointmass.hpp>
+#include <string>
 
 #include "support/theory.hpp"  // closed forms and fits, shared with the energy-drift benchmark
-#include <string>
 
 namespace pointmass_test {
 

@@ -24,7 +24,8 @@ const vec3 kDarkTile = vec3(0.52, 0.53, 0.56);
 // tiles blend to grey instead of breaking into moire.
 float Checker(vec2 p) {
   vec2 w = max(fwidth(p), vec2(1e-4));
-  vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) - abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
+  vec2 i = 2.0 * (abs(fract((p - 0.5 * w) * 0.5) - 0.5) -
+                  abs(fract((p + 0.5 * w) * 0.5) - 0.5)) / w;
   return 0.5 - 0.5 * i.x * i.y;
 }
 

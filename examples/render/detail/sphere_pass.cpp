@@ -94,7 +94,8 @@ void main() {
   vSphere = aSphere;
   Basis(uLight.xyz, vU, vV);
   vLocal = 1.02 * QuadCorner();
-  gl_Position = uLightViewProj * vec4(aSphere.xyz + aSphere.w * (vLocal.x * vU + vLocal.y * vV), 1.0);
+  vec3 corner = aSphere.xyz + aSphere.w * (vLocal.x * vU + vLocal.y * vV);
+  gl_Position = uLightViewProj * vec4(corner, 1.0);
 }
 )glsl";
 
