@@ -32,3 +32,7 @@ add_subdirectory(package)
 pointmass_add_test(allocation_test)
 target_sources(allocation_test PRIVATE support/counting_malloc.cpp)
 pointmass_add_test(energy_ledger_test)
+
+# The glossary names every public name of the headers.
+pointmass_add_test(glossary_test)
+target_compile_definitions(glossary_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -15,8 +15,9 @@ using pointmass::Algorytm;
 
 constexpr double kGravity = 9.81;  // [m/s^2]
 // Contact and large strains stiffen a set beyond its linearisation at rest (measured: runs blew
-// up at 0.75-1.1 times the linear limit), so the reported limit keeps this fraction of it.
-constexpr double kLinearMargin = 0.7;
+// up at 0.65-1.16 times the linear limit: 0.65 for Verlet at zeta = 0.05, about 1.0 at the default
+// zeta = 0.3), so the reported limit keeps this fraction of it.
+constexpr double kLinearMargin = 0.6;
 
 // Smoothstep: the script's moves start and stop without a jerk.
 double Ease(double s) {

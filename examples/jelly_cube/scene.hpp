@@ -51,8 +51,8 @@ struct StepLimit {
 
 /// Stability limit of `set` stepped with `algorithm`: the library's linear limit
 /// (TZbiorPunktowMaterialnych::GranicaStabilnosci: the highest mode and its damping under the
-/// algorithm's own step map), of which the program keeps 70 %: contact and large strains stiffen
-/// the set (measured blow-ups came at 0.75-1.1 times the linear limit).
+/// algorithm's own step map), of which the program keeps 60 %: contact and large strains stiffen
+/// the set (measured blow-ups came at 0.65-1.16 times the linear limit).
 StepLimit StableStepLimit(const Set& set, pointmass::Algorytm algorithm);
 
 /// The step used when the user gives none: 1 ms, or 1 ms / n for the smallest n that puts it

@@ -4,16 +4,18 @@
 /// after J. Matulewski, "Podstawy mechaniki klasycznej dla programistow gier" (Programista).
 /// Include this header; it includes every concept. docs/architecture.md draws the layers.
 
-#include "algorithm.hpp"      // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet
-#include "energy_ledger.hpp"  // TBilansEnergii: K + U + dissipated - work = E0
-#include "error.hpp"          // rejected calls: exceptions or a handler
-#include "forces/forces.hpp"  // the forces, one type each, and their registry
-#include "integrators.hpp"    // the stepping formulas, once
-#include "pins.hpp"           // kinematic points
-#include "plane_contact.hpp"  // floors and walls
-#include "point_mass.hpp"     // TPunktMaterialny: one point, caller's force
-#include "point_set.hpp"      // TZbiorPunktowMaterialnych: a set joined by springs
-#include "scenes.hpp"         // oscillator, jelly cube, rope, cloth, scenarios
-#include "stability.hpp"      // the largest stable time step
-#include "steppers.hpp"       // each algorithm's step, once
-#include "types.hpp"          // TWektor, TMacierz
+#include "algorithm.hpp"             // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet
+#include "energy_ledger.hpp"         // TBilansEnergii: K + U + dissipated - work = E0
+#include "error.hpp"                 // rejected calls: exceptions or a handler
+#include "forces/forces.hpp"         // the forces, one type each, and their registry
+#include "integrators.hpp"           // the stepping formulas, once
+#include "pins.hpp"                  // kinematic points
+#include "plane_contact.hpp"         // floors and walls
+#include "point_mass.hpp"            // TPunktMaterialny: one point, caller's force
+#include "point_set.hpp"             // TZbiorPunktowMaterialnych: a set joined by springs
+#include "scenes.hpp"                // oscillator, jelly cube, rope, cloth, scenarios
+#include "set_state.hpp"             // TStanZbioru: a set's state and what can be read of it
+#include "spring_layout_report.hpp"  // TUkladSprezyn: how the sweep lays out the springs
+#include "stability.hpp"             // the largest stable time step
+#include "steppers.hpp"              // each algorithm's step, once
+#include "types.hpp"                 // TWektor, TMacierz

@@ -177,7 +177,8 @@ TEST_P(EveryAlgorithm, RunsAtItsReportedLimitAndBlowsUpAtThreeTimesIt) {
   Settings s = DefaultSettings(SceneKind::Cube);
   s.algorithm = GetParam();
   s.zeta = 0.05;
-  s.duration = 4;
+  s.duration =
+      8;  // the whole script: weakly damped Verlet fails late (5.5 s at 70 % of the linear limit)
   const double limit = Simulation(s).Limit().seconds;
   ASSERT_GT(limit, 0.0);
   s.timeStep = limit;

@@ -24,19 +24,9 @@
 #include <utility>
 #include <vector>
 
+#include "../spring_layout_report.hpp"
+
 namespace pointmass {
-
-/// How the springs of a set are laid out for its sweep (TZbiorPunktowMaterialnych::UkladSprezyn).
-/// Springs in bands are evaluated as whole SIMD packets straight from the state; the others are
-/// gathered one by one, several times slower. Number the points of a lattice row by row (as
-/// scenes.hpp does) and nearly every spring lands in a band.
-struct TUkladSprezyn {
-  std::size_t pasma = 0;  ///< Bands: a 64-point block's springs of one offset and material.
-  std::size_t sprezynyWPasmach = 0;   ///< Springs evaluated in bands.
-  std::size_t sprezynyPozostale = 0;  ///< Springs gathered one by one.
-  std::size_t bajtySprezyn = 0;  ///< Bytes of the layout a sweep reads (bands, list, offsets) [B].
-};
-
 namespace detail {
 
 /// Grows v's capacity to at least n, geometrically (so that repeated calls cost O(1) amortised).

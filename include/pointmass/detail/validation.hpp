@@ -19,39 +19,40 @@
 
 namespace pointmass::detail {
 
-template <typename Value>
-void ZapiszWartosc(std::ostringstream& out, const Value& wartosc) {
-  if constexpr (std::is_arithmetic_v<Value>) {
-    out << wartosc;
+template <typename Wartosc>
+void ZapiszWartosc(std::ostringstream& wyjscie, const Wartosc& wartosc) {
+  if constexpr (std::is_arithmetic_v<Wartosc>) {
+    wyjscie << wartosc;
   } else {
-    out << '(';
-    for (Eigen::Index i = 0; i < wartosc.size(); ++i) out << (i ? ", " : "") << wartosc(i);
-    out << ')';
+    wyjscie << '(';
+    for (Eigen::Index i = 0; i < wartosc.size(); ++i) wyjscie << (i ? ", " : "") << wartosc(i);
+    wyjscie << ')';
   }
 }
 
-template <typename Value>
-bool Odrzucono(const char* gdzie, const char* nazwa, const Value& wartosc, const char* wymaganie) {
-  std::ostringstream out;
-  out.precision(17);
-  out << "pointmass: " << gdzie << ": " << nazwa << " = ";
-  ZapiszWartosc(out, wartosc);
-  out << ' ' << wymaganie;
-  Odrzuc(out.str());
+template <typename Wartosc>
+bool Odrzucono(const char* gdzie, const char* nazwa, const Wartosc& wartosc,
+               const char* wymaganie) {
+  std::ostringstream komunikat;
+  komunikat.precision(17);
+  komunikat << "pointmass: " << gdzie << ": " << nazwa << " = ";
+  ZapiszWartosc(komunikat, wartosc);
+  komunikat << ' ' << wymaganie;
+  Odrzuc(komunikat.str());
   return false;
 }
 
-template <typename Value>
-bool CzySkonczona(const Value& wartosc) {
-  if constexpr (std::is_arithmetic_v<Value>) {
+template <typename Wartosc>
+bool CzySkonczona(const Wartosc& wartosc) {
+  if constexpr (std::is_arithmetic_v<Wartosc>) {
     return std::isfinite(wartosc);
   } else {
     return wartosc.allFinite();
   }
 }
 
-template <typename Value>
-bool WymagajSkonczonej(const char* gdzie, const char* nazwa, const Value& wartosc) {
+template <typename Wartosc>
+bool WymagajSkonczonej(const char* gdzie, const char* nazwa, const Wartosc& wartosc) {
   return CzySkonczona(wartosc) || Odrzucono(gdzie, nazwa, wartosc, "must be finite");
 }
 

@@ -1,0 +1,21 @@
+#pragma once
+/// \file
+/// TUkladSprezyn: what a set reports of the layout its sweep gives the springs
+/// (TZbiorPunktowMaterialnych::UkladSprezyn; the layout itself is detail/spring_layout.hpp).
+
+#include <cstddef>
+
+namespace pointmass {
+
+/// How the springs of a set are laid out for its sweep (TZbiorPunktowMaterialnych::UkladSprezyn).
+/// Springs in bands are evaluated as whole SIMD packets straight from the state; the others are
+/// gathered one by one, several times slower. Number the points of a lattice row by row (as
+/// scenes.hpp does) and nearly every spring lands in a band.
+struct TUkladSprezyn {
+  std::size_t pasma = 0;  ///< Bands: a 64-point block's springs of one offset and material.
+  std::size_t sprezynyWPasmach = 0;   ///< Springs evaluated in bands.
+  std::size_t sprezynyPozostale = 0;  ///< Springs gathered one by one.
+  std::size_t bajtySprezyn = 0;  ///< Bytes of the layout a sweep reads (bands, list, offsets) [B].
+};
+
+}  // namespace pointmass
