@@ -1,4 +1,7 @@
-# Unit tests: one GoogleTest executable per file, each registered with ctest.
+# Unit tests: one source a header (or concept), in the order of the layers of
+# docs/architecture.md. They build into one executable in two unity batches: each batch
+# instantiates the set's four (float, double) x (2-D, 3-D) configurations once, where one
+# executable a file instantiated them once a file (the test command's time is mostly that).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
@@ -6,33 +9,27 @@ add_library(pointmass_test_support INTERFACE)
 target_include_directories(pointmass_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pointmass_test_support INTERFACE pointmass::pointmass GTest::gtest GTest::gtest_main)
 
-# pointmass_add_test(name): builds tests/<name>.cpp and registers its tests.
-function(pointmass_add_test name)
-  add_executable(${name} ${name}.cpp)
-  target_link_libraries(${name} PRIVATE pointmass_test_support)
-  pointmass_strict_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endfunction()
+add_executable(pointmass_tests
+  integrators_test.cpp forces_test.cpp point_mass_test.cpp point_set_test.cpp pins_test.cpp
+  contact_test.cpp stability_test.cpp
+  spring_layout_test.cpp determinism_test.cpp conservation_test.cpp validation_test.cpp
+  scenes_test.cpp energy_ledger_test.cpp)
+set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+target_link_libraries(pointmass_tests PRIVATE pointmass_test_support)
+pointmass_strict_warnings(pointmass_tests)
+gtest_discover_tests(pointmass_tests DISCOVERY_TIMEOUT 120)
 
-# One test a header (or concept), in the order of the layers of docs/architecture.md.
-pointmass_add_test(integrators_test)
-pointmass_add_test(forces_test)
-pointmass_add_test(point_mass_test)
-pointmass_add_test(point_set_test)
-pointmass_add_test(pins_test)
-pointmass_add_test(contact_test)
-pointmass_add_test(stability_test)
-pointmass_add_test(spring_layout_test)
-pointmass_add_test(determinism_test)
-pointmass_add_test(conservation_test)
-pointmass_add_test(validation_test)
-pointmass_add_test(scenes_test)
-
-add_subdirectory(package)
-pointmass_add_test(allocation_test)
-target_sources(allocation_test PRIVATE support/counting_malloc.cpp)
-pointmass_add_test(energy_ledger_test)
+# No heap allocation inside a step: its own executable, as it replaces malloc.
+add_executable(allocation_test allocation_test.cpp support/counting_malloc.cpp)
+target_link_libraries(allocation_test PRIVATE pointmass_test_support)
+pointmass_strict_warnings(allocation_test)
+gtest_discover_tests(allocation_test DISCOVERY_TIMEOUT 60)
 
 # The glossary names every public name of the headers.
-pointmass_add_test(glossary_test)
+add_executable(glossary_test glossary_test.cpp)
+target_link_libraries(glossary_test PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_definitions(glossary_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pointmass_strict_warnings(glossary_test)
+gtest_discover_tests(glossary_test)
+
+add_subdirectory(package)

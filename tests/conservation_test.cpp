@@ -10,7 +10,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace conservation_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -220,4 +220,4 @@ TEST(NetworkTest, ExplicitEulerDoesNotConserveAngularMomentum) {
   EXPECT_GT((set.MomentPedu() - l0).norm(), 1e-6);
 }
 
-}  // namespace
+}  // namespace conservation_test

@@ -4,7 +4,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace contact_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -79,4 +79,4 @@ TYPED_TEST(ContactTest, FrictionStopsASlidingPointAfterVSquaredOverTwoMuG) {
   EXPECT_EQ(set.Predkosc(0)(0), T(0));
 }
 
-}  // namespace
+}  // namespace contact_test

@@ -10,7 +10,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace determinism_test {
 
 using namespace pointmass;
 using pointmass_test::Set;
@@ -167,4 +167,4 @@ TEST(ReferenceSweep, GivesTheFastSweepsMotionForEverySceneAndForce) {
   }
 }
 
-}  // namespace
+}  // namespace determinism_test

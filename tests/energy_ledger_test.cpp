@@ -8,7 +8,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace energy_ledger_test {
 
 using pointmass::Algorytm;
 using pointmass::TBilansEnergii;
@@ -256,4 +256,4 @@ TEST(EnergyLedger, VerletKickIsExact) {
   EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-12);
 }
 
-}  // namespace
+}  // namespace energy_ledger_test

@@ -8,7 +8,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace forces_test {
 
 using namespace pointmass;
 using pointmass_test::Set;
@@ -271,4 +271,4 @@ TEST(Springs, PacketFormEqualsTheAxisForm) {
   }
 }
 
-}  // namespace
+}  // namespace forces_test

@@ -2,7 +2,7 @@
 // article's central difference and Verlet's velocity at the instant of the position.
 #include "test_support.hpp"
 
-namespace {
+namespace integrators_test {
 
 using namespace pointmass;
 using V = Eigen::Vector3d;
@@ -63,4 +63,4 @@ TEST(Algorithms, NamesRoundTrip) {
   EXPECT_FALSE(AlgorytmZNazwy("rk4").has_value());
 }
 
-}  // namespace
+}  // namespace integrators_test

@@ -3,7 +3,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace pins_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -52,4 +52,4 @@ TYPED_TEST(PinTest, PinnedPointsHoldOrFollowTheirPath) {
   EXPECT_LT(set.Polozenie(0)(1), fixed(1));  // free again: it falls
 }
 
-}  // namespace
+}  // namespace pins_test

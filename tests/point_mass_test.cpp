@@ -1,7 +1,7 @@
 // TPunktMaterialny against closed forms: free fall (eqs. 7-8) and the instants of its velocity.
 #include "test_support.hpp"
 
-namespace {
+namespace point_mass_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -142,4 +142,4 @@ TEST(PointMassOscillator, KineticEnergyUsesTheVelocityOfTheSameInstant) {
   EXPECT_GT(worstLagging, 0.5 * w * dt);
 }
 
-}  // namespace
+}  // namespace point_mass_test

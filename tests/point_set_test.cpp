@@ -6,7 +6,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace point_set_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -122,4 +122,4 @@ TYPED_TEST(PointSetTest, DiagnosticsOfAHandComputedState) {
   EXPECT_EQ(set.MomentPedu()(Dim == 3 ? 2 : 0), T(-1));
 }
 
-}  // namespace
+}  // namespace point_set_test

@@ -3,7 +3,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace scenes_test {
 
 using namespace pointmass;
 
@@ -71,4 +71,4 @@ TEST(Scenes, OscillatorPeriodIsTwoPiOverOmega) {
   EXPECT_NEAR(set.Polozenie(0).x(), 0.3, 1e-6);
 }
 
-}  // namespace
+}  // namespace scenes_test

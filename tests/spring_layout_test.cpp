@@ -10,7 +10,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace spring_layout_test {
 
 using pointmass_test::Set;
 template <typename T>
@@ -111,4 +111,4 @@ TYPED_TEST(SpringLayoutTest, DuplicatesAndManyMaterialsAgree) {
   ExpectPlainForces(set);
 }
 
-}  // namespace
+}  // namespace spring_layout_test

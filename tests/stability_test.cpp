@@ -6,7 +6,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace stability_test {
 
 using namespace pointmass;
 using pointmass_test::Set;
@@ -174,4 +174,4 @@ TEST(StabilityLimit, HugeOrInfiniteStiffnessReturnsAtOnce) {
     EXPECT_GE(set.MaksymalnyStabilnyKrok(algorithm), 0.0);
 }
 
-}  // namespace
+}  // namespace stability_test

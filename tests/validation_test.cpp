@@ -4,7 +4,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace validation_test {
 
 using namespace pointmass;
 using pointmass_test::Vec;
@@ -160,4 +160,4 @@ TYPED_TEST(ValidationTest, PointMassRejectsBadInputAndKeepsItsState) {
   EXPECT_REJECTED((TPunktMaterialny<T, TestFixture::D>(T(0), V::Zero())), "masa = 0");
 }
 
-}  // namespace
+}  // namespace validation_test

@@ -39,10 +39,14 @@ struct TPunktyZbioru {
     dolacz(p.poprzedniePolozenie, poprzedniePolozenie, r);
     p.masa.resize(n + k);
     p.masa.head(n) = masa;
-    p.masa.tail(k) = masy;
     p.odwrotnaMasa.resize(n + k);
     p.odwrotnaMasa.head(n) = odwrotnaMasa;
-    p.odwrotnaMasa.tail(k) = masy.inverse();
+    // The new ones element by element: GCC 12 at -O3 warns (falsely) of packet reads past the
+    // end of DodajPunkt's one-point array.
+    for (Eigen::Index i = 0; i < k; ++i) {
+      p.masa(n + i) = masy(i);
+      p.odwrotnaMasa(n + i) = T(1) / masy(i);
+    }
     for (Macierz* m : {&p.nastepnePolozenie, &p.nastepnaPredkosc, &p.predkoscPrzewidywana, &p.sila,
                        &p.nastepnaSila, &p.silaKroku})
       m->resize(D, n + k);
