@@ -19,8 +19,7 @@ namespace {
 using pointmass::Algorytm;
 
 using pointmass_test::Set;
-template <typename T>
-using V = pointmass_test::Vector<T>;
+using pointmass_test::Vector;
 
 /// The jelly cube with every force and constraint the set has: gravity, drag, an anchor, a grab,
 /// a pinned point, a floor it lands on, a spin so the springs work.
@@ -28,14 +27,14 @@ template <typename T>
 Set<T> BusyCube(std::size_t n) {
   pointmass::sceny::TUstawieniaKostkiNadPodloga<T> scenario;
   scenario.kostka.liczbaNaKrawedz = n;
-  scenario.kostka.srodek = V<T>(T(0), T(0.52), T(0));
+  scenario.kostka.srodek = Vector<T>(T(0), T(0.52), T(0));
   scenario.oporLiniowy = T(0.001);
   Set<T> set = pointmass::sceny::KostkaNadPodloga(scenario);
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
-    set.UstawPredkosc(i,
-                      V<T>(T(0.5) * set.Polozenie(i).y(), T(-1), T(-0.5) * set.Polozenie(i).x()));
+    set.UstawPredkosc(
+        i, Vector<T>(T(0.5) * set.Polozenie(i).y(), T(-1), T(-0.5) * set.Polozenie(i).x()));
   set.DodajKotwice(1, T(10), set.Polozenie(1));
-  set.ChwycPunkt(2, set.Polozenie(2) + V<T>(T(0), T(0.1), T(0)), T(50), T(1));
+  set.ChwycPunkt(2, set.Polozenie(2) + Vector<T>(T(0), T(0.1), T(0)), T(50), T(1));
   set.PrzypnijPunkt(set.LiczbaPunktow() - 1);
   return set;
 }
@@ -67,8 +66,8 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
     const long before = pointmass_test::AllocationCount().load();
     // From the very first step: the spring layout is built in storage reserved while building.
     for (int s = 0; s < 40; ++s) {
-      set.DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
-      set.PrzesunCelChwytu(set.Polozenie(2) + V<T>(T(0), T(0.05), T(0)));
+      set.DodajSileZewnetrzna(3, Vector<T>(T(0.01), T(0), T(0)));
+      set.PrzesunCelChwytu(set.Polozenie(2) + Vector<T>(T(0), T(0.05), T(0)));
       set.Krok(dt, algorithm);
     }
     EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
@@ -91,7 +90,7 @@ TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
     long allocations = 0;
     for (int s = 0; s < 25; ++s) {
       for (Set<T>* set : {&one, &two, &three}) {
-        set->DodajSileZewnetrzna(3, V<T>(T(0.01), T(0), T(0)));
+        set->DodajSileZewnetrzna(3, Vector<T>(T(0.01), T(0), T(0)));
         const long before = pointmass_test::AllocationCount().load();
         set->Krok(dt, algorithm);
         allocations += pointmass_test::AllocationCount().load() - before;

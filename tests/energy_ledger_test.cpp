@@ -13,8 +13,7 @@ namespace energy_ledger_test {
 using pointmass::Algorytm;
 using pointmass::TBilansEnergii;
 using pointmass::TZbiorPunktowMaterialnych;
-template <typename T>
-using Vec = pointmass_test::Vector<T>;
+using pointmass_test::Vector;
 
 /// m x'' + gamma x' + k x = 0 from x(0) = 1, v(0) = 0 (underdamped): E(t) = m v^2/2 + k x^2/2.
 double DampedOscillatorEnergy(double m, double k, double gamma, double t) {
@@ -33,12 +32,12 @@ double DissipationError(Algorytm a, double dt, bool dashpot, double tEnd) {
   if (dashpot) {
     // Two free 2 kg points on a damped spring of rest length 1 m, 2 m apart: the stretch x is the
     // damped oscillator of the reduced mass m = 1 kg, and the centre of mass stays at rest.
-    set.DodajPunkt(T(2 * m), Vec<T>(T(-1), T(0), T(0)));
-    set.DodajPunkt(T(2 * m), Vec<T>(T(1), T(0), T(0)));
+    set.DodajPunkt(T(2 * m), Vector<T>(T(-1), T(0), T(0)));
+    set.DodajPunkt(T(2 * m), Vector<T>(T(1), T(0), T(0)));
     set.DodajSprezyne(0, 1, T(k), T(c), T(1));
   } else {
-    set.DodajPunkt(T(m), Vec<T>(T(1), T(0), T(0)));
-    set.DodajKotwice(0, T(k), Vec<T>::Zero());
+    set.DodajPunkt(T(m), Vector<T>(T(1), T(0), T(0)));
+    set.DodajKotwice(0, T(k), Vector<T>::Zero());
     set.UstawOporLiniowy(T(c));
   }
   TBilansEnergii<T, 3> ledger(set);
@@ -84,17 +83,17 @@ template <typename T>
 double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out = nullptr) {
   pointmass::sceny::TUstawieniaKostkiNadPodloga<T> scenario;
   scenario.kostka.liczbaNaKrawedz = 3;
-  scenario.kostka.srodek = Vec<T>(T(0), T(0.8), T(0));
+  scenario.kostka.srodek = Vector<T>(T(0), T(0.8), T(0));
   if (!x.damped) scenario.kostka.zeta = T(0);
   scenario.oporLiniowy = T(0.02);
   if (!x.floor) scenario.podloga.reset();
   scenario.sztywnoscChwytu = T(100);
   scenario.tlumienieChwytu = T(1);
   auto set = pointmass::sceny::KostkaNadPodloga(scenario);
-  const Vec<T> start = set.Polozenie(pointmass::sceny::NaroznikGornyKostki(3));
+  const Vector<T> start = set.Polozenie(pointmass::sceny::NaroznikGornyKostki(3));
   if (x.movingPin)
     set.PrzypnijPunkt(
-        0, [](T t) { return Vec<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
+        0, [](T t) { return Vector<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
   if (x.fixedPin) set.PrzypnijPunkt(1);
   TBilansEnergii<T, 3> ledger(set);
   double worst = 0;
@@ -102,8 +101,9 @@ double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out =
   for (int n = 0; n < steps; ++n) {
     const double t = n * dt;
     const T lift = T(0.3 * std::sin(2 * t)), speed = T(0.6 * std::cos(2 * t));
-    set.PrzesunCelChwytu(Vec<T>(start + Vec<T>(T(0), lift, T(0))), Vec<T>(T(0), speed, T(0)));
-    if (x.kick && n == steps / 2) set.DodajSileZewnetrzna(2, Vec<T>(T(0.05 / dt), T(0), T(0)));
+    set.PrzesunCelChwytu(Vector<T>(start + Vector<T>(T(0), lift, T(0))),
+                         Vector<T>(T(0), speed, T(0)));
+    if (x.kick && n == steps / 2) set.DodajSileZewnetrzna(2, Vector<T>(T(0.05 / dt), T(0), T(0)));
     set.Krok(T(dt), a);
     ledger.Aktualizuj(set);
     worst = std::max(worst, std::abs(double(ledger.Niedomkniecie())));
@@ -148,7 +148,7 @@ TEST(EnergyLedger, ContactDissipationIsPositiveAndBooked) {
   x.floor = true;
   TBilansEnergii<double, 3> ledger = [] {
     TZbiorPunktowMaterialnych<double, 3> s;
-    s.DodajPunkt(1.0, Vec<double>::Zero());
+    s.DodajPunkt(1.0, Vector<double>::Zero());
     return TBilansEnergii<double, 3>(s);
   }();
   CubeResidual<double>(Algorytm::VelocityVerlet, 2.5e-4, x, &ledger);
@@ -165,10 +165,10 @@ TEST(EnergyLedger, KickWorkIsExactForVelocityVerletAndOffByHalfJSquaredForFirstO
   for (Algorytm a : {Algorytm::Euler, Algorytm::EulerCromer, Algorytm::VelocityVerlet}) {
     SCOPED_TRACE(pointmass::NazwaAlgorytmu(a));
     TZbiorPunktowMaterialnych<double, 3> set;
-    set.DodajPunkt(1.0, Vec<double>::Zero());
+    set.DodajPunkt(1.0, Vector<double>::Zero());
     TBilansEnergii<double, 3> ledger(set);
     const double dt = 0.01, impulse = 2.0;
-    set.DodajSileZewnetrzna(0, Vec<double>(impulse / dt, 0, 0));
+    set.DodajSileZewnetrzna(0, Vector<double>(impulse / dt, 0, 0));
     set.Krok(dt, a);
     ledger.Aktualizuj(set);
     EXPECT_NEAR(ledger.Skladniki().kinetyczna, pointmass_theory::KickEnergy(impulse, 1), 1e-12);
@@ -192,12 +192,12 @@ TEST(EnergyLedger, FloatSumsStayClose) {
 
 TEST(EnergyLedger, EditsAreBookedByUwzglednijZmiane) {
   TZbiorPunktowMaterialnych<double, 3> set;
-  set.DodajPunkt(2.0, Vec<double>::Zero(), Vec<double>(1, 0, 0));
+  set.DodajPunkt(2.0, Vector<double>::Zero(), Vector<double>(1, 0, 0));
   TBilansEnergii<double, 3> ledger(set);
   set.Krok(0.01, Algorytm::VelocityVerlet);
   ledger.Aktualizuj(set);
   EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-14);
-  set.UstawPredkosc(0, Vec<double>(3, 0, 0));  // K: 1 J -> 9 J
+  set.UstawPredkosc(0, Vector<double>(3, 0, 0));  // K: 1 J -> 9 J
   ledger.UwzglednijZmiane(set);
   EXPECT_NEAR(ledger.Skladniki().pracaZmian, 8.0, 1e-12);
   EXPECT_NEAR(ledger.Niedomkniecie(), 0.0, 1e-12);
@@ -212,11 +212,11 @@ TEST(EnergyLedger, WindWorkAndDragCloseAtSecondOrder) {
   // gamma |v|^2; the ledger books both (it learns of the wind only from the force's own facets).
   const auto residual = [](double dt, pointmass::TSkladnikiBilansu<double, 3>* terms) {
     auto rope = pointmass::sceny::Lina(pointmass::sceny::TUstawieniaLiny<double, 3>{});
-    rope.UstawGrawitacje(Vec<double>(0, -9.81, 0));
-    rope.UstawSile(
-        pointmass::TWiatr<double, 3>{0.05, Vec<double>::Zero(), [](const Vec<double>& r, double t) {
-                                       return Vec<double>(2 + std::sin(3 * t + r.x()), 0, 1);
-                                     }});
+    rope.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+    rope.UstawSile(pointmass::TWiatr<double, 3>{
+        0.05, Vector<double>::Zero(), [](const Vector<double>& r, double t) {
+          return Vector<double>(2 + std::sin(3 * t + r.x()), 0, 1);
+        }});
     TBilansEnergii<double, 3> ledger(rope);
     double worst = 0;
     for (int n = 0; n < int(std::lround(1.0 / dt)); ++n) {
@@ -246,10 +246,10 @@ TEST(EnergyLedger, PinWithDampedSpringsClosesAtSecondOrder) {
 
 TEST(EnergyLedger, VerletKickIsExact) {
   TZbiorPunktowMaterialnych<double, 3> set;
-  set.DodajPunkt(1.0, Vec<double>::Zero());
+  set.DodajPunkt(1.0, Vector<double>::Zero());
   set.Krok(0.01, Algorytm::Verlet);  // Verlet now has a history of its own
   TBilansEnergii<double, 3> ledger(set);
-  set.DodajSileZewnetrzna(0, Vec<double>(200, 0, 0));
+  set.DodajSileZewnetrzna(0, Vector<double>(200, 0, 0));
   set.Krok(0.01, Algorytm::Verlet);
   ledger.Aktualizuj(set);
   EXPECT_NEAR(ledger.Skladniki().kinetyczna, 2.0, 1e-12);

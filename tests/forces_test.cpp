@@ -125,19 +125,7 @@ TEST(ForceFacets, TheSetsForceIsTheSumOfItsForces) {
 }
 
 template <typename C>
-class ForceTest : public ::testing::Test {
- protected:
-  using Scalar = typename C::Scalar;
-  static constexpr int D = C::kDim;
-  using Vector = TWektor<Scalar, D>;
-  const Vector g = Vec<Scalar, D>(0, -9.81, 0);
-  const Scalar dt = Scalar(0.01);
-  const int steps = 100;
-
-  Scalar Tolerance(const Vector& scale, double operations) const {
-    return pointmass_test::Rounding<Scalar>(operations) * (scale.norm() + Scalar(1));
-  }
-};
+class ForceTest : public pointmass_test::SetTest<C> {};
 TYPED_TEST_SUITE(ForceTest, pointmass_test::AllConfigs);
 
 TYPED_TEST(ForceTest, LinearDragDecaysGeometricallyUnderEulerCromer) {

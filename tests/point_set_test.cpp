@@ -12,30 +12,7 @@ using namespace pointmass;
 using pointmass_test::Vec;
 
 template <typename C>
-class PointSetTest : public ::testing::Test {
- protected:
-  using Scalar = typename C::Scalar;
-  static constexpr int D = C::kDim;
-  using Set = pointmass_test::Set<Scalar, D>;
-  using Vector = TWektor<Scalar, D>;
-
-  const Vector g = Vec<Scalar, D>(0, -9.81, 0);
-  const Scalar dt = Scalar(0.01);
-  const int steps = 100;
-
-  /// Two unconnected points falling under gravity.
-  Set FallingPair() const {
-    Set set;
-    set.DodajPunkt(Scalar(2), Vec<Scalar, D>(0.5, 10, -1), Vec<Scalar, D>(1, 2, 0.5));
-    set.DodajPunkt(Scalar(0.5), Vec<Scalar, D>(-3, 4, 2), Vec<Scalar, D>(0, -1, 3));
-    set.UstawGrawitacje(g);
-    return set;
-  }
-
-  Scalar Tolerance(const Vector& scale, double operations) const {
-    return pointmass_test::Rounding<Scalar>(operations) * (scale.norm() + Scalar(1));
-  }
-};
+class PointSetTest : public pointmass_test::SetTest<C> {};
 TYPED_TEST_SUITE(PointSetTest, pointmass_test::AllConfigs);
 
 TYPED_TEST(PointSetTest, FreeFallMatchesEachMethodsClosedForm) {

@@ -13,8 +13,7 @@
 namespace spring_layout_test {
 
 using pointmass_test::Set;
-template <typename T>
-using V = pointmass_test::Vector<T>;
+using pointmass_test::Vector;
 
 template <typename T>
 class SpringLayoutTest : public ::testing::Test {};
@@ -25,7 +24,7 @@ Set<T> Cube(std::size_t n) {
   pointmass::sceny::TUstawieniaKostki<T> settings;
   settings.liczbaNaKrawedz = n;
   Set<T> set = pointmass::sceny::Kostka(settings);
-  set.UstawGrawitacje(V<T>(T(0), T(-9.81), T(0)));
+  set.UstawGrawitacje(Vector<T>(T(0), T(-9.81), T(0)));
   return set;
 }
 
@@ -37,7 +36,7 @@ Set<T> RandomNetwork(std::size_t points, std::size_t springsPerPoint, unsigned s
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   Set<T> set;
   for (std::size_t i = 0; i < points; ++i)
-    set.DodajPunkt(T(0.01), V<T>(T(unit(random)), T(unit(random)), T(unit(random))));
+    set.DodajPunkt(T(0.01), Vector<T>(T(unit(random)), T(unit(random)), T(unit(random))));
   std::uniform_int_distribution<std::size_t> pick(0, points - 1);
   for (std::size_t i = 0; i < points; ++i)
     for (std::size_t s = 0; s < springsPerPoint; ++s) {
@@ -45,7 +44,7 @@ Set<T> RandomNetwork(std::size_t points, std::size_t springsPerPoint, unsigned s
       if (j == i) j = (i + 1) % points;
       set.DodajSprezyne(i, j, T(100 + 10 * unit(random)), T(0.1));
     }
-  set.UstawGrawitacje(V<T>(T(0), T(-9.81), T(0)));
+  set.UstawGrawitacje(Vector<T>(T(0), T(-9.81), T(0)));
   return set;
 }
 
@@ -63,8 +62,8 @@ void ExpectPlainForces(const Set<T>& original) {
   T rounding = T(0);
   for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
     const pointmass::TOpisSprezyny<T> d = set.Sprezyna(s);
-    const V<T> f = pointmass::SilaSprezyny(V<T>(r.col(d.b) - r.col(d.a)),
-                                           V<T>(v.col(d.b) - v.col(d.a)), d.material);
+    const Vector<T> f = pointmass::SilaSprezyny(Vector<T>(r.col(d.b) - r.col(d.a)),
+                                                Vector<T>(v.col(d.b) - v.col(d.a)), d.material);
     plain.col(d.a) += f;
     plain.col(d.b) -= f;
     rounding = std::max(rounding, d.material.sztywnosc * d.material.dlugoscSwobodna);

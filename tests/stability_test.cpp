@@ -13,12 +13,7 @@ using pointmass_test::Set;
 using pointmass_test::Vec;
 
 template <typename C>
-class StabilityTest : public ::testing::Test {
- protected:
-  using Scalar = typename C::Scalar;
-  static constexpr int D = C::kDim;
-  using Set = pointmass_test::Set<Scalar, D>;
-};
+class StabilityTest : public pointmass_test::SetTest<C> {};
 TYPED_TEST_SUITE(StabilityTest, pointmass_test::AllConfigs);
 
 TYPED_TEST(StabilityTest, UndampedBoundAndSharpLimitAreExactForOneSpring) {

@@ -97,4 +97,31 @@ pointmass::TWektor<T, D> Vec(double x, double y, double z = 0) {
   return v;
 }
 
+/// The fixture of the typed tests of a set: its types, gravity, a step, two falling points.
+template <typename C>
+class SetTest : public ::testing::Test {
+ protected:
+  using Scalar = typename C::Scalar;
+  static constexpr int D = C::kDim;
+  using Set = pointmass_test::Set<Scalar, D>;
+  using Vector = pointmass::TWektor<Scalar, D>;
+
+  const Vector g = Vec<Scalar, D>(0, -9.81, 0);
+  const Scalar dt = Scalar(0.01);
+  const int steps = 100;
+
+  /// Two unconnected points falling under gravity.
+  Set FallingPair() const {
+    Set set;
+    set.DodajPunkt(Scalar(2), Vec<Scalar, D>(0.5, 10, -1), Vec<Scalar, D>(1, 2, 0.5));
+    set.DodajPunkt(Scalar(0.5), Vec<Scalar, D>(-3, 4, 2), Vec<Scalar, D>(0, -1, 3));
+    set.UstawGrawitacje(g);
+    return set;
+  }
+  /// Rounding of `operations` operations on numbers of the size of `scale`.
+  Scalar Tolerance(const Vector& scale, double operations) const {
+    return Rounding<Scalar>(operations) * (scale.norm() + Scalar(1));
+  }
+};
+
 }  // namespace pointmass_test
