@@ -36,3 +36,10 @@ target_compile_options(glossary_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(glossary_test)
 
 add_subdirectory(package)
+
+# The checks of non-finite values under -ffast-math, as an engine may build.
+add_executable(fast_math_test fast_math_test.cpp)
+target_link_libraries(fast_math_test PRIVATE pointmass_test_support)
+target_compile_options(fast_math_test PRIVATE -ffast-math)
+pointmass_strict_warnings(fast_math_test)
+gtest_discover_tests(fast_math_test)

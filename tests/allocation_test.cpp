@@ -1,5 +1,6 @@
-// No heap allocation inside a step once the set is built (issue 5), on one thread and on two,
-// and the two-thread step gives the same bits as the one-thread step.
+// No heap allocation inside a step once the set is built, on one thread and on two, and the
+// two-thread step gives the same bits as the one-thread step. Building is all or nothing when an
+// allocation fails part way, and a thread that cannot start leaves the set's threads as they were.
 //
 // Every allocation is counted at malloc, which Eigen (aligned_malloc) and operator new both reach:
 // under AddressSanitizer through its malloc hook, otherwise by interposing glibc's malloc.
@@ -9,6 +10,9 @@
 #include <cstddef>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
+#include <new>
+#include <system_error>
 #include <vector>
 
 #include "support/counting_malloc.hpp"
@@ -17,6 +21,8 @@
 namespace {
 
 using pointmass::Algorytm;
+using pointmass::TMacierz;
+using pointmass::TWiersz;
 
 using pointmass_test::Set;
 using pointmass_test::Vector;
@@ -105,5 +111,71 @@ TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
     EXPECT_TRUE(one.Diagnoza().stanSkonczony);
   }
 }
+
+/// Everything observable of a set's state, and the same of the next step: equal for a set that a
+/// failed call left alone and for an untouched copy.
+template <typename T>
+void ExpectSameSet(Set<T> a, Set<T> b) {
+  ASSERT_EQ(a.LiczbaPunktow(), b.LiczbaPunktow());
+  ASSERT_EQ(a.Masy().size(), b.Masy().size());
+  ASSERT_EQ(a.LiczbaSprezyn(), b.LiczbaSprezyn());
+  EXPECT_EQ(a.Polozenia(), b.Polozenia());
+  EXPECT_EQ(a.Predkosci(), b.Predkosci());
+  const T dt = SafeStep(a);
+  a.Krok(dt, Algorytm::VelocityVerlet);
+  b.Krok(dt, Algorytm::VelocityVerlet);
+  EXPECT_EQ(a.Polozenia(), b.Polozenia());
+  EXPECT_EQ(a.Predkosci(), b.Predkosci());
+}
+
+#if POINTMASS_HAS_EXCEPTIONS
+TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
+  // Every allocation that DodajPunkty, DodajPunkt and DodajSprezyne make is failed in turn: the
+  // call throws std::bad_alloc and leaves the set exactly as it was, until one is past the call's
+  // last allocation and the call succeeds.
+  using T = TypeParam;
+  if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns malloc";
+  const Set<T> start = BusyCube<T>(3);
+  const TMacierz<T, 3> r = start.Polozenia().leftCols(4) * T(1.5), v = r;
+  const std::function<void(Set<T>&)> calls[] = {
+      [&](Set<T>& s) { s.DodajPunkty(TWiersz<T>::Constant(4, T(0.1)), r, v); },
+      [&](Set<T>& s) { s.DodajPunkt(T(0.1), Vector<T>(T(0), T(3), T(0))); },
+      [&](Set<T>& s) { s.DodajSprezyne(0, 26, T(10), T(0.1), T(4)); }};
+  for (const auto& call : calls) {
+    long failed = 0;
+    for (long n = 1;; ++n) {
+      Set<T> set = start;
+      set.UlozSprezyny();  // the copy's own allocations, before the failure is armed
+      pointmass_test::FailNthAllocation(n);
+      bool threw = false;
+      try {
+        call(set);
+      } catch (const std::bad_alloc&) {
+        threw = true;
+      }
+      pointmass_test::FailNthAllocation(0);
+      if (!threw) break;
+      ++failed;
+      ExpectSameSet(set, start);
+    }
+    EXPECT_GE(failed, 1);  // the call does allocate: the loop tried something
+  }
+}
+
+TEST(ThreadStart, AThreadThatCannotStartLeavesTheOldThreadsAndDoesNotHang) {
+  if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns threads";
+  Set<double> set = BusyCube<double>(16), single = set;
+  set.UstawLiczbeWatkow(2);
+  pointmass_test::FailNthThreadStart(2);  // the second of the three new workers
+  EXPECT_THROW(set.UstawLiczbeWatkow(4), std::system_error);
+  pointmass_test::FailNthThreadStart(0);
+  EXPECT_EQ(set.LiczbaWatkow(), 2u);
+  for (int i = 0; i < 5; ++i) {
+    set.Krok(SafeStep(set), Algorytm::VelocityVerlet);
+    single.Krok(SafeStep(single), Algorytm::VelocityVerlet);
+  }
+  EXPECT_EQ(set.Polozenia(), single.Polozenia());
+}
+#endif
 
 }  // namespace

@@ -2,6 +2,8 @@
 // changing dt, the two-phase step, building all or nothing, and the diagnostics of a
 // hand-computed state. Forces, pins, contact and stability have their own tests.
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "test_support.hpp"
@@ -97,6 +99,72 @@ TYPED_TEST(PointSetTest, DiagnosticsOfAHandComputedState) {
   EXPECT_EQ(set.MomentPedu()(Dim == 3 ? 2 : 0), T(0));  // r0 = 0 carries the only velocity
   set.UstawPolozenie(0, Vec<T, Dim>(0, 1, 0));          // now L_z = m (x vy - y vx) = -1
   EXPECT_EQ(set.MomentPedu()(Dim == 3 ? 2 : 0), T(-1));
+}
+
+TYPED_TEST(PointSetTest, TheSetCannotBeChangedFromInsideItsStep) {
+  // A user force that tries to add a point is refused (the step holds references into the set);
+  // reading the set from it is fine, and the step goes on.
+  using T = typename TestFixture::Scalar;
+  using V = typename TestFixture::Vector;
+  auto set = this->FallingPair();
+  std::string refused;
+  std::size_t seen = 0;
+  set.UstawSileUzytkownika([&](std::size_t, const V&, const V&, T) -> V {
+    seen = set.LiczbaPunktow();
+    refused = pointmass_test::RejectionMessage([&] { set.DodajPunkt(T(1), V::Zero()); });
+    return V::Zero();
+  });
+  set.Krok(this->dt, Algorytm::VelocityVerlet);
+  EXPECT_NE(refused.find("middle of a step"), std::string::npos) << refused;
+  EXPECT_EQ(seen, 2u);
+  EXPECT_EQ(set.LiczbaPunktow(), 2u);
+  EXPECT_EQ(set.NumerKroku(), 1u);
+  // After the step, changes are welcome again.
+  set.UstawSileUzytkownika({});
+  EXPECT_EQ(set.DodajPunkt(T(1), V::Zero()), 2u);
+}
+
+#if POINTMASS_HAS_EXCEPTIONS
+TYPED_TEST(PointSetTest, AThrowingForceLeavesNothingPreparedAndTheStateAsItWas) {
+  // An earlier prepared step must not be committed after a later PrzygotujRuch threw part way.
+  using T = typename TestFixture::Scalar;
+  using V = typename TestFixture::Vector;
+  auto set = this->FallingPair();
+  bool fail = false;
+  set.UstawSileUzytkownika([&](std::size_t i, const V&, const V&, T) -> V {
+    if (fail && i == 1) throw std::runtime_error("the game's force failed");
+    return V::Zero();
+  });
+  set.Krok(this->dt, Algorytm::VelocityVerlet);
+  const auto before = set.Polozenia();
+  set.PrzygotujRuch(this->dt, Algorytm::EulerCromer);
+  fail = true;
+  EXPECT_THROW(set.PrzygotujRuch(T(2) * this->dt, Algorytm::EulerCromer), std::runtime_error);
+  EXPECT_REJECTED(set.WykonajRuch(), "no prepared motion");
+  EXPECT_EQ(set.Polozenia(), before);
+  fail = false;
+  auto reference = this->FallingPair();
+  reference.Krok(this->dt, Algorytm::VelocityVerlet);
+  set.Krok(this->dt, Algorytm::VelocityVerlet);
+  reference.Krok(this->dt, Algorytm::VelocityVerlet);
+  EXPECT_EQ(set.Polozenia(), reference.Polozenia());
+}
+#endif
+
+TYPED_TEST(PointSetTest, ADiscardedFirstOrderStepDoesNotDisturbTheVerletsForce) {
+  // Velocity Verlet keeps F(t) from its last step, with the damping's predicted velocity; a
+  // first-order PrzygotujRuch that is never committed must leave it alone.
+  using T = typename TestFixture::Scalar;
+  auto a = this->FallingPair();
+  a.DodajSprezyne(0, 1, T(50), T(2), T(3));
+  auto b = a;
+  for (int i = 0; i < 5; ++i)
+    for (auto* set : {&a, &b}) set->Krok(this->dt, Algorytm::VelocityVerlet);
+  a.PrzygotujRuch(this->dt, Algorytm::EulerCromer);  // discarded
+  for (int i = 0; i < 100; ++i)
+    for (auto* set : {&a, &b}) set->Krok(this->dt, Algorytm::VelocityVerlet);
+  EXPECT_EQ(a.Polozenia(), b.Polozenia());
+  EXPECT_EQ(a.Predkosci(), b.Predkosci());
 }
 
 }  // namespace point_set_test

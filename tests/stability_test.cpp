@@ -159,6 +159,24 @@ TEST(StabilityLimit, ADampedCubeBlowsUpJustAboveItsLimitAndNotBelow) {
   }
 }
 
+TEST(StabilityLimit, TheLimitIsScaleFree) {
+  // The same oscillator in other units: w dt is the same, to the last bits, from w^2 = 1e-100 to
+  // 1e+200 (the search once worked in seconds and was 0.56x off at 1e110). Undamped it is 2 (to
+  // the 1e-9 that the spectral radius is allowed above 1, about 1e-8 in w dt).
+  for (Algorytm algorithm : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
+    for (double zeta : {0.0, 0.2}) {
+      const double unit = detail::KrokStabilnyOscylatora(algorithm, 1.0, 2 * zeta);
+      if (zeta == 0) {
+        EXPECT_NEAR(unit, 2.0, 1e-7);
+      }
+      for (double w2 : {1e-100, 1e110, 1e200}) {
+        const double w = std::sqrt(w2);
+        EXPECT_NEAR(detail::KrokStabilnyOscylatora(algorithm, w2, 2 * zeta * w) * w, unit, 1e-12)
+            << "w^2 = " << w2;
+      }
+    }
+}
+
 TEST(StabilityLimit, HugeOrInfiniteStiffnessReturnsAtOnce) {
   // w^2 near and beyond the largest double: a limit of 0 (or a tiny one), never a hang.
   Set<double, 3> set;

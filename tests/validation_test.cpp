@@ -61,10 +61,13 @@ TYPED_TEST(ValidationTest, PointsNeedPositiveFiniteMassAndFiniteVectors) {
   using V = typename TestFixture::Vector;
   using S = typename TestFixture::Set;
   const T qnan = this->nan, infinity = this->inf;
-  for (T bad : {T(0), T(-1), qnan, infinity})
+  // A subnormal mass passes "> 0" but 1/m overflows: NaN after one step.
+  const T subnormal = std::numeric_limits<T>::denorm_min() * T(4);
+  for (T bad : {T(0), T(-1), qnan, infinity, subnormal})
     this->ExpectRejectedAndUnchanged(
         [bad](S& s) { EXPECT_EQ(s.DodajPunkt(bad, V::Zero()), S::NiepoprawnyIndeks); },
         {"DodajPunkt", "masa"});
+  EXPECT_REJECTED((TPunktMaterialny<T, TestFixture::D>(subnormal, V::Zero())), "1/masa");
   V withNan = V::Zero();
   withNan(1) = qnan;
   this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPunkt(T(1), withNan); },
@@ -91,6 +94,37 @@ TYPED_TEST(ValidationTest, SpringsNeedTwoDistinctPointsInRangeAndNonNegativePara
                                    {"dlugoscSwobodna = -2"});
   this->ExpectRejectedAndUnchanged([qnan](S& s) { s.DodajSprezyne(0, 1, qnan, T(0)); },
                                    {"sztywnosc = nan"});
+}
+
+TYPED_TEST(ValidationTest, ExtremeButFiniteValuesAreCaughtOrWorked) {
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  using S = typename TestFixture::Set;
+  // k L overflows: the packet form k - k L / |d| would be -inf - NaN.
+  const T big = std::numeric_limits<T>::max() / T(8);
+  this->ExpectRejectedAndUnchanged([big](S& s) { s.DodajSprezyne(0, 1, big, T(0), T(100)); },
+                                   {"sztywnosc * dlugoscSwobodna"});
+  // Plane normals far from unit length are normalised without overflow or underflow.
+  for (T scale : {big, std::numeric_limits<T>::min() * T(4)}) {
+    S set = this->Sample();
+    TPlaszczyzna<T, TestFixture::D> plane;
+    plane.normalna = V::Zero();
+    plane.normalna(1) = scale;
+    plane.punkt(1) = T(-5);
+    set.DodajPlaszczyzne(plane);
+    set.Krok(T(0.01), Algorytm::VelocityVerlet);
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony) << scale;
+  }
+  // The forces need positions and velocities of every point.
+  const S set = this->Sample();
+  typename S::Macierz f, three = S::Macierz::Zero(TestFixture::D, 3);
+  EXPECT_REJECTED(set.ObliczSily(three, three, T(0), f), "ObliczSily", "r.cols()");
+  // Getters with a bad index; on an empty set (without exceptions they give NaN, never a crash).
+  const S empty;
+  EXPECT_REJECTED(empty.Polozenie(0), "indeks = 0");
+  EXPECT_REJECTED(empty.Masa(3), "indeks = 3");
+  EXPECT_REJECTED(empty.DlugoscSprezyny(0), "DlugoscSprezyny", "s = 0");
+  EXPECT_EQ(empty.SrodekMasy(), V::Zero());
 }
 
 TYPED_TEST(ValidationTest, StepsNeedPositiveFiniteTimeStepAndAKnownAlgorithm) {

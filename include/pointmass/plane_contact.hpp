@@ -26,7 +26,7 @@ struct TPlaszczyzna {
   bool Sprawdz(const char* gdzie) const {
     return detail::WymagajSkonczonej(gdzie, "punkt", punkt) &&
            detail::WymagajSkonczonej(gdzie, "normalna", normalna) &&
-           detail::WymagajDodatniej(gdzie, "|normalna|", normalna.norm()) &&
+           detail::WymagajDodatniej(gdzie, "|normalna|", normalna.stableNorm()) &&
            detail::WymagajPrzedzialu(gdzie, "restytucja", restytucja, T(0), T(1)) &&
            detail::WymagajNieujemnej(gdzie, "tarcie", tarcie);
   }

@@ -40,7 +40,7 @@ class TPunktMaterialny {
   /// leave a unit mass at rest in the origin when the handler returns.
   TPunktMaterialny(T masaPunktu, const Wektor& polozenieStartowe,
                    const Wektor& predkoscStartowa = Wektor::Zero()) {
-    if (detail::WymagajDodatniej("TPunktMaterialny", "masa", masaPunktu) &&
+    if (detail::WymagajMasy("TPunktMaterialny", "masa", masaPunktu) &&
         detail::WymagajSkonczonej("TPunktMaterialny", "polozenie", polozenieStartowe) &&
         detail::WymagajSkonczonej("TPunktMaterialny", "predkosc", predkoscStartowa)) {
       masa = masaPunktu;

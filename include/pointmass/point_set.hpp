@@ -42,7 +42,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
-  using Stan::Sprezyny, Stan::Teraz;
+  using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_;
 
  public:
   using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika;
@@ -78,9 +78,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie,
                             T dlugoscSwobodna) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
-    if (!SprawdzKonce(gdzie, a, b) || !detail::WymagajNieujemnej(gdzie, "sztywnosc", sztywnosc) ||
+    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) ||
+        !detail::WymagajNieujemnej(gdzie, "sztywnosc", sztywnosc) ||
         !detail::WymagajNieujemnej(gdzie, "tlumienie", tlumienie) ||
-        !detail::WymagajNieujemnej(gdzie, "dlugoscSwobodna", dlugoscSwobodna))
+        !detail::WymagajNieujemnej(gdzie, "dlugoscSwobodna", dlugoscSwobodna) ||
+        !detail::WymagajSkonczonej(gdzie, "sztywnosc * dlugoscSwobodna",
+                                   sztywnosc * dlugoscSwobodna))
       return NiepoprawnyIndeks;
     przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
     const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(
@@ -139,7 +142,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Adds sila [N] to point indeks for the next step only (constant over it), then it is cleared.
   void DodajSileZewnetrzna(std::size_t indeks, const Wektor& sila) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSileZewnetrzna";
-    if (!detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, "sila", sila))
       return;
     zewnetrzna_.Dodaj(indeks, sila);
@@ -158,7 +161,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
   /// Frees a pinned point (nothing happens when it is not pinned).
   void OdepnijPunkt(std::size_t indeks) {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OdepnijPunkt", "indeks", indeks,
+    if (!Wolny("TZbiorPunktowMaterialnych::OdepnijPunkt") ||
+        !detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OdepnijPunkt", "indeks", indeks,
                                 LiczbaPunktow()))
       return;
     przypiecia_.Odepnij(indeks);
@@ -167,9 +171,10 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
   /// Adds a contact plane (see plane_contact.hpp); its normal is normalised here.
   void DodajPlaszczyzne(const TPlaszczyzna<T, D>& plaszczyzna) {
-    if (!plaszczyzna.Sprawdz("TZbiorPunktowMaterialnych::DodajPlaszczyzne")) return;
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajPlaszczyzne";
+    if (!Wolny(gdzie) || !plaszczyzna.Sprawdz(gdzie)) return;
     plaszczyzny_.push_back(plaszczyzna);
-    plaszczyzny_.back().normalna.normalize();
+    plaszczyzny_.back().normalna /= plaszczyzna.normalna.stableNorm();
     przygotowany_ = false;
   }
   /// Teleports point indeks to polozenie [m]; Verlet restarts from (r, v) at the next step.
@@ -189,11 +194,19 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// over krokCzasowy [s] > 0. The current state is unchanged until WykonajRuch().
   void PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzygotujRuch";
-    przygotowany_ = false;
-    if (!detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
+    if (!Wolny(gdzie) || !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
         !detail::WymagajAlgorytmu(gdzie, algorytm))
       return;
-    UlozSprezyny();
+    // From here the prepared state is being overwritten: an exception (a user force or a path
+    // throwing) leaves nothing prepared, and the set locked against changes until the end.
+    przygotowany_ = false;
+    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+    struct Odblokuj {
+      bool& wKroku;
+      ~Odblokuj() { wKroku = false; }
+    };
+    wKroku_.tak = true;
+    const Odblokuj odblokuj{wKroku_.tak};
     UkladKroku u{*this};
     kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
     przygotowany_ = true;
@@ -204,6 +217,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Commits the prepared state of every point. Rejected when nothing is prepared, or when the
   /// set was changed after PrzygotujRuch.
   void WykonajRuch() {
+    if (!Wolny("TZbiorPunktowMaterialnych::WykonajRuch")) return;
     if (!przygotowany_) {
       detail::Odrzuc(
           "pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call "
@@ -242,14 +256,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
   /// Builds the sweep's spring layout now (otherwise the first step after springs or points were
   /// added does): a game can pay for it while loading a level rather than in its first frame.
-  void UlozSprezyny() { przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow()); }
+  void UlozSprezyny() {
+    if (Wolny("TZbiorPunktowMaterialnych::UlozSprezyny"))
+      przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+  }
 
   /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;
   /// at most 64). The result is bit-identical for every thread count (detail/spring_sweep.hpp).
   /// Sets whose forces call the user's code and small sets (detail/partition.hpp) step on the
   /// caller's thread. Starts or stops the threads here, never during a step.
   void UstawLiczbeWatkow(std::size_t liczba) {
-    if (!detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
+    if (!Wolny("TZbiorPunktowMaterialnych::UstawLiczbeWatkow") ||
+        !detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
                                    double(liczba), 1.0, 64.0))
       return;
     przemiatanie_.UstawLiczbeWatkow(liczba);
@@ -258,27 +276,29 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// times slower, equal to rounding; a debugging aid. On by default when POINTMASS_REFERENCE_SWEEP
   /// is defined.
   void UstawPrzemiatanieReferencyjne(bool referencyjne) {
-    przemiatanie_.UstawReferencyjne(referencyjne);
+    if (Wolny("TZbiorPunktowMaterialnych::UstawPrzemiatanieReferencyjne"))
+      przemiatanie_.UstawReferencyjne(referencyjne);
   }
 
  private:
   template <typename S>
   void UstawSileZ(const char* gdzie, S sila) {
     static_assert(!std::is_same_v<S, TSprezyny<T, D>>, "add springs with DodajSprezyne");
-    if (!sila.Sprawdz(gdzie, LiczbaPunktow())) return;
+    if (!Wolny(gdzie) || !sila.Sprawdz(gdzie, LiczbaPunktow())) return;
     sily_.template Pobierz<S>() = std::move(sila);
     Zmieniono();
   }
 
   std::size_t DodajPunktyZ(const char* gdzie, const TWiersz<T>& masy, const Macierz& polozenia,
                            const Macierz& predkosci) {
+    if (!Wolny(gdzie)) return NiepoprawnyIndeks;
     if (polozenia.cols() != masy.size() || predkosci.cols() != masy.size()) {
       detail::Odrzucono(gdzie, "polozenia.cols(), predkosci.cols()",
                         polozenia.cols() + predkosci.cols(), "must both equal masy.size()");
       return NiepoprawnyIndeks;
     }
     for (Eigen::Index i = 0; i < masy.size(); ++i)
-      if (!detail::WymagajDodatniej(gdzie, "masa", masy(i))) return NiepoprawnyIndeks;
+      if (!detail::WymagajMasy(gdzie, "masa", masy(i))) return NiepoprawnyIndeks;
     if (!detail::WymagajSkonczonej(gdzie, "polozenie", polozenia) ||
         !detail::WymagajSkonczonej(gdzie, "predkosc", predkosci))
       return NiepoprawnyIndeks;
@@ -375,7 +395,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Checks an edit of point indeks to `wartosc`; on success the state is about to change.
   bool SprawdzPunkt(const char* gdzie, const char* nazwa, std::size_t indeks,
                     const Wektor& wartosc) {
-    if (!detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
       return false;
     Zmieniono();
@@ -383,7 +403,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
   void Przypnij(std::size_t indeks, Sciezka sciezka) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";
-    if (!detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
     const Eigen::Index i = Eigen::Index(indeks);
     const Wektor start = sciezka ? Wektor(sciezka(czas_)) : Wektor(p_.polozenie.col(i));
     if (!detail::WymagajSkonczonej(gdzie, "sciezka(Czas())", start)) return;

@@ -7,7 +7,9 @@
 /// safe to call from several threads at once.
 
 #include <cstddef>
+#include <limits>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "algorithm.hpp"
@@ -47,9 +49,15 @@ class TStanZbioru {
 
   std::size_t LiczbaPunktow() const { return std::size_t(p_.polozenie.cols()); }
   std::size_t LiczbaSprezyn() const { return Sprezyny().Liczba(); }
-  Wektor Polozenie(std::size_t i) const { return p_.polozenie.col(Sprawdzony(i)); }  ///< [m]
-  Wektor Predkosc(std::size_t i) const { return p_.predkosc.col(Sprawdzony(i)); }    ///< [m/s]
-  T Masa(std::size_t i) const { return p_.masa(Sprawdzony(i)); }                     ///< [kg]
+  /// Of point i [m], [m/s], [kg]. A bad i is rejected; under -fno-exceptions with a handler that
+  /// returns, the result is then NaN.
+  Wektor Polozenie(std::size_t i) const {
+    return Poprawny(i) ? Wektor(p_.polozenie.col(Eigen::Index(i))) : Wektor::Constant(Nan());
+  }
+  Wektor Predkosc(std::size_t i) const {
+    return Poprawny(i) ? Wektor(p_.predkosc.col(Eigen::Index(i))) : Wektor::Constant(Nan());
+  }
+  T Masa(std::size_t i) const { return Poprawny(i) ? p_.masa(Eigen::Index(i)) : Nan(); }
   const Macierz& Polozenia() const { return p_.polozenie; }  ///< All positions, a column each [m].
   const Macierz& Predkosci() const { return p_.predkosc; }   ///< All velocities [m/s].
   const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
@@ -75,6 +83,7 @@ class TStanZbioru {
   /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra
   /// work.
   void UstawZapisKontaktow(bool zapisuj) {
+    if (!Wolny("TZbiorPunktowMaterialnych::UstawZapisKontaktow")) return;
     zapisKontaktow_ = zapisuj;
     skokiKontaktow_.clear();
   }
@@ -87,7 +96,10 @@ class TStanZbioru {
   }
   /// Current length |r_b - r_a| of spring s [m].
   T DlugoscSprezyny(std::size_t s) const {
-    const TOpisSprezyny<T> opis = Sprezyna(s);
+    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::DlugoscSprezyny", "s", s,
+                                LiczbaSprezyn()))
+      return Nan();
+    const TOpisSprezyny<T> opis = Sprezyny().Opis(s);
     return (p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a))).norm();
   }
   /// The sweep's spring layout: of the last step, or what the next step will build.
@@ -121,8 +133,11 @@ class TStanZbioru {
       suma += p_.masa(i) * Iloczyn<T, D>(p_.polozenie.col(i), p_.predkosc.col(i));
     return suma;
   }
-  /// Centre of mass [m].
-  Wektor SrodekMasy() const { return p_.polozenie * p_.masa.matrix().transpose() / p_.masa.sum(); }
+  /// Centre of mass [m]; the origin for an empty set.
+  Wektor SrodekMasy() const {
+    if (p_.masa.size() == 0) return Wektor::Zero();
+    return p_.polozenie * p_.masa.matrix().transpose() / p_.masa.sum();
+  }
 
   /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded when
   /// nothing is damped: dt < 2 / w_max with Gershgorin's bound w_max^2 <= max_i k_i / m_i, k_i the
@@ -144,7 +159,8 @@ class TStanZbioru {
   /// Health of the state and of the last step (computed on request, never during a step).
   TDiagnoza Diagnoza() const {
     TDiagnoza d;
-    d.stanSkonczony = p_.polozenie.allFinite() && p_.predkosc.allFinite();
+    d.stanSkonczony =
+        detail::WszystkieSkonczone(p_.polozenie) && detail::WszystkieSkonczone(p_.predkosc);
     d.krokWGranicyStabilnosci =
         numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
     return d;
@@ -187,10 +203,20 @@ class TStanZbioru {
     return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {});
   }
 
-  std::size_t Sprawdzony(std::size_t i) const {
-    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow()) ? i
-                                                                                             : 0;
+  /// False, after reporting it, while a step runs: a user force or a path may read the set, but
+  /// changing it then would pull the state from under the step (Box2D locks its world likewise).
+  bool Wolny(const char* gdzie) const {
+    if (!wKroku_.tak) return true;
+    detail::Odrzuc(std::string("pointmass: ") + gdzie +
+                   ": the set is in the middle of a step (called from a user force or a path?); "
+                   "change it between steps");
+    return false;
   }
+
+  bool Poprawny(std::size_t i) const {
+    return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow());
+  }
+  static T Nan() { return std::numeric_limits<T>::quiet_NaN(); }
 
   detail::TPunktyZbioru<T, D> p_;
   TSilyZbioru<T, D> sily_;
@@ -202,6 +228,13 @@ class TStanZbioru {
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
+  /// A step is running: changes are rejected (Wolny). Never copied: a copy is not stepping.
+  struct TWKroku {
+    bool tak = false;
+    TWKroku() = default;
+    TWKroku(const TWKroku&) noexcept {}
+    TWKroku& operator=(const TWKroku&) noexcept { return *this; }
+  } wKroku_;
   // The energy ledger's hooks: read by diagnostics, never by the step itself.
   T pracaZewnetrznaKroku_ = T(0);
   bool zapisKontaktow_ = false;

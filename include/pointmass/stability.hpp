@@ -29,6 +29,8 @@
 #include "forces/force.hpp"
 #include "steppers.hpp"
 #include "types.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/finite.hpp"
 
 namespace pointmass {
 
@@ -87,7 +89,7 @@ inline Eigen::Matrix3d MacierzKroku(Algorytm algorytm, double w2, double gamma, 
 /// normalised repeated squaring (no eigen-solver needed, exact in the limit for any 3 x 3).
 /// A map with a non-finite entry has radius infinity.
 inline double PromienSpektralny(Eigen::Matrix3d m) {
-  if (!m.allFinite()) return std::numeric_limits<double>::infinity();
+  if (!detail::WszystkieSkonczone(m)) return std::numeric_limits<double>::infinity();
   double logarytm = 0, potega = 1;
   for (int i = 0; i < 48; ++i) {
     const double norma = m.cwiseAbs().maxCoeff();
@@ -108,7 +110,7 @@ template <typename T>
 T KrokStabilnyOscylatora(Algorytm algorytm, T w2, T gamma) {
   if (!(w2 > T(0)) && !(gamma > T(0))) return std::numeric_limits<T>::infinity();
   if (algorytm == Algorytm::Euler && !(gamma > T(0))) return T(0);
-  if (!std::isfinite(double(w2)) || !std::isfinite(double(gamma))) return T(0);
+  if (!detail::Skonczona(double(w2)) || !detail::Skonczona(double(gamma))) return T(0);
   const double skala = std::max(std::sqrt(double(w2)), double(gamma));
   const double w2b = double(w2) / (skala * skala), gammab = double(gamma) / skala;
   // Undamped, the symplectic maps have |lambda| = 1 exactly inside their interval: allow rounding.
@@ -130,7 +132,7 @@ inline double NajwiekszaWartoscRitza(const std::vector<double>& alfa,
                                      const std::vector<double>& beta, Eigen::Index k,
                                      Eigen::VectorXd* s = nullptr) {
   for (Eigen::Index j = 0; j < k; ++j)
-    if (!std::isfinite(alfa[std::size_t(j)]) || !std::isfinite(beta[std::size_t(j)]))
+    if (!detail::Skonczona(alfa[std::size_t(j)]) || !detail::Skonczona(beta[std::size_t(j)]))
       return std::numeric_limits<double>::infinity();
   const Eigen::VectorXd przekatna = Eigen::Map<const Eigen::VectorXd>(alfa.data(), k);
   const Eigen::VectorXd obok = Eigen::Map<const Eigen::VectorXd>(beta.data(), k - 1);
@@ -185,10 +187,11 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
       z -= T(alfa[std::size_t(j)]) * q + T(betaPoprzednia) * poprzedni;
       if (!drugi) beta.push_back(double(z.norm()));
       betaPoprzednia = beta[std::size_t(j)];
-      if (!(betaPoprzednia > 0) || !std::isfinite(betaPoprzednia)) return j + 1;
+      if (!(betaPoprzednia > 0) || !detail::Skonczona(betaPoprzednia)) return j + 1;
       if (!drugi && j % 8 == 7) {
         const double nowa = NajwiekszaWartoscRitza(alfa, beta, j + 1);
-        if (!std::isfinite(nowa) || std::abs(nowa - wartosc) <= 1e-9 * std::abs(nowa)) return j + 1;
+        if (!detail::Skonczona(nowa) || std::abs(nowa - wartosc) <= 1e-9 * std::abs(nowa))
+          return j + 1;
         wartosc = nowa;
       }
       poprzedni.swap(q);
@@ -199,8 +202,8 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   const int kroki = przebieg(kIteracje, false);
   const double wartosc = NajwiekszaWartoscRitza(alfa, beta, kroki, &wektorRitza);
   mod.omega2 =
-      std::isfinite(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
-  if (std::isfinite(wartosc)) przebieg(kroki, true);
+      detail::Skonczona(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
+  if (detail::Skonczona(wartosc)) przebieg(kroki, true);
   return mod;
 }
 

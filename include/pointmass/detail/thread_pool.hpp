@@ -22,6 +22,8 @@
 #include <thread>
 #include <vector>
 
+#include "../error.hpp"  // POINTMASS_HAS_EXCEPTIONS
+
 namespace pointmass::detail {
 
 /// Busy-wait hint for spin loops.
@@ -38,19 +40,20 @@ class TPulaWatkow {
   /// liczba >= 1 threads in all, the caller included (liczba - 1 workers are started).
   explicit TPulaWatkow(std::size_t liczba) : liczba_(liczba) {
     watki_.reserve(liczba - 1);
+#if POINTMASS_HAS_EXCEPTIONS
+    try {
+      for (std::size_t i = 1; i < liczba; ++i) watki_.emplace_back([this, i] { Pracuj(i); });
+    } catch (...) {
+      Zakoncz();  // the workers already started must not outlive a pool that never was
+      throw;
+    }
+#else
     for (std::size_t i = 1; i < liczba; ++i) watki_.emplace_back([this, i] { Pracuj(i); });
+#endif
   }
   TPulaWatkow(const TPulaWatkow&) = delete;
   TPulaWatkow& operator=(const TPulaWatkow&) = delete;
-  ~TPulaWatkow() {
-    {
-      std::lock_guard<std::mutex> blokada(mutex_);
-      koniec_ = true;
-      pokolenie_.fetch_add(1, std::memory_order_release);
-    }
-    budzik_.notify_all();
-    for (std::thread& w : watki_) w.join();
-  }
+  ~TPulaWatkow() { Zakoncz(); }
 
   std::size_t Liczba() const noexcept { return liczba_; }
 
@@ -79,6 +82,17 @@ class TPulaWatkow {
   }
 
  private:
+  /// Wakes every worker to end and joins it.
+  void Zakoncz() {
+    {
+      std::lock_guard<std::mutex> blokada(mutex_);
+      koniec_ = true;
+      pokolenie_.fetch_add(1, std::memory_order_release);
+    }
+    budzik_.notify_all();
+    for (std::thread& w : watki_) w.join();
+  }
+
   static constexpr int kProbySpinu = 4000;  // a few tens of microseconds of pause instructions
 
   void Pracuj(std::size_t indeks) {
@@ -133,10 +147,12 @@ class TUchwytPuli {
   TUchwytPuli& operator=(TUchwytPuli&&) noexcept = default;
 
   std::size_t Liczba() const noexcept { return pula_ ? pula_->Liczba() : 1; }
+  /// The old pool is stopped only once the new one runs: a failure leaves the old one as it was.
   void Ustaw(std::size_t liczba) {
     if (liczba == Liczba()) return;
-    pula_.reset();
-    if (liczba > 1) pula_ = std::make_unique<TPulaWatkow>(liczba);
+    std::unique_ptr<TPulaWatkow> nowa =
+        liczba > 1 ? std::make_unique<TPulaWatkow>(liczba) : nullptr;
+    pula_.swap(nowa);
   }
   TPulaWatkow* Pula() const noexcept { return pula_.get(); }
 

@@ -16,6 +16,7 @@
 
 #include "../algorithm.hpp"
 #include "../error.hpp"
+#include "finite.hpp"
 
 namespace pointmass::detail {
 
@@ -45,9 +46,9 @@ bool Odrzucono(const char* gdzie, const char* nazwa, const Wartosc& wartosc,
 template <typename Wartosc>
 bool CzySkonczona(const Wartosc& wartosc) {
   if constexpr (std::is_arithmetic_v<Wartosc>) {
-    return std::isfinite(wartosc);
+    return Skonczona(wartosc);
   } else {
-    return wartosc.allFinite();
+    return WszystkieSkonczone(wartosc);
   }
 }
 
@@ -58,19 +59,26 @@ bool WymagajSkonczonej(const char* gdzie, const char* nazwa, const Wartosc& wart
 
 template <typename T>
 bool WymagajDodatniej(const char* gdzie, const char* nazwa, T wartosc) {
-  return (std::isfinite(wartosc) && wartosc > T(0)) ||
+  return (Skonczona(wartosc) && wartosc > T(0)) ||
          Odrzucono(gdzie, nazwa, wartosc, "must be finite and > 0");
+}
+
+/// A mass [kg]: finite and > 0, with a finite inverse (1/m is what a step multiplies by).
+template <typename T>
+bool WymagajMasy(const char* gdzie, const char* nazwa, T masa) {
+  return (Skonczona(masa) && masa > T(0) && Skonczona(T(1) / masa)) ||
+         Odrzucono(gdzie, nazwa, masa, "must be finite and > 0, with a finite 1/masa");
 }
 
 template <typename T>
 bool WymagajNieujemnej(const char* gdzie, const char* nazwa, T wartosc) {
-  return (std::isfinite(wartosc) && wartosc >= T(0)) ||
+  return (Skonczona(wartosc) && wartosc >= T(0)) ||
          Odrzucono(gdzie, nazwa, wartosc, "must be finite and >= 0");
 }
 
 template <typename T>
 bool WymagajPrzedzialu(const char* gdzie, const char* nazwa, T wartosc, T od, T doWlacznie) {
-  if (std::isfinite(wartosc) && wartosc >= od && wartosc <= doWlacznie) return true;
+  if (Skonczona(wartosc) && wartosc >= od && wartosc <= doWlacznie) return true;
   std::ostringstream wymaganie;
   wymaganie << "must be in [" << od << ", " << doWlacznie << "]";
   return Odrzucono(gdzie, nazwa, wartosc, wymaganie.str().c_str());

@@ -1,0 +1,40 @@
+#pragma once
+/// \file
+/// Finiteness read off the bits: an IEEE 754 number is finite when its exponent is not all ones.
+/// std::isfinite and Eigen's allFinite() fold to true under -ffast-math (-ffinite-math-only),
+/// the flags many engines build with; these checks survive them.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <type_traits>
+
+namespace pointmass::detail {
+
+template <typename T>
+bool Skonczona(T x) {
+  static_assert(std::numeric_limits<T>::is_iec559, "pointmass needs IEEE 754 floating point");
+  using Bity = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  static_assert(sizeof(Bity) == sizeof(T), "float or double");
+  constexpr int kMantysa = std::numeric_limits<T>::digits - 1;
+  constexpr Bity kWykladnik = ((Bity(1) << (8 * sizeof(T) - 1 - kMantysa)) - 1) << kMantysa;
+  Bity bity;
+  std::memcpy(&bity, &x, sizeof x);
+  return (bity & kWykladnik) != kWykladnik;
+}
+
+/// Every coefficient of m is finite.
+template <typename M>
+bool WszystkieSkonczone(const Eigen::DenseBase<M>& m) {
+  for (Eigen::Index j = 0; j < m.cols(); ++j)
+    for (Eigen::Index i = 0; i < m.rows(); ++i)
+      if (!Skonczona(m(i, j))) return false;
+  return true;
+}
+
+}  // namespace pointmass::detail
