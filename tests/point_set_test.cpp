@@ -167,4 +167,51 @@ TYPED_TEST(PointSetTest, ADiscardedFirstOrderStepDoesNotDisturbTheVerletsForce) 
   EXPECT_EQ(a.Predkosci(), b.Predkosci());
 }
 
+TYPED_TEST(PointSetTest, StatusNamesTheFirstStepThatLeftANonFiniteState) {
+  // A user force turns NaN for point 1 from step 4 on: Status() names step 4 and point 1 under
+  // every algorithm, keeps them through later steps, and forgets them on ZerujStatus().
+  using T = typename TestFixture::Scalar;
+  using V = typename TestFixture::Vector;
+  for (Algorytm algorytm : WszystkieAlgorytmy) {
+    auto set = this->FallingPair();
+    set.UstawSileUzytkownika([&](std::size_t i, const V&, const V&, T) -> V {
+      V f = V::Zero();
+      if (i == 1 && set.NumerKroku() >= 3) f(0) = std::numeric_limits<T>::quiet_NaN();
+      return f;
+    });
+    for (int k = 0; k < 3; ++k) set.Krok(this->dt, algorytm);
+    EXPECT_EQ(set.Status().krokNieskonczony, 0u) << NazwaAlgorytmu(algorytm);
+    for (int k = 0; k < 3; ++k) set.Krok(this->dt, algorytm);
+    EXPECT_EQ(set.Status().krokNieskonczony, 4u) << NazwaAlgorytmu(algorytm);
+    EXPECT_EQ(set.Status().punktNieskonczony, 1u) << NazwaAlgorytmu(algorytm);
+    EXPECT_EQ(set.Status().krokNieskonczony == 0, set.Diagnoza().stanSkonczony);
+    set.ZerujStatus();
+    EXPECT_EQ(set.Status().krokNieskonczony, 0u);
+  }
+}
+
+TYPED_TEST(PointSetTest, StatusNamesTheFirstStepFasterThanTheBound) {
+  // Free fall from v0: |v(t)| passes vmax at a time the closed form gives; the status names the
+  // first step that ends past it, and the point.
+  using T = typename TestFixture::Scalar;
+  auto set = this->FallingPair();
+  EXPECT_EQ(set.GranicaPredkosci(), std::numeric_limits<T>::infinity());
+  EXPECT_REJECTED(set.UstawGranicePredkosci(T(-1)), "vmax", "-1");
+  EXPECT_REJECTED(set.UstawGranicePredkosci(std::numeric_limits<T>::quiet_NaN()), "vmax");
+  const T vmax = T(8);
+  set.UstawGranicePredkosci(vmax);
+  std::size_t expected = 0;
+  for (std::size_t k = 1; k <= 400 && expected == 0; ++k) {
+    for (std::size_t i = 0; i < 2; ++i) {
+      const typename TestFixture::Vector v = set.Predkosc(i) + this->g * (T(k) * this->dt);
+      if (v.norm() > vmax * T(1.001) && expected == 0) expected = k;
+    }
+  }
+  ASSERT_GT(expected, 1u);
+  for (std::size_t k = 0; k < expected + 5; ++k) set.Krok(this->dt, Algorytm::EulerCromer);
+  EXPECT_NEAR(double(set.Status().krokPonadGranica), double(expected), 1.0);
+  EXPECT_EQ(set.Status().krokNieskonczony, 0u);
+  EXPECT_GT(set.Predkosc(set.Status().punktPonadGranica).norm(), vmax);
+}
+
 }  // namespace point_set_test

@@ -10,6 +10,8 @@
 
 #include "forces/force.hpp"
 #include "types.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/finite.hpp"
 
 namespace pointmass {
 
@@ -55,16 +57,20 @@ class TPrzypiecia {
   }
 
   /// The kinematic points' part of a prepared step to time czasNastepny = t + dt [s]: each takes
-  /// r(t + dt) on its path and the velocity (r(t + dt) - r(t)) / dt.
+  /// r(t + dt) on its path and the velocity (r(t + dt) - r(t)) / dt. Returns a point whose path
+  /// gave a non-finite position, or -1.
   template <typename M>
-  void UstawNastepne(T czasNastepny, T dt, const M& polozenie, M& nastepnePolozenie,
-                     M& nastepnaPredkosc) const {
+  Eigen::Index UstawNastepne(T czasNastepny, T dt, const M& polozenie, M& nastepnePolozenie,
+                             M& nastepnaPredkosc) const {
+    Eigen::Index zly = -1;
     for (const Przypiecie& p : lista_) {
       const Eigen::Index i = Eigen::Index(p.indeks);
       const Wektor cel = p.sciezka ? p.sciezka(czasNastepny) : p.polozenie;
       nastepnePolozenie.col(i) = cel;
       nastepnaPredkosc.col(i) = (cel - polozenie.col(i)) / dt;
+      if (!detail::WszystkieSkonczone(cel)) zly = i;
     }
+    return zly;
   }
 
  private:

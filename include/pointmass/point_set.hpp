@@ -37,12 +37,13 @@ namespace pointmass {
 template <typename T, int D = 3>
 class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan = TStanZbioru<T, D>;
+  using Stan::nieskonczonyPrzygotowany_, Stan::ponadGranicaPrzygotowany_, Stan::granicaPredkosci_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
   using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
   using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
-  using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_;
+  using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_, Stan::status_;
 
  public:
   using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika;
@@ -200,6 +201,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     // From here the prepared state is being overwritten: an exception (a user force or a path
     // throwing) leaves nothing prepared, and the set locked against changes until the end.
     przygotowany_ = false;
+    nieskonczonyPrzygotowany_.punkt = 0;
+    ponadGranicaPrzygotowany_.punkt = 0;
     przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
     struct Odblokuj {
       bool& wKroku;
@@ -246,6 +249,20 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     czas_ += przygotowanyKrok_;
     ++numerKroku_;
     przygotowany_ = false;
+    Zanotuj(nieskonczonyPrzygotowany_, status_.krokNieskonczony, status_.punktNieskonczony);
+    Zanotuj(ponadGranicaPrzygotowany_, status_.krokPonadGranica, status_.punktPonadGranica);
+  }
+
+  /// Forgets what Status() reports.
+  void ZerujStatus() {
+    if (Wolny("TZbiorPunktowMaterialnych::ZerujStatus")) status_ = {};
+  }
+  /// Points faster than vmax [m/s] > 0 are reported in Status() (infinity: none, the default).
+  void UstawGranicePredkosci(T vmax) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawGranicePredkosci";
+    if (Wolny(gdzie) && (vmax == std::numeric_limits<T>::infinity() ||
+                         detail::WymagajDodatniej(gdzie, "vmax", vmax)))
+      granicaPredkosci_ = vmax;
   }
 
   /// PrzygotujRuch then WykonajRuch.
@@ -333,6 +350,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
                                z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                               z.SprawdzBlok(q0, n);
                              });
     }
     void PrzygotujPrzyspieszenieTeraz() {
@@ -355,11 +373,13 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
                                z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                               z.SprawdzBlok(q0, n);
                              });
     }
     void Kinematyka(T dt) {
-      z.przypiecia_.UstawNastepne(z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie,
-                                  z.p_.nastepnaPredkosc);
+      const Eigen::Index zly = z.przypiecia_.UstawNastepne(
+          z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc);
+      if (zly >= 0) z.nieskonczonyPrzygotowany_.punkt = std::size_t(zly) + 1;
     }
     void Kontakty() {
       z.liczbaKontaktow_ = RozwiazKontakty(
@@ -383,6 +403,29 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     } else {
       dalej(q0, n, (sila.middleCols(q0, n).array().rowwise() * w).matrix());
     }
+  }
+
+  /// The fused check of a finished block of the prepared state (from several threads at once):
+  /// non-finite coefficients and the speed bound, noted for WykonajRuch.
+  void SprawdzBlok(Eigen::Index q0, Eigen::Index n) {
+    Eigen::Index zly = detail::PierwszaNieskonczona(p_.nastepnePolozenie, q0, n);
+    if (zly < 0) zly = detail::PierwszaNieskonczona(p_.nastepnaPredkosc, q0, n);
+    if (zly >= 0)
+      nieskonczonyPrzygotowany_.punkt.store(std::size_t(zly) + 1, std::memory_order_relaxed);
+    if (granicaPredkosci_ == std::numeric_limits<T>::infinity()) return;
+    const T v2 = granicaPredkosci_ * granicaPredkosci_;
+    for (Eigen::Index i = q0; i < q0 + n; ++i)
+      if (p_.nastepnaPredkosc.col(i).squaredNorm() > v2) {
+        ponadGranicaPrzygotowany_.punkt.store(std::size_t(i) + 1, std::memory_order_relaxed);
+        return;
+      }
+  }
+  /// The first step a marker was set becomes the status's.
+  void Zanotuj(const typename Stan::TZnacznik& znacznik, std::size_t& krok, std::size_t& punkt) {
+    const std::size_t zapis = znacznik.punkt.load();
+    if (zapis == 0 || krok != 0) return;
+    krok = numerKroku_;
+    punkt = zapis - 1;
   }
 
   bool SprawdzKonce(const char* gdzie, std::size_t a, std::size_t b) const {

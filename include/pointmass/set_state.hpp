@@ -6,6 +6,7 @@
 /// building and stepping. Every member here is const (but the energy ledger's record switch) and
 /// safe to call from several threads at once.
 
+#include <atomic>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -30,6 +31,17 @@ struct TDiagnoza {
   bool stanSkonczony = true;  ///< Every position and velocity is finite.
   bool krokWGranicyStabilnosci =
       true;  ///< The last dt is within GranicaStabilnosci(its algorithm).
+};
+
+/// What the steps found as they ran, at no extra pass over the state (MuJoCo's warnings): the
+/// first step, by its NumerKroku, after which a point was not finite, or faster than
+/// GranicaPredkosci, and one such point. Kept until ZerujStatus(); the caller decides to stop,
+/// roll back (ZapiszStan / PrzywrocStan) or take smaller steps.
+struct TStatus {
+  std::size_t krokNieskonczony = 0;   ///< 0: every step left a finite state.
+  std::size_t punktNieskonczony = 0;  ///< A point with a non-finite position or velocity.
+  std::size_t krokPonadGranica = 0;   ///< 0: no point passed the speed bound.
+  std::size_t punktPonadGranica = 0;  ///< A point faster than the bound.
 };
 
 /// The state of a set of point masses in D dimensions, and its queries (the article's
@@ -156,6 +168,11 @@ class TStanZbioru {
   /// GranicaStabilnosci(algorytm).krok [s].
   T MaksymalnyStabilnyKrok(Algorytm algorytm) const { return GranicaStabilnosci(algorytm).krok; }
 
+  /// What the steps found since the last ZerujStatus() (TStatus).
+  const TStatus& Status() const { return status_; }
+  /// The speed above which a point is reported in Status() [m/s]; infinite (none) by default.
+  T GranicaPredkosci() const { return granicaPredkosci_; }
+
   /// Health of the state and of the last step (computed on request, never during a step).
   TDiagnoza Diagnoza() const {
     TDiagnoza d;
@@ -228,6 +245,19 @@ class TStanZbioru {
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
+  /// A point index + 1 written by the step's blocks (from several threads: atomic), 0 when none.
+  struct TZnacznik {
+    std::atomic<std::size_t> punkt{0};
+    TZnacznik() = default;
+    TZnacznik(const TZnacznik& z) noexcept : punkt(z.punkt.load()) {}
+    TZnacznik& operator=(const TZnacznik& z) noexcept {
+      punkt = z.punkt.load();
+      return *this;
+    }
+  };
+  TStatus status_;
+  TZnacznik nieskonczonyPrzygotowany_, ponadGranicaPrzygotowany_;  ///< Of the prepared state.
+  T granicaPredkosci_ = std::numeric_limits<T>::infinity();
   /// A step is running: changes are rejected (Wolny). Never copied: a copy is not stepping.
   struct TWKroku {
     bool tak = false;

@@ -37,4 +37,16 @@ bool WszystkieSkonczone(const Eigen::DenseBase<M>& m) {
   return true;
 }
 
+/// The first column of m in [q0, q0 + n) with a non-finite coefficient, or -1. NaN and infinity
+/// propagate through a sum and finite numbers sum to a finite one unless they overflow: one
+/// vectorised pass, cheap enough for every block of every step, and the exact search only when
+/// the sum is not finite.
+template <typename M>
+Eigen::Index PierwszaNieskonczona(const Eigen::DenseBase<M>& m, Eigen::Index q0, Eigen::Index n) {
+  if (n == 0 || Skonczona(m.middleCols(q0, n).sum())) return -1;
+  for (Eigen::Index j = q0; j < q0 + n; ++j)
+    if (!WszystkieSkonczone(m.col(j))) return j;
+  return -1;
+}
+
 }  // namespace pointmass::detail
