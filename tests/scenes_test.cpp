@@ -1,5 +1,8 @@
-// The shared scene builders: counts from combinatorics, masses, and rest states that are at rest.
+// The shared scene builders: counts from combinatorics, masses, and rest states that are at rest;
+// every bad setting rejected once, by name, before anything is built.
 #include <cmath>
+#include <limits>
+#include <string>
 
 #include "test_support.hpp"
 
@@ -69,6 +72,258 @@ TEST(Scenes, OscillatorPeriodIsTwoPiOverOmega) {
   const int n = 10000;
   for (int i = 0; i < n; ++i) set.Krok(2 * M_PI / w / n, Algorytm::VelocityVerlet);
   EXPECT_NEAR(set.Polozenie(0).x(), 0.3, 1e-6);
+}
+
+// ---- Settings checked up front -------------------------------------------------------------
+
+/// What building with a bad setting did: how often it reported, its first message, and whether
+/// the returned set was empty. With exceptions the first report throws (so it is one by
+/// construction); under -fno-exceptions a counting handler returns and the builder must neither
+/// call it again nor return a part-built set.
+struct Rejection {
+  int reports = 0;
+  std::string message;
+  bool empty = false;
+};
+
+inline Rejection*& CurrentRejection() {
+  static Rejection* current = nullptr;
+  return current;
+}
+
+template <typename Build>
+Rejection Reject(Build build) {
+  Rejection r;
+#if POINTMASS_HAS_EXCEPTIONS
+  try {
+    const auto set = build();
+    r.empty = set.LiczbaPunktow() == 0 && set.LiczbaSprezyn() == 0;
+  } catch (const std::invalid_argument& e) {
+    r.reports = 1;
+    r.message = e.what();
+    r.empty = true;
+  }
+#else
+  CurrentRejection() = &r;
+  const ObslugaBledu previous = UstawObslugeBledu([](const char* message) {
+    if (CurrentRejection()->reports++ == 0) CurrentRejection()->message = message;
+  });
+  const auto set = build();
+  UstawObslugeBledu(previous);
+  CurrentRejection() = nullptr;
+  r.empty = set.LiczbaPunktow() == 0 && set.LiczbaSprezyn() == 0;
+#endif
+  return r;
+}
+
+/// EXPECT that building `build` reports once, with a message holding every fragment, and builds
+/// nothing.
+#define EXPECT_BUILD_REJECTED(build, ...)                                                  \
+  do {                                                                                     \
+    const Rejection r_ = Reject([&] { return build; });                                    \
+    EXPECT_EQ(r_.reports, 1) << #build << " reported " << r_.reports                       \
+                             << " times; first: " << r_.message;                           \
+    EXPECT_TRUE(r_.empty) << #build << " returned a part-built set";                       \
+    for (const char* fragment_ : {__VA_ARGS__})                                            \
+      EXPECT_NE(r_.message.find(fragment_), std::string::npos)                             \
+          << #build << ": message \"" << r_.message << "\" lacks \"" << fragment_ << "\""; \
+  } while (0)
+
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+const double kInf = std::numeric_limits<double>::infinity();
+
+template <typename Change>
+sceny::TUstawieniaKostki<double> Cube(Change change) {
+  sceny::TUstawieniaKostki<double> u;
+  change(u);
+  return u;
+}
+template <typename Change>
+sceny::TUstawieniaLiny<double> Rope(Change change) {
+  sceny::TUstawieniaLiny<double> u;
+  change(u);
+  return u;
+}
+template <typename Change>
+sceny::TUstawieniaTkaniny<double> Cloth(Change change) {
+  sceny::TUstawieniaTkaniny<double> u;
+  change(u);
+  return u;
+}
+template <typename Change>
+sceny::TUstawieniaKostkiNadPodloga<double> OverFloor(Change change) {
+  sceny::TUstawieniaKostkiNadPodloga<double> u;
+  u.kostka.srodek = Eigen::Vector3d(0, 1, 0);
+  change(u);
+  return u;
+}
+
+TEST(Scenes, CubeRejectsEachBadSettingOnceByName) {
+  using U = sceny::TUstawieniaKostki<double>;
+  // The case: an internal parameter (dlugoscSwobodna) named, 468 reports, half a cube.
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.bok = -1; })),
+                        "pointmass: sceny::Kostka: bok = -1 must be finite and > 0");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.bok = 0; })), "sceny::Kostka: bok = 0");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.bok = kNan; })),
+                        "sceny::Kostka: bok = nan");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.bok = kInf; })),
+                        "sceny::Kostka: bok = inf");
+  // A spacing that does not resolve at the centre's magnitude: all points in one place.
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) {
+                          u.bok = 1e-10;
+                          u.srodek = Eigen::Vector3d(1e10, 0, 0);
+                        })),
+                        "sceny::Kostka: bok = 1e-10", "coinciding", "srodek = (10000000000, 0, 0)");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.liczbaNaKrawedz = 1; })),
+                        "sceny::Kostka: liczbaNaKrawedz = 1 must be >= 2");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.liczbaNaKrawedz = std::size_t(1) << 22; })),
+                        "sceny::Kostka: liczbaNaKrawedz = 4194304", "index");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.masaCalkowita = 0; })),
+                        "sceny::Kostka: masaCalkowita = 0 must be finite and > 0");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.masaCalkowita = -1; })),
+                        "sceny::Kostka: masaCalkowita = -1");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.masaCalkowita = 1e-310; })),
+                        "sceny::Kostka: masaCalkowita = ", "shared by 64 points", "1/m");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.sztywnosc = -1; })),
+                        "sceny::Kostka: sztywnosc = -1 must be finite and >= 0");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.sztywnosc = kNan; })),
+                        "sceny::Kostka: sztywnosc = nan");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) {
+                          u.sztywnosc = 1e308;
+                          u.bok = 10;
+                        })),
+                        "sceny::Kostka: sztywnosc = 1e+308", "longest rest length");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.zeta = -0.1; })),
+                        "sceny::Kostka: zeta = -0.1");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.zeta = 1e308; })),
+                        "sceny::Kostka: zeta = 1e+308", "damping");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.srodek.x() = kNan; })),
+                        "sceny::Kostka: srodek = (nan, 0, 0) must be finite");
+  EXPECT_BUILD_REJECTED(sceny::Kostka(Cube([](U& u) { u.predkosc.y() = -kInf; })),
+                        "sceny::Kostka: predkosc = (0, -inf, 0) must be finite");
+  // The scenarios built on the cube name their own call and the cube's setting.
+  using F = sceny::TUstawieniaKostkiNadPodloga<double>;
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.kostka.bok = 0; })),
+                        "pointmass: sceny::KostkaNadPodloga: kostka: bok = 0");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.grawitacja.y() = kNan; })),
+                        "sceny::KostkaNadPodloga: grawitacja = (0, nan, 0)");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.oporLiniowy = -1; })),
+                        "sceny::KostkaNadPodloga: oporLiniowy = -1");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.sztywnoscChwytu = -5; })),
+                        "sceny::KostkaNadPodloga: sztywnoscChwytu = -5");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) {
+                          u.sztywnoscChwytu = 5;
+                          u.tlumienieChwytu = kNan;
+                        })),
+                        "sceny::KostkaNadPodloga: tlumienieChwytu = nan");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(
+                            OverFloor([](F& u) { u.podloga->normalna = Eigen::Vector3d::Zero(); })),
+                        "sceny::KostkaNadPodloga: podloga: |normalna| = 0");
+  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.podloga->restytucja = 2; })),
+                        "sceny::KostkaNadPodloga: podloga: restytucja = 2");
+  const U cube;
+  EXPECT_BUILD_REJECTED(sceny::WirujacaKostka(Cube([](U& u) { u.bok = 0; }),
+                                              Eigen::Vector3d(1, 1, 1), Eigen::Vector3d::Zero()),
+                        "pointmass: sceny::WirujacaKostka: bok = 0");
+  EXPECT_BUILD_REJECTED(
+      sceny::WirujacaKostka(cube, Eigen::Vector3d(1, 0, 1), Eigen::Vector3d::Zero()),
+      "sceny::WirujacaKostka: skala = (1, 0, 1) must be finite and > 0");
+  EXPECT_BUILD_REJECTED(
+      sceny::WirujacaKostka(cube, Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(kNan, 0, 0)),
+      "sceny::WirujacaKostka: omega = (nan, 0, 0) must be finite");
+  EXPECT_BUILD_REJECTED(
+      sceny::WirujacaKostka(Cube([](U& u) { u.bok = 10; }), Eigen::Vector3d(1e308, 1, 1),
+                            Eigen::Vector3d::Zero()),
+      "sceny::WirujacaKostka: skala = (1e+308, 1, 1)", "finite range");
+  EXPECT_BUILD_REJECTED(
+      sceny::WirujacaKostka(Cube([](U& u) { u.bok = 10; }), Eigen::Vector3d(1, 1, 1),
+                            Eigen::Vector3d(0, 1e308, 0)),
+      "sceny::WirujacaKostka: omega = (0, 1e+308, 0)", "velocities");
+}
+
+TEST(Scenes, RopeClothAndOscillatorRejectEachBadSettingOnceByName) {
+  using R = sceny::TUstawieniaLiny<double>;
+  // The case: a zero direction normalised to NaN, then 20 points refused one by one.
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.kierunek = Eigen::Vector3d::Zero(); })),
+                        "pointmass: sceny::Lina: kierunek = (0, 0, 0) must be non-zero");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.kierunek.z() = kInf; })),
+                        "sceny::Lina: kierunek = (1, 0, inf) must be finite");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.liczbaPunktow = 1; })),
+                        "sceny::Lina: liczbaPunktow = 1 must be >= 2");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.dlugosc = 0; })), "sceny::Lina: dlugosc = 0");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.dlugosc = -2; })),
+                        "sceny::Lina: dlugosc = -2");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) {
+                          u.dlugosc = 1e-300;
+                          u.poczatek = Eigen::Vector3d(1, 0, 0);
+                        })),
+                        "sceny::Lina: dlugosc = ", "coinciding", "poczatek = (1, 0, 0)");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.masaCalkowita = kNan; })),
+                        "sceny::Lina: masaCalkowita = nan");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.sztywnosc = -1; })),
+                        "sceny::Lina: sztywnosc = -1");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.sztywnoscZginania = -1; })),
+                        "sceny::Lina: sztywnoscZginania = -1");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.sztywnoscZginania = kNan; })),
+                        "sceny::Lina: sztywnoscZginania = nan");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.zeta = kInf; })), "sceny::Lina: zeta = inf");
+  EXPECT_BUILD_REJECTED(sceny::Lina(Rope([](R& u) { u.poczatek.y() = kNan; })),
+                        "sceny::Lina: poczatek = (0, nan, 0)");
+
+  using C = sceny::TUstawieniaTkaniny<double>;
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.liczbaX = 1; })),
+                        "pointmass: sceny::Tkanina: liczbaX = 1 must be >= 2");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.liczbaZ = 0; })),
+                        "sceny::Tkanina: liczbaZ = 0 must be >= 2");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.szerokosc = 0; })),
+                        "sceny::Tkanina: szerokosc = 0");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.glebokosc = -1; })),
+                        "sceny::Tkanina: glebokosc = -1");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.masaCalkowita = -1; })),
+                        "sceny::Tkanina: masaCalkowita = -1");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.sztywnosc = kNan; })),
+                        "sceny::Tkanina: sztywnosc = nan");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.sztywnoscZginania = -kInf; })),
+                        "sceny::Tkanina: sztywnoscZginania = -inf");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.zeta = -1; })),
+                        "sceny::Tkanina: zeta = -1");
+  EXPECT_BUILD_REJECTED(sceny::Tkanina(Cloth([](C& u) { u.naroznik.z() = kInf; })),
+                        "sceny::Tkanina: naroznik = (-0.5, 1, inf)");
+
+  EXPECT_BUILD_REJECTED((sceny::Oscylator<double, 3>(0, 1, Eigen::Vector3d::Zero())),
+                        "pointmass: sceny::Oscylator: masa = 0");
+  EXPECT_BUILD_REJECTED((sceny::Oscylator<double, 3>(1, -1, Eigen::Vector3d::Zero())),
+                        "sceny::Oscylator: sztywnosc = -1");
+  EXPECT_BUILD_REJECTED((sceny::Oscylator<double, 3>(1, 1, Eigen::Vector3d(kNan, 0, 0))),
+                        "sceny::Oscylator: polozenie = (nan, 0, 0)");
+  EXPECT_BUILD_REJECTED(
+      (sceny::Oscylator<double, 3>(1, 1, Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 0, kInf))),
+      "sceny::Oscylator: predkosc = (0, 0, inf)");
+}
+
+TEST(Scenes, EdgeSettingsThatAreValidStillBuild) {
+  // Zero stiffness and zero damping are valid materials; so are directions far from unit length,
+  // normalised without overflow or underflow.
+  sceny::TUstawieniaKostki<double> cube;
+  cube.sztywnosc = 0;
+  cube.zeta = 0;
+  EXPECT_EQ(sceny::Kostka(cube).LiczbaSprezyn(), CubeSprings(4));
+  for (const Eigen::Vector3d& direction :
+       {Eigen::Vector3d(0, 1e-170, 0), Eigen::Vector3d(0, 1e200, 0), Eigen::Vector3d(0, 3e-320, 0),
+        Eigen::Vector3d(1e300, 1e300, 0)}) {
+    sceny::TUstawieniaLiny<double> rope;
+    rope.kierunek = direction;
+    rope.dlugosc = 2;
+    const auto lina = sceny::Lina(rope);
+    ASSERT_EQ(lina.LiczbaPunktow(), rope.liczbaPunktow) << direction.transpose();
+    const Eigen::Vector3d end = 2 * direction.stableNormalized();
+    EXPECT_LT((lina.Polozenie(rope.liczbaPunktow - 1) - end).norm(), 1e-14)
+        << direction.transpose();
+  }
+  // In 2-D, in float, a rope along a tiny direction.
+  sceny::TUstawieniaLiny<float, 2> flat;
+  flat.kierunek = Eigen::Vector2f(0, 1e-30f);
+  EXPECT_EQ(sceny::Lina(flat).LiczbaPunktow(), flat.liczbaPunktow);
 }
 
 }  // namespace scenes_test

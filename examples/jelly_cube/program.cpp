@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <string>
@@ -20,6 +21,7 @@
 #include <vector>
 
 #include "picture.hpp"
+#include "png_writer.hpp"
 #include "renderer.hpp"
 #include "scene.hpp"
 
@@ -83,17 +85,28 @@ std::string WithExtension(const fs::path& output, const char* extension) {
   return p.string();
 }
 
-void RequireWritableDirectory(const fs::path& output) {
+// Every file the run will write (files, named after --output) can be put in place, checked before
+// anything is simulated: its directory exists and is writable, and nothing but a regular file (or
+// a symbolic link to one) is there; the writer refuses a device, FIFO, socket or directory again
+// (render::StagedFile), this only says so before the work.
+void RequireWritable(const fs::path& output, const std::vector<std::string>& files) {
+  const std::string option = "--output " + output.string();
   std::error_code ec;
-  if (fs::is_directory(output, ec))
-    throw UsageError("--output " + output.string() + " is a directory");
   const fs::path dir = output.has_parent_path() ? output.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec))
-    throw UsageError("--output " + output.string() + ": directory " + dir.string() +
-                     " does not exist");
-  if (access(dir.c_str(), W_OK) != 0)
-    throw UsageError("--output " + output.string() + ": directory " + dir.string() +
-                     " is not writable");
+    throw UsageError(option + ": directory " + dir.string() + " does not exist");
+  std::string checked;  // the last directory found writable: a sequence has one for all frames
+  for (const std::string& file : files) {
+    const render::WriteTarget target = render::ResolveWriteTarget(file);
+    const std::string what = file == output.string() ? option : option + ": " + file;
+    if (!target.refusal.empty()) throw UsageError(what + ": " + target.refusal);
+    const fs::path p(target.file);
+    const std::string where = p.has_parent_path() ? p.parent_path().string() : std::string(".");
+    if (where == checked) continue;
+    if (access(where.c_str(), W_OK) != 0)
+      throw UsageError(what + ": directory " + where + " is not writable");
+    checked = where;
+  }
 }
 
 // The first executable `name` on PATH, or empty.
@@ -124,10 +137,19 @@ int RunCommand(const std::vector<std::string>& args) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-// Encodes the PNG sequence with ffmpeg into `path` via a temporary, renamed when complete.
+// Encodes the PNG sequence with ffmpeg into `path` via a temporary of our own beside it
+// (render::StagedFile: created exclusively, renamed over path only when ffmpeg succeeded).
 bool Encode(const std::string& ffmpeg, const std::string& pattern, double fps,
             const std::string& format, const std::string& path, std::ostream& err) {
-  const std::string temporary = path + ".tmp";
+  std::optional<render::StagedFile> staged;
+  try {
+    staged.emplace(path);
+    staged->Close();  // empty: ffmpeg -y writes it by name
+  } catch (const std::exception& e) {
+    err << "jelly_cube: warning: " << e.what() << "\n";
+    return false;
+  }
+  const std::string temporary = staged->Temporary();
   std::vector<std::string> args = {ffmpeg,       "-hide_banner",      "-loglevel", "error", "-y",
                                    "-framerate", Format("%.6g", fps), "-i",        pattern};
   if (format == "mp4") {
@@ -143,16 +165,14 @@ bool Encode(const std::string& ffmpeg, const std::string& pattern, double fps,
   }
   for (const std::string& a : {std::string("-f"), format, temporary}) args.push_back(a);
   const int status = RunCommand(args);
-  std::error_code ec;
-  if (status != 0 || !fs::exists(temporary, ec)) {
-    fs::remove(temporary, ec);
+  if (status != 0) {  // the staged temporary is removed on return
     err << "jelly_cube: warning: ffmpeg failed (status " << status << ") making " << path << "\n";
     return false;
   }
-  fs::rename(temporary, path, ec);
-  if (ec) {
-    fs::remove(temporary, ec);
-    err << "jelly_cube: warning: could not rename " << temporary << " to " << path << "\n";
+  try {
+    staged->Commit();
+  } catch (const std::exception& e) {
+    err << "jelly_cube: warning: " << e.what() << "\n";
     return false;
   }
   return true;
@@ -187,6 +207,31 @@ struct Request {
   fs::path output;
 };
 
+// A check of a number option's text: `ok` decides; text that is no number at all passes on to
+// CLI11's conversion, which says so.
+template <typename Ok>
+CLI::Validator NumberCheck(const char* name, const char* requirement, Ok ok) {
+  return CLI::Validator(
+      [requirement, ok](std::string& input) {
+        char* end = nullptr;
+        const double value = std::strtod(input.c_str(), &end);
+        if (end == input.c_str() || *end != '\0') return std::string();
+        return ok(value) ? std::string() : input + " " + requirement;
+      },
+      name, name);
+}
+
+// On every floating-point option, before its range: CLI11 reads "nan", "inf" and "1e999" (as inf)
+// as numbers, and its ranges let NaN through (every comparison with NaN is false).
+const CLI::Validator kFinite =
+    NumberCheck("FINITE", "is not a finite number", [](double x) { return std::isfinite(x); });
+// CLI11's PositiveNumber and NonNegativeNumber say "not in range 0.000000 to <DBL_MAX's 309
+// digits>"; these say what is wanted. On --points, "-1" would otherwise wrap to 2^64 - 1.
+const CLI::Validator kPositive =
+    NumberCheck("POSITIVE", "must be > 0", [](double x) { return x > 0; });
+const CLI::Validator kNonNegative =
+    NumberCheck("NONNEGATIVE", "must be >= 0", [](double x) { return x >= 0; });
+
 Request Parse(CLI::App& app, int argc, const char* const* argv) {
   std::string sceneName = "cube", algorithmName = "velocity-verlet", camera = "corner";
   std::size_t points = 0;
@@ -205,10 +250,13 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
       ->capture_default_str();
   const Settings cube = DefaultSettings(SceneKind::Cube), rope = DefaultSettings(SceneKind::Rope),
                  cloth = DefaultSettings(SceneKind::Cloth);
-  auto* pointsOption = app.add_option(
-      "-n,--points", points,
-      Format("Points per cube edge (default %zu), along the rope (%zu) or per cloth side (%zu)",
-             cube.points, rope.points, cloth.points));
+  auto* pointsOption =
+      app.add_option(
+             "-n,--points", points,
+             Format(
+                 "Points per cube edge (default %zu), along the rope (%zu) or per cloth side (%zu)",
+                 cube.points, rope.points, cloth.points))
+          ->check(kNonNegative);
   app.add_option("-a,--algorithm", algorithmName,
                  "Integrator: euler, euler-cromer, verlet, velocity-verlet")
       ->check(CLI::IsMember({"euler", "euler-cromer", "verlet", "velocity-verlet"}))
@@ -216,30 +264,35 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   auto* dtOption = app.add_option("--dt", dt,
                                   "Time step [s] (default: automatic, at most 1 ms "
                                   "and below 40 % of the stability limit)")
-                       ->check(CLI::PositiveNumber);
+                       ->check(kFinite)
+                       ->check(kPositive);
   app.add_flag("--allow-unstable", allowUnstable,
                "Run a --dt above the algorithm's stability limit (to watch it blow up)");
   auto* stiffnessOption =
       app.add_option("-k,--stiffness", stiffness,
                      Format("Spring stiffness k [N/m] (default: cube %g, rope %g, cloth %g)",
                             cube.stiffness, rope.stiffness, cloth.stiffness))
-          ->check(CLI::PositiveNumber);
+          ->check(kFinite)
+          ->check(kPositive);
   auto* zetaOption =
       app.add_option(
              "-z,--zeta", zeta,
              Format(
                  "Spring damping as a fraction of critical (default: cube %g, rope %g, cloth %g)",
                  cube.zeta, rope.zeta, cloth.zeta))
+          ->check(kFinite)
           ->check(CLI::Range(0.0, 10.0));
   auto* timeOption =
       app.add_option("-t,--time", duration,
                      Format("Simulated time [s] (default: cube %g, rope %g, cloth %g)",
                             cube.duration, rope.duration, cloth.duration))
+          ->check(kFinite)
           ->check(CLI::Range(1e-6, 3600.0));
   auto* atOption = app.add_option("--at", at,
                                   "Simulated time of the picture [s] (default: cube "
                                   "2.5, hanging from the grab; rope 1.15; cloth 3)")
-                       ->check(CLI::NonNegativeNumber);
+                       ->check(kFinite)
+                       ->check(kNonNegative);
   app.add_option("-W,--width", width, "Image width [px]")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
@@ -249,9 +302,9 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   app.add_option("--msaa", msaa, "Anti-aliasing samples per pixel (0 or 1: off)")
       ->check(CLI::IsMember({0, 1, 2, 4, 8}))
       ->capture_default_str();
-  app.add_option("-o,--output", output,
-                 "PNG to write (default: jelly_cube.png, rope.png or "
-                 "cloth.png in the current directory)");
+  auto* outputOption = app.add_option("-o,--output", output,
+                                      "PNG to write (default: jelly_cube.png, rope.png or "
+                                      "cloth.png in the current directory)");
   auto* framesOption = app.add_option("--frames", frames,
                                       "Write a sequence of N frames evenly "
                                       "over the simulated time, <output>_0000.png ..., and with "
@@ -266,10 +319,12 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                                        "Camera azimuth [deg] around the vertical, 0 from the front "
                                        "(+z), 90 from the right (+x); "
                                        "overrides --camera")
+                            ->check(kFinite)
                             ->check(CLI::Range(-360.0, 360.0));
   auto* elevationOption =
       app.add_option("--elevation", elevation,
                      "Camera elevation [deg] above the horizon; overrides --camera")
+          ->check(kFinite)
           ->check(CLI::Range(-90.0, 90.0));
   std::string springs = "all";
   app.add_option("--springs", springs,
@@ -280,6 +335,7 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   app.add_option("--strain-scale", strainScale,
                  "Spring strain drawn fully red (stretched) or "
                  "blue (compressed)")
+      ->check(kFinite)
       ->check(CLI::Range(1e-4, 10.0))
       ->capture_default_str();
   atOption->excludes(framesOption);
@@ -315,8 +371,16 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                                        : Springs::Main;
   r.view.width = width;
   r.view.height = height;
+  if (outputOption->count() && output.empty())
+    throw UsageError("--output \"\" is empty: give the file name of the PNG to write");
   r.output = output.empty() ? fs::path(DefaultOutput(scene)) : fs::path(output);
-  RequireWritableDirectory(r.output);
+  std::vector<std::string> files;
+  if (r.frames == 0) files.push_back(r.output.string());
+  for (int i = 0; i < r.frames; ++i) files.push_back(FramePath(r.output, i));
+  if (r.frames > 0 && r.video)
+    for (const char* extension : {".mp4", ".gif"})
+      files.push_back(WithExtension(r.output, extension));
+  RequireWritable(r.output, files);
   return r;
 }
 
@@ -420,18 +484,19 @@ int Run(const Request& r, std::ostream& out, std::ostream& err) {
     simulating += SecondsSince(t0);
     view.lo.y() = std::max(0.0, view.lo.y());
   }
+  // Every frame is staged (written whole into a temporary of its own) before any is put in place:
+  // a run that fails part way removes only its temporaries, and frames that were there before
+  // stay as they were.
+  std::vector<render::StagedPng> staged;
+  staged.reserve(static_cast<std::size_t>(r.frames));
+  for (int i = 0; i < r.frames; ++i) {
+    advance(s.duration * i / (r.frames - 1));
+    staged.emplace_back(draw(view), FramePath(r.output, i));
+  }
   std::vector<std::string> written;
-  try {
-    for (int i = 0; i < r.frames; ++i) {
-      advance(s.duration * i / (r.frames - 1));
-      const std::string path = FramePath(r.output, i);
-      render::WritePng(draw(view), path);
-      written.push_back(path);
-    }
-  } catch (...) {
-    std::error_code ec;
-    for (const std::string& path : written) fs::remove(path, ec);
-    throw;
+  for (render::StagedPng& frame : staged) {
+    frame.Commit();
+    written.push_back(frame.Path());
   }
   PrintEnergies(out, "", simulation.Points().Czas(), EnergiesOf(simulation.Points()));
   out << "  wrote " << r.frames << " frames " << written.front() << " .. " << written.back()

@@ -10,8 +10,8 @@ namespace jelly {
 
 /// Runs the program as `jelly_cube argv[1..]`; the report goes to out, errors to err. Returns
 /// 0 on success, 1 when the run failed (rendering, writing, a blown-up simulation), 2 for bad
-/// options. Nothing is written unless the run succeeds: an image is saved only at the end, and a
-/// failed PNG sequence is removed again.
+/// options. Nothing is written unless the run succeeds: images go to temporaries beside their
+/// targets and are renamed into place only at the end; a failed run removes only its temporaries.
 int RunProgram(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 }  // namespace jelly

@@ -2,17 +2,27 @@
 // the image with an independent oracle, mostly where the camera's projection puts the spheres.
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "png_writer.hpp"
 #include "renderer.hpp"
 
 namespace {
@@ -317,12 +327,16 @@ TEST(Render, WritePngToAnUnwritablePathThrowsAndLeavesNoFile) {
     EXPECT_NE(std::string(e.what()).find(missingDir), std::string::npos) << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(missingDir));
-  // A directory in the way: the temporary file is written, the rename fails, both must go.
+  // A directory in the way: refused before anything is written, and no temporary beside it.
   const std::string directory = TempPath("a_directory.png");
   std::filesystem::create_directories(directory);
   EXPECT_THROW(render::WritePng(image, directory), std::runtime_error);
   EXPECT_TRUE(std::filesystem::is_directory(directory));
-  EXPECT_FALSE(std::filesystem::exists(directory + ".tmp"));
+  const std::string stem = std::filesystem::path(directory).filename().string();
+  for (const auto& entry : std::filesystem::directory_iterator(testing::TempDir())) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_FALSE(name != stem && name.rfind(stem, 0) == 0) << "left behind: " << name;
+  }
   std::filesystem::remove(directory);
 }
 
@@ -337,6 +351,179 @@ TEST(Render, RejectsBadArguments) {
   const std::string path = TempPath("broken.png");
   EXPECT_THROW(render::WritePng(broken, path), std::runtime_error);
   EXPECT_FALSE(std::filesystem::exists(path));
+}
+
+// ---- WritePng's files: whole, beside the target, never over anything but a regular file ------
+
+namespace fs = std::filesystem;
+
+// Pixels from a fixed linear congruential sequence: incompressible, so that the PNG is about as
+// large as the raw pixels (what the file size limit below needs).
+render::Image Noise(int width, int height) {
+  render::Image image{width, height, std::vector<std::uint8_t>(std::size_t(width) * height * 4)};
+  std::uint32_t x = 12345;
+  for (std::uint8_t& byte : image.rgba) byte = std::uint8_t((x = x * 1664525u + 1013904223u) >> 24);
+  return image;
+}
+
+std::string Contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void Put(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+bool IsPng(const fs::path& path, int width, int height) {
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (!png_image_begin_read_from_file(&png, path.c_str())) return false;
+  const bool size = int(png.width) == width && int(png.height) == height;
+  png_image_free(&png);
+  return size;
+}
+
+// Each test in a folder of its own, so that "nothing else is left" is a listing of it.
+class PngFiles : public testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::path(testing::TempDir()) /
+           ("pointmass_png_files_" + std::to_string(::getpid()) + "_" +
+            testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  std::set<std::string> Names() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_))
+      names.insert(entry.path().filename().string());
+    return names;
+  }
+  // WritePng must throw a message naming the path and saying `why`.
+  void ExpectRefused(const fs::path& path, const std::string& why) {
+    try {
+      render::WritePng(image_, path.string());
+      ADD_FAILURE() << "WritePng(" << path << ") was accepted";
+    } catch (const std::runtime_error& e) {
+      EXPECT_NE(std::string(e.what()).find(path.string()), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(why), std::string::npos) << e.what();
+    }
+  }
+
+  fs::path dir_;
+  const render::Image image_ = Noise(32, 16);
+};
+
+TEST_F(PngFiles, AFifoIsRefusedNeverOpenedNorReplaced) {
+  // A FIFO stands for a device here (the issue: -o /dev/full replaced the device node as root);
+  // opening it would block, so passing at all shows the writer never opens the target.
+  const fs::path fifo = dir_ / "out.png";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  ExpectRefused(fifo, "a FIFO");
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+  EXPECT_EQ(Names(), std::set<std::string>{"out.png"});
+}
+
+TEST_F(PngFiles, ASymlinkToARegularFileIsFollowedAndStays) {
+  Put(dir_ / "real.png", "an older picture");
+  fs::create_symlink("real.png", dir_ / "link.png");
+  render::WritePng(image_, (dir_ / "link.png").string());
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.png"));
+  EXPECT_EQ(fs::read_symlink(dir_ / "link.png"), fs::path("real.png"));
+  EXPECT_TRUE(IsPng(dir_ / "real.png", 32, 16));
+  EXPECT_EQ(Names(), (std::set<std::string>{"link.png", "real.png"}));
+}
+
+TEST_F(PngFiles, SymlinksToAnythingElseAreRefusedAndStay) {
+  ASSERT_EQ(mkfifo((dir_ / "fifo").c_str(), 0600), 0);
+  fs::create_directory(dir_ / "folder");
+  fs::create_symlink("fifo", dir_ / "to_fifo.png");
+  fs::create_symlink("folder", dir_ / "to_folder.png");
+  fs::create_symlink("missing.png", dir_ / "dangling.png");
+  fs::create_symlink("loop.png", dir_ / "loop.png");
+  const std::set<std::string> before = Names();
+  ExpectRefused(dir_ / "to_fifo.png", "a FIFO");
+  ExpectRefused(dir_ / "to_folder.png", "a directory");
+  ExpectRefused(dir_ / "dangling.png", "dangling");
+  ExpectRefused(dir_ / "loop.png", "symbolic link");
+  EXPECT_EQ(Names(), before);
+  for (const char* link : {"to_fifo.png", "to_folder.png", "dangling.png", "loop.png"})
+    EXPECT_TRUE(fs::is_symlink(dir_ / link)) << link;
+  EXPECT_FALSE(fs::exists(dir_ / "missing.png"));
+  EXPECT_TRUE(fs::is_empty(dir_ / "folder"));
+}
+
+TEST_F(PngFiles, AUsersOwnTmpFileIsLeftAlone) {
+  // The old writer wrote out.png.tmp and renamed it: the user's file of that name was lost.
+  Put(dir_ / "out.png.tmp", "the user's own notes");
+  render::WritePng(image_, (dir_ / "out.png").string());
+  EXPECT_EQ(Contents(dir_ / "out.png.tmp"), "the user's own notes");
+  EXPECT_TRUE(IsPng(dir_ / "out.png", 32, 16));
+  EXPECT_EQ(Names(), (std::set<std::string>{"out.png", "out.png.tmp"}));
+}
+
+TEST_F(PngFiles, AFailedWriteKeepsTheOldFileAndRemovesOnlyItsOwnTemporary) {
+  // The write fails part way (a file size limit, as a full disk would): the earlier out.png and
+  // the user's out.png.tmp stay as they were, and the writer's own temporary is gone.
+  Put(dir_ / "out.png", "the earlier picture");
+  Put(dir_ / "out.png.tmp", "the user's own notes");
+  const render::Image big = Noise(128, 128);  // ~64 KiB of incompressible pixels
+  rlimit saved{};
+  ASSERT_EQ(getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit small = saved;
+  small.rlim_cur = 4096;
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // EFBIG instead of the signal
+  ASSERT_EQ(setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool threw = false;
+  try {
+    render::WritePng(big, (dir_ / "out.png").string());
+  } catch (const std::runtime_error& e) {
+    threw = true;
+    EXPECT_NE(std::string(e.what()).find("out.png"), std::string::npos) << e.what();
+  }
+  setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
+  EXPECT_TRUE(threw);
+  EXPECT_EQ(Contents(dir_ / "out.png"), "the earlier picture");
+  EXPECT_EQ(Contents(dir_ / "out.png.tmp"), "the user's own notes");
+  EXPECT_EQ(Names(), (std::set<std::string>{"out.png", "out.png.tmp"}));
+}
+
+TEST_F(PngFiles, StagedFramesReplaceNothingUntilCommitted) {
+  // A sequence stages every frame before it commits any: dropping the staged frames (a failure
+  // part way) leaves the frames that were there as they were.
+  Put(dir_ / "seq_0000.png", "frame 0 of an earlier run");
+  {
+    std::vector<render::StagedPng> staged;
+    staged.emplace_back(image_, (dir_ / "seq_0000.png").string());
+    staged.emplace_back(image_, (dir_ / "seq_0001.png").string());
+    EXPECT_EQ(Names().size(), 3u);  // the earlier frame and two temporaries
+    EXPECT_EQ(Contents(dir_ / "seq_0000.png"), "frame 0 of an earlier run");
+  }
+  EXPECT_EQ(Names(), std::set<std::string>{"seq_0000.png"});
+  EXPECT_EQ(Contents(dir_ / "seq_0000.png"), "frame 0 of an earlier run");
+  std::vector<render::StagedPng> staged;
+  for (const char* name : {"seq_0000.png", "seq_0001.png"})
+    staged.emplace_back(image_, (dir_ / name).string());
+  for (render::StagedPng& frame : staged) frame.Commit();
+  EXPECT_TRUE(IsPng(dir_ / "seq_0000.png", 32, 16));
+  EXPECT_TRUE(IsPng(dir_ / "seq_0001.png", 32, 16));
+  EXPECT_EQ(Names(), (std::set<std::string>{"seq_0000.png", "seq_0001.png"}));
+}
+
+TEST_F(PngFiles, TemporariesAreCreatedExclusivelyBesideTheTarget) {
+  // Two staged files for one target get two names, each new, in the target's folder.
+  render::StagedFile a((dir_ / "out.png").string()), b((dir_ / "out.png").string());
+  EXPECT_NE(a.Temporary(), b.Temporary());
+  EXPECT_EQ(fs::path(a.Temporary()).parent_path(), dir_);
+  EXPECT_EQ(fs::path(a.Temporary()).filename().string().rfind("out.png.", 0), 0u);
+  EXPECT_EQ(Names().size(), 2u);
+  a.Commit();
+  EXPECT_EQ(Names().size(), 2u);  // out.png and b's temporary
+  EXPECT_TRUE(fs::exists(dir_ / "out.png"));
 }
 
 }  // namespace

@@ -88,8 +88,10 @@ class Renderer {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Writes image as an 8-bit RGBA PNG tagged sRGB, through path + ".tmp" renamed to path at the
-/// end, so that a failure leaves neither a partial file nor the temporary one.
+/// Writes image as an 8-bit RGBA PNG tagged sRGB through a temporary created exclusively beside
+/// path and renamed over it once complete (render::StagedPng, png_writer.hpp): a failure leaves
+/// whatever was at path as it was, and no temporary. Refuses a path that is not a regular file
+/// (a directory, device, FIFO, socket; a symbolic link is followed to a regular file only).
 /// Throws std::runtime_error naming the path on any failure (or on an inconsistent image).
 void WritePng(const Image& image, const std::string& path);
 

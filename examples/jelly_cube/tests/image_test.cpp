@@ -3,10 +3,15 @@
 // and frames at different times differ. No pixel hashes: Mesa builds differ in their rounding.
 #include <gtest/gtest.h>
 #include <png.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -84,9 +89,33 @@ class Picture : public testing::Test {
     return RunProgram(static_cast<int>(argv.size()), argv.data(), out_, err_);
   }
 
+  std::set<std::string> Names() const {
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir_))
+      names.insert(entry.path().filename().string());
+    return names;
+  }
+
   fs::path dir_;
   std::ostringstream out_, err_;
 };
+
+std::string Contents(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+void Put(const fs::path& path, const std::string& text) {
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+// A quick, small picture run: 0.1 s simulated, 64 x 36 pixels.
+const std::vector<std::string> kQuick = {"-W", "64", "-H", "36", "--time", "0.1", "--at", "0.1"};
+
+std::vector<std::string> Quick(std::vector<std::string> args) {
+  args.insert(args.end(), kQuick.begin(), kQuick.end());
+  return args;
+}
 
 TEST_F(Picture, SmallFrameShowsTheCube) {
   const fs::path png = dir_ / "cube.png";
@@ -135,6 +164,102 @@ TEST_F(Picture, BlownUpRunWritesNothing) {
                  "-H", "36", "-o", png.string()}),
             1);
   EXPECT_NE(err_.str().find("blew up"), std::string::npos) << err_.str();
+  EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// ---- Where the files go: never over anything but a regular file, never a file of the user's ---
+
+TEST_F(Picture, AFifoAsOutputIsRefusedBeforeSimulating) {
+  // The issue: -o /dev/full, run as root, replaced the device node with a PNG and said "wrote".
+  // A FIFO stands for the device; the program must leave it be and say so before any work.
+  const fs::path fifo = dir_ / "out.png";
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_EQ(Run(Quick({"-o", fifo.string()})), 2);
+  EXPECT_NE(err_.str().find("--output " + fifo.string() + ": it is a FIFO"), std::string::npos)
+      << err_.str();
+  EXPECT_EQ(out_.str(), "");  // nothing simulated
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(fifo)));
+  EXPECT_EQ(Names(), std::set<std::string>{"out.png"});
+  // The same for a frame of a sequence, and through a symbolic link.
+  fs::create_symlink("out.png", dir_ / "seq_0001.png");
+  EXPECT_EQ(Run({"--frames", "3", "--no-video", "--time", "0.1", "-W", "64", "-H", "36", "-o",
+                 (dir_ / "seq.png").string()}),
+            2);
+  EXPECT_NE(err_.str().find("seq_0001.png: it is a symbolic link to"), std::string::npos)
+      << err_.str();
+  EXPECT_EQ(out_.str(), "");
+  EXPECT_EQ(Names(), (std::set<std::string>{"out.png", "seq_0001.png"}));
+  // And for the video of a sequence, refused before ffmpeg is looked for.
+  ASSERT_EQ(mkfifo((dir_ / "clip.mp4").c_str(), 0600), 0);
+  EXPECT_EQ(Run({"--frames", "3", "--time", "0.1", "-W", "64", "-H", "36", "-o",
+                 (dir_ / "clip.png").string()}),
+            2);
+  EXPECT_NE(err_.str().find("clip.mp4: it is a FIFO"), std::string::npos) << err_.str();
+  EXPECT_TRUE(fs::is_fifo(fs::symlink_status(dir_ / "clip.mp4")));
+  EXPECT_EQ(Names(), (std::set<std::string>{"clip.mp4", "out.png", "seq_0001.png"}));
+}
+
+TEST_F(Picture, AnOutputLinkedToARegularFileIsWrittenThroughTheLink) {
+  Put(dir_ / "real.png", "an older picture");
+  fs::create_symlink("real.png", dir_ / "link.png");
+  ASSERT_EQ(Run(Quick({"-o", (dir_ / "link.png").string()})), 0) << err_.str();
+  EXPECT_TRUE(fs::is_symlink(dir_ / "link.png"));
+  EXPECT_EQ(ReadPng(dir_ / "real.png").width, 64);
+  EXPECT_EQ(Names(), (std::set<std::string>{"link.png", "real.png"}));
+}
+
+TEST_F(Picture, AUsersOwnTmpFileBesideTheOutputIsLeftAlone) {
+  Put(dir_ / "cube.png.tmp", "the user's own notes");
+  ASSERT_EQ(Run(Quick({"-o", (dir_ / "cube.png").string()})), 0) << err_.str();
+  EXPECT_EQ(Contents(dir_ / "cube.png.tmp"), "the user's own notes");
+  EXPECT_EQ(ReadPng(dir_ / "cube.png").width, 64);
+  EXPECT_EQ(Names(), (std::set<std::string>{"cube.png", "cube.png.tmp"}));
+}
+
+TEST_F(Picture, VideosLeaveAUsersOwnTmpFilesAlone) {
+  // ffmpeg writes into a temporary of the program's own, not <output>.mp4.tmp.
+  if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) GTEST_SKIP() << "no ffmpeg on PATH";
+  Put(dir_ / "clip.mp4.tmp", "the user's own mp4 notes");
+  Put(dir_ / "clip.gif.tmp", "the user's own gif notes");
+  ASSERT_EQ(Run({"--frames", "3", "--time", "0.1", "-W", "64", "-H", "36", "-o",
+                 (dir_ / "clip.png").string()}),
+            0)
+      << err_.str();
+  EXPECT_EQ(Contents(dir_ / "clip.mp4.tmp"), "the user's own mp4 notes");
+  EXPECT_EQ(Contents(dir_ / "clip.gif.tmp"), "the user's own gif notes");
+  EXPECT_GT(fs::file_size(dir_ / "clip.mp4"), 0u);
+  EXPECT_GT(fs::file_size(dir_ / "clip.gif"), 0u);
+  EXPECT_EQ(Names(), (std::set<std::string>{"clip.gif", "clip.gif.tmp", "clip.mp4", "clip.mp4.tmp",
+                                            "clip_0000.png", "clip_0001.png", "clip_0002.png"}));
+}
+
+TEST_F(Picture, AFailedSequenceKeepsTheFramesThatWereThere) {
+  // The issue: a failed --frames run deleted the frames it had written over, earlier runs' ones.
+  // Here the run blows up after its first frames; every file that was there stays as it was.
+  Put(dir_ / "seq_0000.png", "frame 0 of an earlier run");
+  Put(dir_ / "seq_0003.png", "frame 3 of an earlier run");
+  Put(dir_ / "seq.png.tmp", "the user's own notes");
+  EXPECT_EQ(
+      Run({"--frames", "5", "-a", "euler", "--zeta", "0.05", "--dt", "0.004", "--allow-unstable",
+           "-W", "64", "-H", "36", "--no-video", "-o", (dir_ / "seq.png").string()}),
+      1);
+  EXPECT_NE(err_.str().find("blew up"), std::string::npos) << err_.str();
+  EXPECT_EQ(Contents(dir_ / "seq_0000.png"), "frame 0 of an earlier run");
+  EXPECT_EQ(Contents(dir_ / "seq_0003.png"), "frame 3 of an earlier run");
+  EXPECT_EQ(Contents(dir_ / "seq.png.tmp"), "the user's own notes");
+  EXPECT_EQ(Names(), (std::set<std::string>{"seq.png.tmp", "seq_0000.png", "seq_0003.png"}));
+}
+
+TEST_F(Picture, AnEmptyOutputIsRefused) {
+  // -o "" once meant the default name in the current directory; run here, so that a regression
+  // writes into this test's folder and the check below sees it.
+  const fs::path previous = fs::current_path();
+  fs::current_path(dir_);
+  const int status = Run(Quick({"-o", ""}));
+  fs::current_path(previous);
+  EXPECT_EQ(status, 2);
+  EXPECT_NE(err_.str().find("--output \"\" is empty"), std::string::npos) << err_.str();
+  EXPECT_EQ(out_.str(), "");
   EXPECT_TRUE(fs::is_empty(dir_));
 }
 
