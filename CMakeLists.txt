@@ -15,6 +15,15 @@ target_include_directories(pointmass INTERFACE
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pointmass INTERFACE Eigen3::Eigen)
 
+# The determinism mode (docs/determinism.md): the same bits from every build of a scene. Given to
+# every consumer of the target: the macro, and no contraction of a * b + c into an FMA.
+option(POINTMASS_DETERMINISTIC "Same bits across compilers' flag sets and CPUs (docs/determinism.md)" OFF)
+if(POINTMASS_DETERMINISTIC)
+  target_compile_definitions(pointmass INTERFACE POINTMASS_DETERMINISTIC)
+  target_compile_options(pointmass INTERFACE
+    $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>,$<CXX_COMPILER_ID:AppleClang>>:-ffp-contract=off>)
+endif()
+
 option(POINTMASS_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(POINTMASS_BUILD_EXAMPLES "Build the examples (the jelly cube needs OSMesa and libpng)" ${PROJECT_IS_TOP_LEVEL})
 option(POINTMASS_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
@@ -41,6 +50,11 @@ endif()
 if(POINTMASS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# fuzz/: the replay of the committed fuzz inputs is a test; the libFuzzer harness is opt-in.
+option(POINTMASS_BUILD_FUZZERS "Build the libFuzzer harness (clang with -fsanitize=fuzzer)" OFF)
+if(POINTMASS_BUILD_TESTS OR POINTMASS_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 if(POINTMASS_BUILD_EXAMPLES)
   add_subdirectory(examples)

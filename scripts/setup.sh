@@ -13,6 +13,7 @@ packages=(
   libboost-dev libbullet-dev       # peers measured by the speed benchmark
   python3-matplotlib               # plots of the benchmarks (runs with /usr/bin/python3)
   clang-format                     # the format check of CI (scripts/check_format.sh)
+  clang-14 libclang-rt-14-dev      # libFuzzer, ASan and UBSan of the fuzz harness (scripts/fuzz.sh)
   ffmpeg                           # MP4 and GIF from --frames sequences
 )
 

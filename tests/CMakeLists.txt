@@ -13,7 +13,7 @@ add_executable(pointmass_tests
   integrators_test.cpp forces_test.cpp point_mass_test.cpp point_set_test.cpp pins_test.cpp
   contact_test.cpp stability_test.cpp
   spring_layout_test.cpp determinism_test.cpp conservation_test.cpp validation_test.cpp
-  scenes_test.cpp energy_ledger_test.cpp)
+  scenes_test.cpp energy_ledger_test.cpp snapshot_test.cpp)
 set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 target_link_libraries(pointmass_tests PRIVATE pointmass_test_support)
 pointmass_strict_warnings(pointmass_tests)
@@ -43,3 +43,27 @@ target_link_libraries(fast_math_test PRIVATE pointmass_test_support)
 target_compile_options(fast_math_test PRIVATE -ffast-math)
 pointmass_strict_warnings(fast_math_test)
 gtest_discover_tests(fast_math_test)
+
+# Concurrency (docs/thread_safety.md): const queries from several threads, sets stepped on several
+# threads, user callbacks under the pool. Its own executable, so that the tsan preset builds only
+# it and threaded_tests (below) and runs them under ThreadSanitizer.
+find_package(Threads REQUIRED)
+add_executable(concurrency_test concurrency_test.cpp)
+target_link_libraries(concurrency_test PRIVATE pointmass_test_support Threads::Threads)
+target_compile_definitions(concurrency_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+pointmass_strict_warnings(concurrency_test)
+gtest_discover_tests(concurrency_test DISCOVERY_TIMEOUT 60)
+
+# Under ThreadSanitizer (preset tsan) the threaded tests of pointmass_tests, determinism_test.cpp
+# (ThreadTest: 1, 2 and 3 threads give the same bits), in an executable of their own: building
+# the whole suite with -fsanitize=thread would take most of CI's time for tests the preset
+# does not run.
+# allocation_test replaces malloc and pthread_create, which ThreadSanitizer's runtime intercepts:
+# built so, it crashes when its tests are listed, so a plain build of everything leaves it out.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
+  add_executable(threaded_tests determinism_test.cpp)
+  target_link_libraries(threaded_tests PRIVATE pointmass_test_support)
+  pointmass_strict_warnings(threaded_tests)
+  gtest_discover_tests(threaded_tests TEST_PREFIX "threaded." DISCOVERY_TIMEOUT 60)
+  set_target_properties(allocation_test PROPERTIES EXCLUDE_FROM_ALL ON)
+endif()

@@ -130,17 +130,21 @@ void ExpectSameSet(Set<T> a, Set<T> b) {
 
 #if POINTMASS_HAS_EXCEPTIONS
 TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
-  // Every allocation that DodajPunkty, DodajPunkt and DodajSprezyne make is failed in turn: the
-  // call throws std::bad_alloc and leaves the set exactly as it was, until one is past the call's
-  // last allocation and the call succeeds.
+  // Every allocation that DodajPunkty, DodajPunkt, DodajSprezyne and PrzywrocStan make is failed
+  // in turn: the call throws std::bad_alloc and leaves the set exactly as it was, until one is
+  // past the call's last allocation and the call succeeds.
   using T = TypeParam;
   if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns malloc";
   const Set<T> start = BusyCube<T>(3);
   const TMacierz<T, 3> r = start.Polozenia().leftCols(4) * T(1.5), v = r;
+  Set<T> other = BusyCube<T>(2);
+  other.Krok(SafeStep(other), Algorytm::VelocityVerlet);
+  const std::vector<std::uint8_t> snapshot = other.ZapiszStan();
   const std::function<void(Set<T>&)> calls[] = {
       [&](Set<T>& s) { s.DodajPunkty(TWiersz<T>::Constant(4, T(0.1)), r, v); },
       [&](Set<T>& s) { s.DodajPunkt(T(0.1), Vector<T>(T(0), T(3), T(0))); },
-      [&](Set<T>& s) { s.DodajSprezyne(0, 26, T(10), T(0.1), T(4)); }};
+      [&](Set<T>& s) { s.DodajSprezyne(0, 26, T(10), T(0.1), T(4)); },
+      [&](Set<T>& s) { s.PrzywrocStan(snapshot); }};
   for (const auto& call : calls) {
     long failed = 0;
     for (long n = 1;; ++n) {

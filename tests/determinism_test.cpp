@@ -3,10 +3,13 @@
 // (detail/reference_sweep.hpp) gives the fast sweep's motion, to rounding, for every scene and
 // every force.
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
+#include <type_traits>
 
 #include "test_support.hpp"
 
@@ -165,6 +168,170 @@ TEST(ReferenceSweep, GivesTheFastSweepsMotionForEverySceneAndForce) {
       EXPECT_GT((fast.Polozenia() - scene.Polozenia()).cwiseAbs().maxCoeff(), 1e-4);  // it moved
     }
   }
+}
+
+// ---- The state hash (SkrotStanu, detail/hash.hpp) and the determinism mode's sqrt ----------
+
+TEST(StateHash, IsFnv1aOverBytes) {
+  // The published 64-bit FNV-1a test vectors.
+  const auto hash = [](const std::string& bytes) {
+    detail::TSkrot skrot;
+    skrot.DodajBajty(bytes.data(), bytes.size());
+    return skrot.Wartosc();
+  };
+  EXPECT_EQ(hash(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(hash("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(hash("foobar"), 0x85944171f73967e8ull);
+  // Numbers go in least significant byte first, whatever the machine's byte order.
+  detail::TSkrot number, bytes;
+  number.DodajLiczbe(1.0);  // 0x3ff0000000000000
+  const unsigned char little[8] = {0, 0, 0, 0, 0, 0, 0xf0, 0x3f};
+  bytes.DodajBajty(little, 8);
+  EXPECT_EQ(number.Wartosc(), bytes.Wartosc());
+}
+
+template <typename T>
+std::uint64_t HashOf(T x) {
+  detail::TSkrot skrot;
+  skrot.DodajLiczbe(x);
+  return skrot.Wartosc();
+}
+
+template <typename T>
+T WithBits(std::uint64_t bits) {
+  T x;
+  if constexpr (sizeof(T) == 4) {
+    const std::uint32_t b = std::uint32_t(bits);
+    std::memcpy(&x, &b, sizeof x);
+  } else {
+    std::memcpy(&x, &bits, sizeof x);
+  }
+  return x;
+}
+
+TYPED_TEST(ThreadTest, StateHashTellsSignedZerosApartAndNansAlike) {
+  using T = TypeParam;
+  EXPECT_NE(HashOf(T(0)), HashOf(-T(0)));
+  // Quiet and signalling NaNs, either sign, any payload: one hash.
+  const bool single = sizeof(T) == 4;
+  const std::uint64_t nans[] = {
+      single ? 0x7fc00000u : 0x7ff8000000000000ull, single ? 0xffc00000u : 0xfff8000000000000ull,
+      single ? 0x7f800001u : 0x7ff0000000000001ull, single ? 0xffbfffffu : 0xfff7ffffffffffffull};
+  for (std::uint64_t bits : nans) {
+    EXPECT_TRUE(std::isnan(WithBits<T>(bits)));
+    EXPECT_EQ(HashOf(WithBits<T>(bits)), HashOf(WithBits<T>(nans[0]))) << std::hex << bits;
+  }
+  EXPECT_NE(HashOf(std::numeric_limits<T>::infinity()), HashOf(WithBits<T>(nans[0])));
+  EXPECT_NE(HashOf(std::numeric_limits<T>::infinity()),
+            HashOf(-std::numeric_limits<T>::infinity()));
+}
+
+/// The set with one bit of coordinate d of point i's position (or velocity) flipped; the other
+/// set gets the same edit with the value unchanged, so that the two differ in that bit only.
+template <typename T>
+void FlipBit(Set<T>& set, Set<T>& same, std::size_t i, int d, int bit, bool velocity) {
+  Vector<T> x = velocity ? set.Predkosc(i) : set.Polozenie(i);
+  if (velocity) {
+    same.UstawPredkosc(i, x);
+  } else {
+    same.UstawPolozenie(i, x);
+  }
+  using Bits = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
+  Bits bits;
+  std::memcpy(&bits, &x(d), sizeof bits);
+  bits ^= Bits(1) << bit;
+  std::memcpy(&x(d), &bits, sizeof bits);
+  if (velocity) {
+    set.UstawPredkosc(i, x);
+  } else {
+    set.UstawPolozenie(i, x);
+  }
+}
+
+TYPED_TEST(ThreadTest, StateHashIsEqualForEqualSetsAndChangesWithOneBit) {
+  using T = TypeParam;
+  sceny::TUstawieniaKostki<T> settings;
+  settings.liczbaNaKrawedz = 5;
+  settings.predkosc = Vec<T, 3>(T(0.2), T(-0.4), T(0.1));
+  const auto build = [&] {
+    Set<T> set = sceny::Kostka(settings);
+    set.UstawGrawitacje(Vec<T, 3>(0, T(-9.81), 0));
+    set.DodajPlaszczyzne(TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.55), 0)});
+    return set;
+  };
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
+    Set<T> a = build(), b = build();
+    EXPECT_EQ(a.SkrotStanu(), b.SkrotStanu());
+    const std::uint64_t built = a.SkrotStanu();
+    const T dt = a.MaksymalnyStabilnyKrokBezTlumienia() / T(10);
+    for (int s = 0; s < 30; ++s) {
+      a.Krok(dt, algorithm);
+      b.Krok(dt, algorithm);
+    }
+    EXPECT_EQ(a.SkrotStanu(), b.SkrotStanu());
+    EXPECT_EQ(a.SkrotStanu(), Set<T>(a).SkrotStanu());  // a copy
+    EXPECT_NE(a.SkrotStanu(), built);
+    // One bit of one coordinate: the lowest and the highest bit of the mantissa, the sign.
+    const int mantissa = std::numeric_limits<T>::digits - 1;
+    for (const bool velocity : {false, true})
+      for (const int bit : {0, mantissa - 1, 8 * int(sizeof(T)) - 1}) {
+        Set<T> flipped = a, same = a;
+        FlipBit(flipped, same, 17, int(bit % 3), bit, velocity);
+        EXPECT_NE(flipped.SkrotStanu(), same.SkrotStanu())
+            << (velocity ? "velocity" : "position") << " bit " << bit;
+      }
+    // Time and step number are part of the state.
+    Set<T> later = a, other = a;
+    later.Krok(dt, algorithm);
+    other.Krok(dt, algorithm);
+    EXPECT_EQ(later.SkrotStanu(), other.SkrotStanu());
+    EXPECT_NE(later.SkrotStanu(), a.SkrotStanu());
+  }
+}
+
+TYPED_TEST(ThreadTest, StateHashIsTheSameOnOneAndTwoThreads) {
+  using T = TypeParam;
+  // Above the size where the set starts using its threads (detail/partition.hpp).
+  sceny::TUstawieniaKostki<T> settings;
+  settings.liczbaNaKrawedz = 14;
+  Set<T> scene = sceny::Kostka(settings);
+  scene.UstawGrawitacje(Vec<T, 3>(0, T(-9.81), 0));
+  scene.DodajPlaszczyzne(TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.5002), 0)});
+  for (std::size_t i = 0; i < scene.LiczbaPunktow(); ++i)
+    scene.UstawPredkosc(i, Vector<T>(scene.Polozenie(i).y(), T(-1), -scene.Polozenie(i).x()));
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
+    Set<T> one = scene, two = scene;
+    two.UstawLiczbeWatkow(2);
+    const T dt = scene.MaksymalnyStabilnyKrokBezTlumienia() / T(10);
+    std::size_t contacts = 0;
+    for (int s = 0; s < 20; ++s) {
+      one.Krok(dt, algorithm);
+      two.Krok(dt, algorithm);
+      contacts += one.LiczbaKontaktow();
+    }
+    EXPECT_GT(contacts, 0u);
+    EXPECT_EQ(one.SkrotStanu(), two.SkrotStanu());
+  }
+}
+
+TYPED_TEST(ThreadTest, ExactSquareRootsAreStdSqrtBitForBit) {
+  using T = TypeParam;
+  // 37 values: whole vectors of every width and a scalar tail.
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> exponent(-40, 40);
+  T x[37], expected[37];
+  for (std::size_t i = 0; i < 37; ++i) x[i] = T(std::pow(2.0, exponent(random)));
+  x[0] = T(0);
+  x[1] = std::numeric_limits<T>::min();
+  x[2] = std::numeric_limits<T>::denorm_min();
+  x[3] = std::numeric_limits<T>::max();
+  x[4] = std::numeric_limits<T>::infinity();
+  x[5] = T(2);
+  for (std::size_t i = 0; i < 37; ++i) expected[i] = std::sqrt(x[i]);
+  detail::PierwiastkiDokladne<37>(x);
+  EXPECT_EQ(std::memcmp(x, expected, sizeof x), 0);
 }
 
 }  // namespace determinism_test

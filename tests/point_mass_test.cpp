@@ -1,4 +1,6 @@
 // TPunktMaterialny against closed forms: free fall (eqs. 7-8) and the instants of its velocity.
+#include <vector>
+
 #include "test_support.hpp"
 
 namespace point_mass_test {
@@ -95,6 +97,29 @@ TYPED_TEST(PointMassTest, TimeCorrectedVerletStaysExactWhenDtChanges) {
   const V expected = this->r0 + this->v0 * t + this->g * (t * t / T(2));
   EXPECT_LE((p.Polozenie() - expected).norm(),
             pointmass_test::VerletRounding(60, expected.norm() + T(1)));
+}
+
+TYPED_TEST(PointMassTest, VerletKeepsTheVelocityThroughStepsBelowThePositionsResolution) {
+  // A step of 1e-17 s moves a point at 10 m by less than one ulp: the difference of positions
+  // keeps no bits of v. Verlet must still come out of such steps (first, or between ordinary
+  // ones, one or several in a row) on the closed form of free fall; the least subnormal step
+  // must not give NaN.
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  const T tiny = T(1e-17), least = std::numeric_limits<T>::denorm_min(), step = this->dt;
+  for (const auto& sequence :
+       {std::vector<T>{step, tiny, step, least, step, tiny, tiny, step},
+        std::vector<T>{least, step, least, least, tiny, step, tiny, tiny, step}}) {
+    typename TestFixture::Point p(this->mass, this->r0, this->v0);
+    for (T h : sequence) {
+      p.PrzygotujRuch(V(this->mass * this->g), h, Algorytm::Verlet);
+      p.WykonajRuch();
+    }
+    const T t = p.Czas();
+    const V force = this->mass * this->g;
+    this->ExpectNear(p.PredkoscWChwili(force), this->v0 + this->g * t, p.Polozenie().norm() / step);
+    this->ExpectNear(p.Polozenie(), this->r0 + this->v0 * t + this->g * (t * t / T(2)));
+  }
 }
 
 TYPED_TEST(PointMassTest, PrepareDoesNotChangeTheCommittedState) {

@@ -65,6 +65,25 @@ TYPED_TEST(PointSetTest, VerletStaysExactForFreeFallWithChangingDt) {
             pointmass_test::VerletRounding(80, expected.norm() + T(1)));
 }
 
+TYPED_TEST(PointSetTest, VerletKeepsTheVelocityThroughStepsBelowThePositionsResolution) {
+  // As for the single point: steps that move no position by a whole ulp, first or between
+  // ordinary ones, one or several in a row, leave Verlet on the closed form of free fall.
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  const T tiny = T(1e-17), least = std::numeric_limits<T>::denorm_min(), step = this->dt;
+  for (const auto& sequence :
+       {std::vector<T>{step, tiny, step, least, step, tiny, tiny, step},
+        std::vector<T>{least, step, least, least, tiny, step, tiny, tiny, step}}) {
+    auto set = this->FallingPair();
+    const V r0 = set.Polozenie(0), v0 = set.Predkosc(0);
+    for (T h : sequence) set.Krok(h, Algorytm::Verlet);
+    const T t = set.Czas();
+    const V r = r0 + v0 * t + this->g * (t * t / T(2)), v = v0 + this->g * t;
+    EXPECT_LE((set.Polozenie(0) - r).norm(), this->Tolerance(r, 64));
+    EXPECT_LE((set.Predkosc(0) - v).norm(), this->Tolerance(r, 64) / step);
+  }
+}
+
 TYPED_TEST(PointSetTest, TwoPhaseStepEqualsKrokAndPrepareChangesNothing) {
   auto a = this->FallingPair(), b = this->FallingPair();
   for (Algorytm algorithm : WszystkieAlgorytmy) {

@@ -55,12 +55,15 @@ void VerletPoczatek(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v
   rPoprzednie = r - v * dt + a * (dt * dt / T(2));
 }
 
-/// Verlet's velocity over the step it has just taken, v(t + dt/2) = (r(t+dt) - r(t)) / dt: exact
-/// to second order at the half step, and the velocity the rest of the step starts from.
-template <typename R, typename RN, typename VP, typename T>
-void VerletPredkoscPolKroku(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RN>& rNastepne,
-                            T dt, Eigen::MatrixBase<VP>& vPol) {
-  vPol = (rNastepne - r) / dt;
+/// Verlet's velocity over the step it takes, v(t + dt/2) = (r(t+dt) - r(t)) / dt, written with
+/// eq. (15) substituted: (r(t) - r(t-dtPoprzedni)) / dtPoprzedni + a(t) (dt + dtPoprzedni)/2.
+/// The same number without the difference of two positions, which keeps no bits of the motion
+/// when dt is far below the positions' resolution (1e-17 s at 1 m: v would read 0).
+template <typename R, typename RP, typename A, typename VP, typename T>
+void VerletPredkoscPolKroku(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<RP>& rPoprzednie,
+                            const Eigen::MatrixBase<A>& a, T dt, T dtPoprzedni,
+                            Eigen::MatrixBase<VP>& vPol) {
+  vPol = (r - rPoprzednie) / dtPoprzedni + a * ((dt + dtPoprzedni) / T(2));
 }
 
 /// Half kick of velocity Verlet: v(t + dt/2) = v(t) + a(t) dt/2 (and the closing half kick

@@ -12,6 +12,7 @@
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/finite.hpp"
+#include "detail/validation.hpp"
 
 namespace pointmass {
 
@@ -39,6 +40,52 @@ class TPrzypiecia {
     std::vector<std::size_t> indeksy;
     for (const Przypiecie& p : lista_) indeksy.push_back(p.indeks);
     return indeksy;
+  }
+
+  /// A pin as a snapshot keeps it: the point, whether it follows a path (the path is code: a
+  /// restored set takes its own path of that point), and its fixed position.
+  struct TZapisPrzypiecia {
+    std::size_t indeks = 0;
+    bool sciezka = false;
+    Wektor polozenie = Wektor::Zero();
+
+    /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+    template <typename A, typename Ja>
+    static void Pola(A& a, Ja& ja) {
+      a(ja.indeks);
+      a(ja.sciezka);
+      a(ja.polozenie);
+    }
+  };
+  std::vector<TZapisPrzypiecia> Zapis() const {
+    std::vector<TZapisPrzypiecia> zapis;
+    for (const Przypiecie& p : lista_) zapis.push_back({p.indeks, bool(p.sciezka), p.polozenie});
+    return zapis;
+  }
+  /// Replaces the pins by those of zapis over n points, each path taken from `obecne` (the set
+  /// being restored): false after reporting a bad index, a repeated point, a non-finite position,
+  /// or a path that `obecne` does not have.
+  bool Odtworz(const char* gdzie, const std::vector<TZapisPrzypiecia>& zapis, std::size_t n,
+               const TPrzypiecia& obecne) {
+    lista_.clear();
+    przypiety_.assign(n, 0);
+    for (const TZapisPrzypiecia& z : zapis) {
+      if (!detail::WymagajIndeksu(gdzie, "pin", z.indeks, n) ||
+          !detail::WymagajSkonczonej(gdzie, "pin position", z.polozenie))
+        return false;
+      if (przypiety_[z.indeks]) return detail::Odrzucono(gdzie, "pin", z.indeks, "is pinned twice");
+      Sciezka sciezka;
+      if (z.sciezka) {
+        for (const Przypiecie& p : obecne.lista_)
+          if (p.indeks == z.indeks && p.sciezka) sciezka = p.sciezka;
+        if (!sciezka)
+          return detail::Odrzucono(gdzie, "pin", z.indeks,
+                                   "follows a path in the snapshot, and this set has none for it "
+                                   "(paths are code: pin the point on its path first)");
+      }
+      Przypnij(z.indeks, std::move(sciezka), z.polozenie);
+    }
+    return true;
   }
 
   /// Pins point i at `polozenie`, or on sciezka when it is set (replacing an earlier pin of i).

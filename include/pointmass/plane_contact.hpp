@@ -22,6 +22,15 @@ struct TPlaszczyzna {
   T restytucja = T(0.3);  ///< Coefficient of restitution e in [0, 1]: -v_n after / v_n before.
   T tarcie = T(0.5);      ///< Coulomb friction coefficient mu >= 0.
 
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.punkt);
+    a(ja.normalna);
+    a(ja.restytucja);
+    a(ja.tarcie);
+  }
+
   /// Its parameters at the boundary: false after reporting the bad one.
   bool Sprawdz(const char* gdzie) const {
     return detail::WymagajSkonczonej(gdzie, "punkt", punkt) &&

@@ -86,7 +86,8 @@ class TPunktMaterialny {
     polozenie = nastepnePolozenie;
     predkosc = nastepnaPredkosc;
     predkoscPolKroku = CzyDrugiegoRzedu(przygotowanyAlgorytm);
-    historiaVerleta = przygotowanyAlgorytm == Algorytm::Verlet;
+    historiaVerleta = przygotowanyAlgorytm == Algorytm::Verlet &&
+                      kroki::ZostawiaHistorieVerleta(przygotowanyKrok, krokHistorii);
     krokPoprzedni = przygotowanyKrok;
     czas += przygotowanyKrok;
     przygotowanyKrok = T(0);
@@ -165,7 +166,7 @@ class TPunktMaterialny {
         polozenie, v, poprzedniePolozenie, nastepnePolozenie, nastepnaPredkosc, schowek};
     kroki::OtworzDrugiegoRzedu(
         algorytm, stan, przyspieszenie, przyspieszenie, krokCzasowy, krokPoprzedni, historiaVerleta,
-        [](Wektor&) {}, [] {});
+        [](Wektor&, Wektor&) {}, [] {});
   }
 
   // The article's Listing 1.
@@ -179,6 +180,7 @@ class TPunktMaterialny {
   // Beyond the article: what a correct Verlet and honest instants need.
   T czas = T(0);              ///< [s].
   T krokPoprzedni = T(0);     ///< Last committed dt [s].
+  T krokHistorii = T(0);      ///< dt of the step that made Verlet's last history [s].
   T przygotowanyKrok = T(0);  ///< dt of the prepared step, 0 when none [s].
   Algorytm przygotowanyAlgorytm = Algorytm::EulerCromer;
   bool predkoscPolKroku = false;  ///< predkosc is v(t - dt/2).

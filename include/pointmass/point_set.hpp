@@ -22,6 +22,7 @@
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/set_points.hpp"
+#include "detail/snapshot.hpp"
 #include "detail/validation.hpp"
 
 namespace pointmass {
@@ -37,6 +38,7 @@ namespace pointmass {
 template <typename T, int D = 3>
 class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan = TStanZbioru<T, D>;
+  using Stan::krokHistorii_;
   using Stan::nieskonczonyPrzygotowany_, Stan::ponadGranicaPrzygotowany_, Stan::granicaPredkosci_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
   using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
@@ -79,16 +81,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie,
                             T dlugoscSwobodna) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
-    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) ||
-        !detail::WymagajNieujemnej(gdzie, "sztywnosc", sztywnosc) ||
-        !detail::WymagajNieujemnej(gdzie, "tlumienie", tlumienie) ||
-        !detail::WymagajNieujemnej(gdzie, "dlugoscSwobodna", dlugoscSwobodna) ||
-        !detail::WymagajSkonczonej(gdzie, "sztywnosc * dlugoscSwobodna",
-                                   sztywnosc * dlugoscSwobodna))
+    const TMaterialSprezyny<T> material{sztywnosc, tlumienie, dlugoscSwobodna};
+    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) || !material.Sprawdz(gdzie))
       return NiepoprawnyIndeks;
     przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
-    const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(
-        a, b, TMaterialSprezyny<T>{sztywnosc, tlumienie, dlugoscSwobodna});
+    const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(a, b, material);
     przemiatanie_.Zmieniono();
     Zmieniono();
     return s;
@@ -237,7 +234,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     const bool drugiegoRzedu = CzyDrugiegoRzedu(przygotowanyAlgorytm_);
     if (drugiegoRzedu) p_.sila.swap(p_.nastepnaSila);
     silaAktualna_ = drugiegoRzedu;
-    historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet;
+    historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
+                       kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
     if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
       kroki::OdnowHistorieVerleta(p_.polozenie, p_.predkosc, p_.sila, p_.odwrotnaMasa,
                                   przygotowanyKrok_, p_.poprzedniePolozenie, [&](Eigen::Index i) {
@@ -263,6 +261,26 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (Wolny(gdzie) && (vmax == std::numeric_limits<T>::infinity() ||
                          detail::WymagajDodatniej(gdzie, "vmax", vmax)))
       granicaPredkosci_ = vmax;
+  }
+
+  // ---- Snapshots: the whole state to bytes and back (docs/snapshots.md) -----------------------
+
+  /// The state as a versioned, checksummed byte buffer: points, springs and materials, every
+  /// force's settings, pins, planes, one-step forces, Verlet's history and the cached force, step
+  /// counter, time, status. Not in it: code (a user force, paths, a wind field), the thread
+  /// count, a prepared step.
+  std::vector<std::uint8_t> ZapiszStan() const { return Migawka::Zapisz(*this); }
+  /// Replaces the state by a ZapiszStan buffer of a set of the same T and D; the user's functions
+  /// and paths stay this set's (a pin that followed a path needs this set's path on that point).
+  /// Stepping on from it gives the same bits as the saved set would. A truncated, corrupted,
+  /// wrong-version or invalid buffer is rejected, naming what is wrong, and changes nothing;
+  /// returns whether the state was restored (false only when a -fno-exceptions handler returns).
+  bool PrzywrocStan(const std::vector<std::uint8_t>& bajty) {
+    return PrzywrocStan(bajty.data(), bajty.size());
+  }
+  bool PrzywrocStan(const std::uint8_t* dane, std::size_t rozmiar) {
+    return Wolny("TZbiorPunktowMaterialnych::PrzywrocStan") &&
+           Migawka::Przywroc(*this, dane, rozmiar);
   }
 
   /// PrzygotujRuch then WykonajRuch.
@@ -298,6 +316,9 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
 
  private:
+  using Migawka = detail::TMigawka<TZbiorPunktowMaterialnych>;
+  friend Migawka;
+
   template <typename S>
   void UstawSileZ(const char* gdzie, S sila) {
     static_assert(!std::is_same_v<S, TSprezyny<T, D>>, "add springs with DodajSprezyne");
@@ -364,8 +385,10 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       return z.Przyspieszenie(z.zewnetrzna_.Aktywna() ? z.p_.silaKroku : z.p_.sila);
     }
     auto PrzyspieszenieStanuTeraz() const { return z.Przyspieszenie(z.p_.sila); }
-    void DodajDryfZewnetrzny(Macierz& r, T dt) const {
-      if (z.zewnetrzna_.Aktywna()) r += z.Przyspieszenie(z.zewnetrzna_.Sily()) * (dt * dt / T(2));
+    void DodajDryfZewnetrzny(Macierz& r, Macierz& v, T dt) const {
+      if (!z.zewnetrzna_.Aktywna()) return;
+      r += z.Przyspieszenie(z.zewnetrzna_.Sily()) * (dt * dt / T(2));
+      v += z.Przyspieszenie(z.zewnetrzna_.Sily()) * (dt / T(2));
     }
     template <typename Dalej>
     void PrzyspieszeniaPotem(const Macierz& r, const Macierz& v, T dt, Dalej&& dalej) {

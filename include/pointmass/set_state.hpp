@@ -20,6 +20,7 @@
 #include "stability.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/hash.hpp"
 #include "detail/set_points.hpp"
 #include "detail/sweep.hpp"
 #include "detail/validation.hpp"
@@ -75,6 +76,29 @@ class TStanZbioru {
   const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
   T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
   std::size_t NumerKroku() const { return numerKroku_; }
+  /// A 64-bit hash (FNV-1a, detail/hash.hpp) of the state the next step starts from: the number
+  /// of points, every position and velocity, Czas(), NumerKroku(), and while the set holds them
+  /// Verlet's previous positions with its last dt and the velocity Verlets' kept force F(t).
+  /// Equal states hash equal on every machine and byte order, whatever the thread count; a
+  /// changed bit changes it (but for a chance of 2^-64). -0.0 and +0.0 differ; every NaN hashes
+  /// alike. Parameters (masses, springs, forces, pins, planes) are not in it: it compares runs of
+  /// one scene (docs/determinism.md). O(N), about 4 ns a byte hashed.
+  std::uint64_t SkrotStanu() const {
+    detail::TSkrot skrot;
+    skrot.DodajCalkowita(LiczbaPunktow());
+    skrot.DodajMacierz(p_.polozenie);
+    skrot.DodajMacierz(p_.predkosc);
+    skrot.DodajLiczbe(czas_);
+    skrot.DodajCalkowita(numerKroku_);
+    skrot.DodajCalkowita(historiaVerleta_);
+    if (historiaVerleta_) {
+      skrot.DodajMacierz(p_.poprzedniePolozenie);
+      skrot.DodajLiczbe(krokPoprzedni_);
+    }
+    skrot.DodajCalkowita(silaAktualna_);
+    if (silaAktualna_) skrot.DodajMacierz(p_.sila);
+    return skrot.Wartosc();
+  }
   const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
   T OporLiniowy() const { return Sila<TOporLiniowy>().wspolczynnik; }  ///< gamma [N s/m].
   const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return Sila<TSilaUzytkownika>().funkcja; }
@@ -242,6 +266,7 @@ class TStanZbioru {
   std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
+  T krokHistorii_ = T(0);  ///< dt of the step that made Verlet's last history [s].
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;

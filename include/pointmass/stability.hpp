@@ -63,7 +63,7 @@ struct TOscylatorTestowy {
   void PrzygotujPrzyspieszenieTeraz() {}
   const M& PrzyspieszenieTeraz() const { return a; }
   const M& PrzyspieszenieStanuTeraz() const { return a; }
-  void DodajDryfZewnetrzny(M&, double) {}
+  void DodajDryfZewnetrzny(M&, M&, double) {}
   template <typename Dalej>
   void PrzyspieszeniaPotem(const M& rN, const M& vP, double, Dalej&& dalej) {
     a = -w2 * rN - gamma * vP;

@@ -43,35 +43,52 @@ void PierwszegoRzedu(Algorytm algorytm, const Eigen::MatrixBase<R>& r,
   }
 }
 
+/// A Verlet history spanning less than this fraction of the step, or a step shorter than this
+/// fraction of the history's span, carries too few bits of the velocity in a difference of
+/// positions: the step starts afresh from (r, v), exactly Verlet in exact arithmetic.
+inline constexpr double kKrotkiKrokVerleta = 1.0 / 1024;
+
 /// Phase 2: r(t+dt) and v(t+dt/2) from a(t).
-///  - Verlet, eq. (15), from its history (historia) or, without one, from its second-order start;
-///    its history integrates aStanu, the acceleration of the state; dodajZewnetrzne(r(t+dt)) then
-///    adds the drift a_z dt^2/2 of a one-step force, which acts over this step alone. The
-///    half-step velocity is (r(t+dt) - r(t)) / dt.
+///  - Verlet, eq. (15), from its history (historia, spanning dtPoprzedni) or, without one or with
+///    one far shorter than dt, from its second-order start; its history integrates aStanu, the
+///    acceleration of the state; dodajZewnetrzne(r(t+dt), v(t+dt/2)) then adds the drift
+///    a_z dt^2/2 and the half kick a_z dt/2 of a one-step force, which acts over this step alone.
 ///  - velocity Verlet: v(t+dt/2) = v(t) + a dt/2, r(t+dt) = r(t) + v(t+dt/2) dt, with a = aStanu
 ///    plus the one-step force.
 /// poPolozeniu() runs as soon as r(t+dt) is known: kinematic points take their path there, so
-/// that the half-step velocity and every later force see it.
+/// that every later force sees it.
 template <typename M, typename A, typename AS, typename T, typename Zewnetrzne, typename Po>
 void OtworzDrugiegoRzedu(Algorytm algorytm, const TStanKroku<M>& s, const A& a, const AS& aStanu,
                          T dt, T dtPoprzedni, bool historia, Zewnetrzne&& dodajZewnetrzne,
                          Po&& poPolozeniu) {
   if (algorytm == Algorytm::Verlet) {
-    if (historia) {
+    if (historia && dtPoprzedni >= dt * T(kKrotkiKrokVerleta)) {
       calkowanie::VerletPolozenie(s.polozenie, s.poprzedniePolozenie, aStanu, dt, dtPoprzedni,
                                   s.nastepnePolozenie);
+      calkowanie::VerletPredkoscPolKroku(s.polozenie, s.poprzedniePolozenie, aStanu, dt,
+                                         dtPoprzedni, s.nastepnaPredkosc);
     } else {
       calkowanie::VerletPoczatek(s.polozenie, s.predkosc, aStanu, dt, s.schowek);
       calkowanie::VerletPolozenie(s.polozenie, s.schowek, aStanu, dt, dt, s.nastepnePolozenie);
+      calkowanie::PolKopniecie(s.predkosc, aStanu, dt, s.nastepnaPredkosc);
     }
-    dodajZewnetrzne(s.nastepnePolozenie);
+    dodajZewnetrzne(s.nastepnePolozenie, s.nastepnaPredkosc);
     poPolozeniu();
-    calkowanie::VerletPredkoscPolKroku(s.polozenie, s.nastepnePolozenie, dt, s.nastepnaPredkosc);
   } else {
     calkowanie::PolKopniecie(s.predkosc, a, dt, s.nastepnaPredkosc);
     calkowanie::Dryf(s.polozenie, s.nastepnaPredkosc, dt, s.nastepnePolozenie);
     poPolozeniu();
   }
+}
+
+/// Whether a committed Verlet step of dt leaves a history for the next: not when dt is far
+/// below krokHistorii, the step of the last history made (its positions moved by too few bits),
+/// which the caller then keeps; otherwise krokHistorii becomes dt.
+template <typename T>
+bool ZostawiaHistorieVerleta(T dt, T& krokHistorii) {
+  if (krokHistorii > T(0) && dt < krokHistorii * T(kKrotkiKrokVerleta)) return false;
+  krokHistorii = dt;
+  return true;
 }
 
 /// All phases of one step of `algorytm` over dt [s] on a system u, which provides:
@@ -106,7 +123,7 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
   u.PrzygotujPrzyspieszenieTeraz();
   OtworzDrugiegoRzedu(
       algorytm, s, u.PrzyspieszenieTeraz(), u.PrzyspieszenieStanuTeraz(), dt, u.KrokPoprzedni(),
-      u.HistoriaVerleta(), [&](auto& r) { u.DodajDryfZewnetrzny(r, dt); },
+      u.HistoriaVerleta(), [&](auto& r, auto& v) { u.DodajDryfZewnetrzny(r, v, dt); },
       [&] { u.Kinematyka(dt); });
   u.Kontakty();
   calkowanie::PolKopniecie(s.nastepnaPredkosc, u.PrzyspieszenieTeraz(), dt, s.schowek);

@@ -47,6 +47,10 @@ class TListaSil {
   void DlaKazdej(F&& f) const {
     std::apply([&](const auto&... s) { (f(s), ...); }, sily_);
   }
+  template <typename F>
+  void DlaKazdej(F&& f) {
+    std::apply([&](auto&... s) { (f(s), ...); }, sily_);
+  }
   template <typename G>
   void DlaKazdejZIndeksem(G&& g) const {
     DlaZakresu<0, kLiczba>(g);

@@ -17,6 +17,14 @@ struct TKotwica {
   std::size_t indeks = 0;                           ///< Anchored point.
   T sztywnosc = T(0);                               ///< k [N/m] >= 0.
   TWektor<T, D> polozenie = TWektor<T, D>::Zero();  ///< Anchor r0 [m].
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.indeks);
+    a(ja.sztywnosc);
+    a(ja.polozenie);
+  }
 };
 
 /// The anchors of a set, eq. (5): F_i = -k (r_i - r0) [N], U = k |r_i - r0|^2 / 2 [J],
@@ -24,6 +32,12 @@ struct TKotwica {
 template <typename T, int D = 3>
 struct TKotwice {
   std::vector<TKotwica<T, D>> kotwice;
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.kotwice);
+  }
 
   static constexpr bool zewnetrzna = false;
   bool Aktywna() const { return !kotwice.empty(); }

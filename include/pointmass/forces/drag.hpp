@@ -16,6 +16,12 @@ template <typename T, int D = 3>
 struct TOporLiniowy {
   T wspolczynnik = T(0);  ///< gamma [N s/m] >= 0.
 
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.wspolczynnik);
+  }
+
   static constexpr bool zewnetrzna = false;
   bool Aktywna() const { return wspolczynnik > T(0); }
   bool TylkoJedenWatek() const { return false; }

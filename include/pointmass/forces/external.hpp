@@ -6,6 +6,8 @@
 #include <cstddef>
 
 #include "force.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "../detail/validation.hpp"
 
 namespace pointmass {
 
@@ -44,6 +46,20 @@ class TSilaZewnetrzna {
     for (Eigen::Index i = 0; przypiete.zaznaczone && i < r.cols(); ++i)
       if (przypiete(std::size_t(i))) praca -= sila_.col(i).dot(rNastepne.col(i) - r.col(i));
     return praca;
+  }
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.sila_);
+    a(ja.aktywna_);
+  }
+  /// One finite force a point, for a restored snapshot: false after reporting.
+  bool Sprawdz(const char* gdzie, std::size_t liczbaPunktow) const {
+    return (std::size_t(sila_.cols()) == liczbaPunktow ||
+            !detail::Odrzucono(gdzie, "sila_zewnetrzna.cols()", sila_.cols(),
+                               "must equal the number of points")) &&
+           detail::WymagajSkonczonej(gdzie, "sila_zewnetrzna", sila_);
   }
 
  private:

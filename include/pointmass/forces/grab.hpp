@@ -20,6 +20,16 @@ struct TOpisChwytu {
   TWektor<T, D> predkoscCelu = TWektor<T, D>::Zero();  ///< Target velocity [m/s].
   T sztywnosc = T(0);                                  ///< k [N/m].
   T tlumienie = T(0);                                  ///< c [N s/m].
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.indeks);
+    a(ja.cel);
+    a(ja.predkoscCelu);
+    a(ja.sztywnosc);
+    a(ja.tlumienie);
+  }
 };
 
 /// The grab spring: F_i = -k (r_i - cel) - c (v_i - v_cel) [N] on the grabbed point. The mouse is
@@ -28,6 +38,12 @@ struct TOpisChwytu {
 template <typename T, int D = 3>
 struct TChwyt {
   std::optional<TOpisChwytu<T, D>> opis;  ///< Empty: nothing is grabbed.
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.opis);
+  }
 
   static constexpr bool zewnetrzna = true;
   bool Aktywna() const { return opis.has_value(); }

@@ -16,6 +16,12 @@ template <typename T, int D = 3>
 struct TGrawitacja {
   TWektor<T, D> przyspieszenie = TWektor<T, D>::Zero();  ///< g [m/s^2].
 
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.przyspieszenie);
+  }
+
   static constexpr bool zewnetrzna = false;
   bool Aktywna() const { return !przyspieszenie.isZero(T(0)); }
   bool TylkoJedenWatek() const { return false; }

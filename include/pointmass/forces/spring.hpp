@@ -15,6 +15,9 @@
 #include <vector>
 
 #include "force.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "../detail/exact_sqrt.hpp"
+#include "../detail/validation.hpp"
 
 namespace pointmass {
 
@@ -24,6 +27,22 @@ struct TMaterialSprezyny {
   T sztywnosc = T(0);        ///< Stiffness k [N/m].
   T tlumienie = T(0);        ///< Damping coefficient c [N s/m]; independent of the time step.
   T dlugoscSwobodna = T(0);  ///< Rest length L [m].
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.sztywnosc);
+    a(ja.tlumienie);
+    a(ja.dlugoscSwobodna);
+  }
+  /// k, c, L >= 0 and k L finite (the fast sweep's k L / |d|): false after reporting.
+  bool Sprawdz(const char* gdzie) const {
+    return detail::WymagajNieujemnej(gdzie, "sztywnosc", sztywnosc) &&
+           detail::WymagajNieujemnej(gdzie, "tlumienie", tlumienie) &&
+           detail::WymagajNieujemnej(gdzie, "dlugoscSwobodna", dlugoscSwobodna) &&
+           detail::WymagajSkonczonej(gdzie, "sztywnosc * dlugoscSwobodna",
+                                     sztywnosc * dlugoscSwobodna);
+  }
 };
 
 /// Description of one spring of a set, as returned by TZbiorPunktowMaterialnych::Sprezyna.
@@ -55,7 +74,8 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
 /// s = k - k L/|d| + c (dv . d)/|d|^2  [N/m],
 /// one reciprocal square root and no division. |d|^2 is clamped to the smallest normal number,
 /// which keeps 1/|d| finite, so coincident ends get exactly zero force. k, kL = k L and c are
-/// scalars or arrays of lanes.
+/// scalars or arrays of lanes. Under POINTMASS_DETERMINISTIC 1/|d| is a correctly rounded sqrt
+/// and a division instead, the same bits from every build (docs/determinism.md).
 template <typename A, std::size_t D, typename K, typename C>
 EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], const K& k,
                                           const K& kL, const C& c) {
@@ -66,7 +86,15 @@ EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], con
     kwadrat += d[w].square();
     rzut += dv[w] * d[w];
   }
+#ifdef POINTMASS_DETERMINISTIC
+  // 1/|d| as IEEE rounds sqrt and division, the same bits on every instruction set (Eigen's
+  // packet rsqrt is an approximation refined by Newton on some: detail/exact_sqrt.hpp).
+  A dlugosc = kwadrat.max(std::numeric_limits<T>::min());
+  detail::PierwiastkiDokladne<std::size_t(A::SizeAtCompileTime)>(dlugosc.data());
+  const A odwrotnosc = dlugosc.inverse();
+#else
   const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+#endif
   return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
 }
 
@@ -100,7 +128,43 @@ class TSprezyny {
   /// One spring: its ends and its material's index.
   struct TSprezyna {
     std::uint32_t a, b, material;
+
+    /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+    template <typename A, typename Ja>
+    static void Pola(A& archiwum, Ja& ja) {
+      archiwum(ja.a);
+      archiwum(ja.b);
+      archiwum(ja.material);
+    }
   };
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.materialy_);
+    a(ja.sprezyny_);
+    if constexpr (A::kCzyta) {
+      ja.indeksMaterialu_.clear();
+      for (std::size_t m = 0; m < ja.materialy_.size(); ++m) {
+        const TMaterialSprezyny<T>& x = ja.materialy_[m];
+        ja.indeksMaterialu_.try_emplace(
+            std::make_tuple(x.sztywnosc, x.tlumienie, x.dlugoscSwobodna), std::uint32_t(m));
+      }
+    }
+  }
+  /// Every spring joins two different points below liczbaPunktow with a valid material: what
+  /// DodajSprezyne checks one by one, for a restored snapshot. False after reporting.
+  bool Sprawdz(const char* gdzie, std::size_t liczbaPunktow) const {
+    for (const TMaterialSprezyny<T>& m : materialy_)
+      if (!m.Sprawdz(gdzie)) return false;
+    for (const TSprezyna& s : sprezyny_)
+      if (!detail::WymagajIndeksu(gdzie, "a", s.a, liczbaPunktow) ||
+          !detail::WymagajIndeksu(gdzie, "b", s.b, liczbaPunktow) ||
+          !detail::WymagajIndeksu(gdzie, "material", s.material, materialy_.size()) ||
+          (s.a == s.b && !detail::Odrzucono(gdzie, "b", s.b, "must differ from a")))
+        return false;
+    return true;
+  }
 
   static constexpr bool zewnetrzna = false;
   bool Aktywna() const { return !sprezyny_.empty(); }

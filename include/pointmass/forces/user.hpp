@@ -20,6 +20,10 @@ struct TSilaUzytkownika {
                                               const TWektor<T, D>& predkosc, T czas)>;
   Funkcja funkcja;  ///< Empty: no user force.
 
+  /// None in a snapshot: the function is code, and a restored set keeps its own.
+  template <typename A, typename Ja>
+  static void Pola(A&, Ja&) {}
+
   static constexpr bool zewnetrzna = true;
   bool Aktywna() const { return bool(funkcja); }
   bool TylkoJedenWatek() const { return bool(funkcja); }

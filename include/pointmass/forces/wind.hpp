@@ -23,6 +23,14 @@ struct TWiatr {
   TWektor<T, D> predkosc = TWektor<T, D>::Zero();  ///< Uniform wind w [m/s].
   Pole pole;  ///< When set, the field w(r, t) [m/s] instead of the uniform wind; finite values.
 
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp); the field `pole` is code: a
+  /// restored set keeps its own.
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.wspolczynnik);
+    a(ja.predkosc);
+  }
+
   static constexpr bool zewnetrzna = true;
   bool Aktywna() const { return wspolczynnik > T(0); }
   bool TylkoJedenWatek() const { return bool(pole); }
