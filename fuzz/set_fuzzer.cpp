@@ -831,7 +831,8 @@ class Run {
         }
       });
     }
-    const bool validDt = std::isfinite(dt) && dt > T(0);
+    // A valid dt is finite, positive, and keeps Czas() finite.
+    const bool validDt = std::isfinite(dt) && dt > T(0) && std::isfinite(kept.time + dt);
     const bool validAlg = alg == Algorytm::Euler || alg == Algorytm::EulerCromer ||
                           alg == Algorytm::Verlet || alg == Algorytm::VelocityVerlet;
     if (!ok) {

@@ -189,12 +189,14 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   // ---- Stepping ------------------------------------------------------------------------------
 
   /// Computes the next state of every point from one consistent current state (all forces first),
-  /// over krokCzasowy [s] > 0. The current state is unchanged until WykonajRuch().
-  void PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
+  /// over krokCzasowy [s] > 0. The current state is unchanged until WykonajRuch(). Returns
+  /// whether a motion was prepared (false only when a -fno-exceptions handler returns).
+  bool PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzygotujRuch";
     if (!Wolny(gdzie) || !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
-        !detail::WymagajAlgorytmu(gdzie, algorytm))
-      return;
+        !detail::WymagajAlgorytmu(gdzie, algorytm) ||
+        !detail::WymagajSkonczonej(gdzie, "Czas() + krokCzasowy", czas_ + krokCzasowy))
+      return false;
     // From here the prepared state is being overwritten: an exception (a user force or a path
     // throwing) leaves nothing prepared, and the set locked against changes until the end.
     przygotowany_ = false;
@@ -209,9 +211,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     const Odblokuj odblokuj{wKroku_.tak};
     UkladKroku u{*this};
     kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
+    // A first-order step's pins and contacts come after its sweep: its state is checked whole.
+    if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
     przygotowany_ = true;
     przygotowanyKrok_ = krokCzasowy;
     przygotowanyAlgorytm_ = algorytm;
+    return true;
   }
 
   /// Commits the prepared state of every point. Rejected when nothing is prepared, or when the
@@ -285,8 +290,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
   /// PrzygotujRuch then WykonajRuch.
   void Krok(T krokCzasowy, Algorytm algorytm) {
-    PrzygotujRuch(krokCzasowy, algorytm);
-    if (przygotowany_) WykonajRuch();
+    if (PrzygotujRuch(krokCzasowy, algorytm)) WykonajRuch();
   }
 
   /// Builds the sweep's spring layout now (otherwise the first step after springs or points were
@@ -371,7 +375,6 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
                                z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
-                               z.SprawdzBlok(q0, n);
                              });
     }
     void PrzygotujPrzyspieszenieTeraz() {

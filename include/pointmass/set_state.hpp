@@ -77,12 +77,14 @@ class TStanZbioru {
   T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
   std::size_t NumerKroku() const { return numerKroku_; }
   /// A 64-bit hash (FNV-1a, detail/hash.hpp) of the state the next step starts from: the number
-  /// of points, every position and velocity, Czas(), NumerKroku(), and while the set holds them
-  /// Verlet's previous positions with its last dt and the velocity Verlets' kept force F(t).
+  /// of points, every position and velocity, Czas(), NumerKroku(), the dt of Verlet's last
+  /// history, and while the set holds them Verlet's previous positions with its last dt and the
+  /// velocity Verlets' kept force F(t).
   /// Equal states hash equal on every machine and byte order, whatever the thread count; a
   /// changed bit changes it (but for a chance of 2^-64). -0.0 and +0.0 differ; every NaN hashes
   /// alike. Parameters (masses, springs, forces, pins, planes) are not in it: it compares runs of
-  /// one scene (docs/determinism.md). O(N), about 4 ns a byte hashed.
+  /// one scene (docs/determinism.md). O(N): 48 to 96 bytes a point in 3-D double, about 1.7 ns
+  /// a byte (1.3 ms for 10 648 points, the time of 4 or 5 of their steps).
   std::uint64_t SkrotStanu() const {
     detail::TSkrot skrot;
     skrot.DodajCalkowita(LiczbaPunktow());
@@ -90,6 +92,7 @@ class TStanZbioru {
     skrot.DodajMacierz(p_.predkosc);
     skrot.DodajLiczbe(czas_);
     skrot.DodajCalkowita(numerKroku_);
+    skrot.DodajLiczbe(krokHistorii_);
     skrot.DodajCalkowita(historiaVerleta_);
     if (historiaVerleta_) {
       skrot.DodajMacierz(p_.poprzedniePolozenie);
