@@ -312,10 +312,27 @@ def restore_of_overflowed_time():
     return s
 
 
+def snapshot_of_finite_state_with_nan_force():
+    """Two points 1.7e184 m apart on a spring (k = 0.1 N/m, c = 1 N s/m, L = 0): the spring's
+    exact formula (SilaSprezyny, forces/spring.hpp) takes |d| = d.norm(), which overflows to inf
+    above 1.3e154 m, and gives F = inf * 0 = NaN (the fast sweep gives the finite 1.7e183 N).
+    With the reference sweep on, PrzygotujRuch caches that F(t); ZapiszStan saves the finite
+    state with it, and PrzywrocStan rejects its own snapshot ("sila ... must be finite").
+    Reduced by libFuzzer (-minimize_crash)."""
+    s = Seed(True)
+    s.op(SWITCHES, B(4))  # UstawPrzemiatanieReferencyjne(true): the plain loop
+    s.op(ADD_POINT_AT_REST, 9.81, [0.0, 0.0, -1.7e184])
+    s.op(ADD_POINT_AT_REST, 0.5, [-1.0, 0.0, 0.0])
+    s.op(ADD_SPRING_L, Idx(0), Idx(1), 0.1, 1.0, 0.0)
+    s.op(PREPARE, 1e6, B(VELOCITY_VERLET))
+    s.op(SAVE_STEP_RESTORE, B(0), special(DT60), B(VELOCITY_VERLET))
+    return s
+
+
 REGRESSIONS = [first_order_speed_before_contact, first_order_path_velocity_overflow,
                first_order_contact_overflow, noexcept_rejected_step_commits,
                float_stability_limit_slow, collapsed_spring_stability_limit_slow,
-               restore_of_overflowed_time]
+               restore_of_overflowed_time, snapshot_of_finite_state_with_nan_force]
 
 
 def main():
