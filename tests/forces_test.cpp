@@ -14,10 +14,10 @@ using namespace pointmass;
 using pointmass_test::Set;
 using pointmass_test::Vec;
 
-/// Six points with every registered force active: gravity, drag, two anchors, springs off their
-/// rest length (so that the transverse stiffness works), the grab, a user force of (i, t) only
-/// (the set is told no stiffness and no damping of it), a gusting wind (its field is uniform: the
-/// set knows no stiffness of a field), and one pinned point.
+/// Six points with every registered force active: gravity, drag, two anchors, springs stretched
+/// off their rest length (so that the transverse stiffness works), the grab, a user force of (i, t)
+/// only (the set is told no stiffness and no damping of it), a gusting wind (its field is uniform:
+/// the set knows no stiffness of a field), and one pinned point.
 template <int D>
 Set<double, D> EveryForce() {
   std::mt19937 random(5);
@@ -28,7 +28,9 @@ Set<double, D> EveryForce() {
                    Vec<double, D>(unit(random), unit(random), unit(random)));
   for (std::size_t i = 0; i < 6; ++i)
     for (std::size_t j = i + 1; j < 6; ++j)
-      if ((i + j) % 2) set.DodajSprezyne(i, j, 30.0 + double(i), 0.4, 0.8);
+      if ((i + j) % 2)  // stretched: a compressed spring's K leaves out its transverse part
+        set.DodajSprezyne(i, j, 30.0 + double(i), 0.4,
+                          0.6 * (set.Polozenie(j) - set.Polozenie(i)).norm());
   set.UstawGrawitacje(Vec<double, D>(0, -9.81, 0));
   set.UstawOporLiniowy(0.3);
   set.DodajKotwice(1, 5, Vec<double, D>(0.2, 0.1, 0));
@@ -243,6 +245,51 @@ TEST(Springs, HookePlusDashpotAlongTheAxis) {
   EXPECT_EQ(SilaSprezyny(V(0, 0, 0), V(1, 1, 1), m), V::Zero());
   EXPECT_DOUBLE_EQ(TlumienieWzgledne(100.0, 0.25, 1.0), 10);
   EXPECT_DOUBLE_EQ(MasaZredukowana(1.0, 3.0), 0.75);
+}
+
+TEST(Springs, ACompressedSpringsStiffnessIsItsAxialPartOnly) {
+  // Compressed to 0.5 of L along x: along the axis K x = -dF/dr x = k x; across it the force's
+  // derivative is k (1 - L/|d|) = -k (a buckling), and K leaves it out (spring.hpp).
+  Set<double, 3> set;
+  set.DodajPunkt(1, Eigen::Vector3d(0, 0, 0));
+  set.DodajPunkt(1, Eigen::Vector3d(0.5, 0, 0));
+  const double k = 40;
+  set.DodajSprezyne(0, 1, k, 0, 1);
+  const auto& springs = set.Sily().Pobierz<TSprezyny<double, 3>>();
+  const TChwila<double, 3> now{set.Polozenia(), set.Predkosci(), set.Czas(), set.Masy()};
+  for (const auto& [axis, expected] : {std::pair{0, k}, std::pair{1, 0.0}, std::pair{2, 0.0}}) {
+    TMacierz<double, 3> x = TMacierz<double, 3>::Zero(3, 2), kx = x;
+    x(axis, 1) = 1;
+    springs.DodajIloczynSztywnosci(now, x, kx);
+    EXPECT_DOUBLE_EQ(kx(axis, 1), expected) << "axis " << axis;
+    const double eps = 1e-6;
+    const TMacierz<double, 3> plus = set.Polozenia() + eps * x, minus = set.Polozenia() - eps * x;
+    const TMacierz<double, 3> still = TMacierz<double, 3>::Zero(3, 2);
+    const double derivative = -(ForceOf(springs, set, plus, still)(axis, 1) -
+                                ForceOf(springs, set, minus, still)(axis, 1)) /
+                              (2 * eps);
+    EXPECT_NEAR(derivative, axis == 0 ? k : -k, 1e-6 * k) << "axis " << axis;
+  }
+}
+
+TEST(Springs, TheLengthNeitherOverflowsNorUnderflows) {
+  using V = Eigen::Vector3d;
+  EXPECT_DOUBLE_EQ(Dlugosc(V(3e200, 4e200, 0)), 5e200);     // d . d = inf
+  EXPECT_DOUBLE_EQ(Dlugosc(V(3e-170, 0, 4e-170)), 5e-170);  // d . d = 0
+  const V d(0.3, -1.7, 2.9);
+  EXPECT_EQ(Dlugosc(d), d.norm());  // the same bits in range
+  // Ends 1.7e184 m apart: F = k |d| = 1.7e183 N (the plain formula once gave inf * 0 = NaN).
+  const TMaterialSprezyny<double> m{0.1, 1, 0};
+  const V f = SilaSprezyny(V(0, 0, 1.7e184), V(0, 0, 0), m);
+  EXPECT_DOUBLE_EQ(f(2), 1.7e183);
+  EXPECT_DOUBLE_EQ(EnergiaSprezyny(V(0, 0, 1e150), m), 0.05 * 1e300);
+  // The set's spring length and the rest length taken from the coordinates.
+  Set<double, 3> set;
+  set.DodajPunkt(1, V(0, 0, -1e200));
+  set.DodajPunkt(1, V(0, 0, 1e200));
+  set.DodajSprezyne(0, 1, 1e-100, 0);
+  EXPECT_DOUBLE_EQ(set.Sprezyna(0).material.dlugoscSwobodna, 2e200);
+  EXPECT_DOUBLE_EQ(set.DlugoscSprezyny(0), 2e200);
 }
 
 TEST(Springs, PacketFormEqualsTheAxisForm) {

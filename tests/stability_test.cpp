@@ -100,13 +100,13 @@ double DenseOmega2(const Set<double, 3>& set) {
 }
 
 TEST(StabilityLimit, HighestModeAgreesWithADenseEigenSolverOfTheForces) {
-  // A jelly cube squashed off its rest shape (so that the springs' transverse stiffness works),
+  // A jelly cube stretched off its rest shape (so that the springs' transverse stiffness works),
   // anchored, grabbed and pinned at a corner; then a rope pinned at its head.
   sceny::TUstawieniaKostki<double> u;
   u.liczbaNaKrawedz = 4;
   u.zeta = 0.2;
   Set<double, 3> cube =
-      sceny::WirujacaKostka(u, Eigen::Vector3d(1.1, 0.8, 1.05), Eigen::Vector3d(0, 0, 0));
+      sceny::WirujacaKostka(u, Eigen::Vector3d(1.1, 1.2, 1.05), Eigen::Vector3d(0, 0, 0));
   cube.DodajKotwice(5, 300, Eigen::Vector3d(0, 0, 0));
   cube.ChwycPunkt(63, Eigen::Vector3d(1, 1, 1), 200, 3);
   cube.PrzypnijPunkt(0);
@@ -117,6 +117,20 @@ TEST(StabilityLimit, HighestModeAgreesWithADenseEigenSolverOfTheForces) {
     EXPECT_NEAR(limit.omegaMax * limit.omegaMax, dense, 1e-6 * dense);
     EXPECT_GT(limit.tlumienieNajwyzszej, 0.0);
   }
+}
+
+TEST(StabilityLimit, ASquashedCubesHighestModeIsBoundedByTheSafeSide) {
+  // Squashed along y, springs are compressed: K without their transverse buckling is at least the
+  // true K, so its w_max^2 is at least the dense solver's and at most Gershgorin's bound.
+  sceny::TUstawieniaKostki<double> u;
+  u.liczbaNaKrawedz = 4;
+  const Set<double, 3> cube =
+      sceny::WirujacaKostka(u, Eigen::Vector3d(1.1, 0.8, 1.05), Eigen::Vector3d(0, 0, 0));
+  const double dense = DenseOmega2(cube);
+  const double omega = cube.GranicaStabilnosci(Algorytm::VelocityVerlet).omegaMax;
+  EXPECT_GE(omega * omega, dense * (1 - 1e-6));
+  const double gershgorin = 2 / cube.MaksymalnyStabilnyKrokBezTlumienia();
+  EXPECT_LE(omega, gershgorin * (1 + 1e-9));
 }
 
 TEST(StabilityLimit, TheTopModeSetsTheLimitOfProportionallyDampedModes) {
@@ -175,6 +189,65 @@ TEST(StabilityLimit, TheLimitIsScaleFree) {
             << "w^2 = " << w2;
       }
     }
+}
+
+TYPED_TEST(StabilityTest, ACollapsedSpringKeepsItsAxialMode) {
+  // Two points of 0.5 kg on an undamped spring of k = 100 N/m and L = 1 m, squeezed to a gap of 0.5
+  // m down to 1e-100 m: the axial mode w^2 = k / m_red = 400 / s^2 whatever the gap (velocity
+  // Verlet's limit 2 / w = 0.1 s). The transverse k (1 - L/|d|) = -1e102 once hid it from Lanczos:
+  // 0.5 s for the query, and w_max = 0 (a limit of 2.5 s) at 1e-20 m.
+  using T = typename TypeParam::Scalar;
+  std::vector<double> gaps = {0.5, 1e-3, 1e-20};
+  if (std::is_same_v<T, double>) gaps.push_back(1e-100);
+  for (const double gap : gaps) {
+    SCOPED_TRACE(testing::Message() << "gap " << gap);
+    typename TestFixture::Set set;
+    set.DodajPunkt(T(0.5), Vec<T, TestFixture::D>(0, 0, 0));
+    set.DodajPunkt(T(0.5), Vec<T, TestFixture::D>(0, gap, 0));
+    set.DodajSprezyne(0, 1, T(100), T(0), T(1));
+    const TGranicaStabilnosci<T> limit = set.GranicaStabilnosci(Algorytm::VelocityVerlet);
+    EXPECT_NEAR(limit.omegaMax, T(20), T(20e-6));
+    EXPECT_NEAR(set.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), T(0.1), T(1e-6));
+  }
+}
+
+TYPED_TEST(StabilityTest, LanczosStopsWithinTheFreeCoordinatesInEveryPrecision) {
+  // A tangled web of five points (the float finding of fuzz/regressions: 2^38 m/s after 8 steps):
+  // the iteration stops within the free coordinates + 8 steps and finds the dense solver's w_max^2
+  // of the same K (float's rounding never met the old 1e-9 test: 400 steps for 10 coordinates).
+  using T = typename TypeParam::Scalar;
+  constexpr int kD = TestFixture::D;
+  typename TestFixture::Set set;
+  for (const auto& [x, y] : {std::pair{0, 1}, std::pair{1, 1}, std::pair{0, 2}, std::pair{1, 2}})
+    set.DodajPunkt(T(0.5), Vec<T, kD>(x, y, 0.3 * x));
+  set.DodajSprezyne(0, 1, T(1000), T(1));
+  set.DodajSprezyne(0, 2, T(1000), T(1));
+  set.DodajSprezyne(1, 3, T(1000), T(1));
+  set.DodajSprezyne(0, 3, T(1000), T(0.375));
+  set.DodajPunkt(T(1), Vec<T, kD>(1000, 1, 0));
+  set.UstawGrawitacje(Vec<T, kD>(0, -9.81, 0));
+  for (int i = 0; i < 8; ++i) set.Krok(T(0.125), Algorytm::VelocityVerlet);
+  ASSERT_TRUE(set.Diagnoza().stanSkonczony);
+  const TWiersz<T> w = set.Masy().cwiseInverse();
+  const TChwila<T, kD> now{set.Polozenia(), set.Predkosci(), set.Czas(), set.Masy()};
+  const auto product = [&](const TMacierz<T, kD>& x, TMacierz<T, kD>& y) {
+    set.Sily().DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(now, x, y); });
+  };
+  const detail::TNajwyzszyMod<T, kD> mode = detail::NajwyzszyMod<T, kD>(w, product);
+  EXPECT_LE(mode.iteracje, kD * 5 + 8);
+  // The dense oracle: the matrix of W^1/2 K W^1/2, column by column from the same product.
+  const Eigen::Index m = kD * 5;
+  Eigen::MatrixXd a(m, m);
+  for (Eigen::Index c = 0; c < m; ++c) {
+    TMacierz<T, kD> x = TMacierz<T, kD>::Zero(kD, 5), y = x;
+    x(c % kD, c / kD) = std::sqrt(w(c / kD));
+    product(x, y);
+    for (Eigen::Index r = 0; r < m; ++r) a(r, c) = double(y(r % kD, r / kD)) * std::sqrt(w(r / kD));
+  }
+  const double dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>((a + a.transpose()) / 2)
+                           .eigenvalues()
+                           .maxCoeff();
+  EXPECT_NEAR(double(mode.omega2), dense, 1e-4 * dense);
 }
 
 TEST(StabilityLimit, HugeOrInfiniteStiffnessReturnsAtOnce) {

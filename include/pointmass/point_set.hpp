@@ -73,7 +73,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie) {
     if (!SprawdzKonce("TZbiorPunktowMaterialnych::DodajSprezyne", a, b)) return NiepoprawnyIndeks;
     return DodajSprezyne(a, b, sztywnosc, tlumienie,
-                         (p_.polozenie.col(b) - p_.polozenie.col(a)).norm());
+                         Dlugosc(p_.polozenie.col(b) - p_.polozenie.col(a)));
   }
 
   /// Joins a and b with a damped spring: sztywnosc k [N/m] >= 0, tlumienie c [N s/m] >= 0,

@@ -139,7 +139,7 @@ class TStanZbioru {
                                 LiczbaSprezyn()))
       return Nan();
     const TOpisSprezyny<T> opis = Sprezyny().Opis(s);
-    return (p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a))).norm();
+    return Dlugosc(p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a)));
   }
   /// The sweep's spring layout: of the last step, or what the next step will build.
   TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), LiczbaPunktow()); }

@@ -149,18 +149,23 @@ template <typename T, int D>
 struct TNajwyzszyMod {
   T omega2 = T(0);
   TMacierz<T, D> ksztalt;
+  int iteracje = 0;  ///< Lanczos steps taken.
 };
 
 /// Lanczos on A = W^1/2 K W^1/2 (W the diagonal of inverse masses, zero on kinematic points),
 /// iloczynK(x, y) adding K x to y. The three-term recurrence without reorthogonalisation: lost
 /// orthogonality only repeats converged Ritz values, which leaves the largest one right. Stops at
-/// an invariant subspace, when the largest Ritz value has changed by less than 1e-9 of itself over
-/// 8 steps, or after kIteracje steps; the value approaches w_max^2 from below. A second pass
+/// an invariant subspace, when the largest Ritz value has changed by less than kZbieznosc of
+/// itself over 8 steps (1e-9, or 64 roundings of T: float's products jitter it by 1e-7), or after
+/// the free coordinates' count plus 8 steps (past that a Krylov space has no new direction, only
+/// rounding) and at most kIteracje; the value approaches w_max^2 from below. A second pass
 /// rebuilds the Ritz vector. Deterministic: the start vector is fixed.
 template <typename T, int D, typename IloczynK>
 TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   constexpr int kIteracje = 400;
+  const double kZbieznosc = std::max(1e-9, 64 * double(std::numeric_limits<T>::epsilon()));
   const Eigen::Index n = w.size();
+  const int krokiNajwyzej = int(std::min<Eigen::Index>(kIteracje, D * (w > T(0)).count() + 8));
   const TWiersz<T> pierwiastek = w.sqrt();
   TMacierz<T, D> start(D, n), u(D, n);
   for (Eigen::Index i = 0; i < n; ++i)
@@ -190,7 +195,7 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
       if (!(betaPoprzednia > 0) || !detail::Skonczona(betaPoprzednia)) return j + 1;
       if (!drugi && j % 8 == 7) {
         const double nowa = NajwiekszaWartoscRitza(alfa, beta, j + 1);
-        if (!detail::Skonczona(nowa) || std::abs(nowa - wartosc) <= 1e-9 * std::abs(nowa))
+        if (!detail::Skonczona(nowa) || std::abs(nowa - wartosc) <= kZbieznosc * std::abs(nowa))
           return j + 1;
         wartosc = nowa;
       }
@@ -199,7 +204,8 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
     }
     return kroki;
   };
-  const int kroki = przebieg(kIteracje, false);
+  const int kroki = przebieg(krokiNajwyzej, false);
+  mod.iteracje = kroki;
   const double wartosc = NajwiekszaWartoscRitza(alfa, beta, kroki, &wektorRitza);
   mod.omega2 =
       detail::Skonczona(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();

@@ -403,10 +403,12 @@ struct TMigawka {
       return Odrzucono(gdzie, "contact flags", p.kontakt.size(), "must be one a point");
     for (std::size_t i = 0; i < n; ++i)
       if (!WymagajMasy(gdzie, "masa", p.masa(Eigen::Index(i)))) return false;
+    // The cached force is not checked: a force may overflow at a finite state (k |d| past the
+    // range of T), and the set's own snapshot of it restores, to report in Status() the step that
+    // uses it, as the saved set would.
     return WymagajSkonczonej(gdzie, "polozenie", p.polozenie) &&
            WymagajSkonczonej(gdzie, "predkosc", p.predkosc) &&
-           WymagajSkonczonej(gdzie, "poprzedniePolozenie", p.poprzedniePolozenie) &&
-           WymagajSkonczonej(gdzie, "sila", p.sila);
+           WymagajSkonczonej(gdzie, "poprzedniePolozenie", p.poprzedniePolozenie);
   }
   static bool SprawdzSkalary(const char* gdzie, const TSkalary& s, std::size_t n) {
     return WymagajSkonczonej(gdzie, "czas", s.czas) &&

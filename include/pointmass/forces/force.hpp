@@ -23,11 +23,14 @@
 ///   void DodajSztywnoscPunktow(TWiersz<T>& k, TWiersz<T>& c) const
 ///       Per point, the Gershgorin row sums of its stiffness K = -dF/dr [N/m] and damping
 ///       C = -dF/dv [N s/m] (the cheap stability bound).
-///   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T, D>& y)
-///   const void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x, TMacierz<T,
-///   D>& y) const
+///   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x,
+///                               TMacierz<T, D>& y) const
+///   void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x,
+///                              TMacierz<T, D>& y) const
 ///       y += K x and y += C x at the instant (the sharp stability estimate). K is taken at zero
-///       velocity: a dashpot's force turning with its axis is left out, as Baraff and Witkin do.
+///       velocity: a dashpot's force turning with its axis is left out, as Baraff and Witkin do;
+///       and positive semi-definite: a part that pushes away (a compressed spring's transverse
+///       stiffness, forces/spring.hpp) is a buckling, not an oscillation, and is left out.
 ///   bool TylkoJedenWatek() const
 ///       It calls the user's code, which may not be thread-safe: the set steps on one thread.
 ///   static constexpr bool zewnetrzna

@@ -6,6 +6,7 @@
 /// and TSprezyny, the springs of a set as one force.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -53,6 +54,18 @@ struct TOpisSprezyny {
   TMaterialSprezyny<T> material;  ///< k [N/m], c [N s/m], L [m].
 };
 
+/// Length |d| [m] of a spring's axis d without overflow or underflow: sqrt(d . d), the bits of
+/// d.norm(), while d . d is a normal number; Eigen's scaled stableNorm() where it is not (ends
+/// more than 1.3e154 m or less than 1.5e-154 m apart in double).
+template <typename Dd>
+typename Dd::Scalar Dlugosc(const Eigen::MatrixBase<Dd>& d) {
+  using T = typename Dd::Scalar;
+  const T kwadrat = d.squaredNorm();
+  if (kwadrat >= std::numeric_limits<T>::min() && kwadrat <= std::numeric_limits<T>::max())
+    return std::sqrt(kwadrat);
+  return d.stableNorm();
+}
+
 /// Damped spring force on end i, Hooke plus dashpot along the axis:
 /// F_i = (k (|d| - L) + c (v_j - v_i) . u) u,  d = r_j - r_i,  u = d/|d|  [N];  F_j = -F_i.
 /// Coincident ends have no axis and get zero force, never NaN.
@@ -61,7 +74,7 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
                                                         const Eigen::MatrixBase<Dv>& dv,
                                                         const TMaterialSprezyny<T>& material) {
   using Wektor = Eigen::Matrix<T, Dd::RowsAtCompileTime, 1>;
-  const T dlugosc = d.norm();
+  const T dlugosc = Dlugosc(d);
   if (!(dlugosc > T(0))) return Wektor::Zero(d.rows());
   const Wektor os = d / dlugosc;
   const T sila =
@@ -101,7 +114,7 @@ EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], con
 /// Elastic energy of a spring stretched to length |d|: U = k (|d| - L)^2 / 2 [J].
 template <typename T, typename Dd>
 T EnergiaSprezyny(const Eigen::MatrixBase<Dd>& d, const TMaterialSprezyny<T>& material) {
-  const T wydluzenie = d.norm() - material.dlugoscSwobodna;
+  const T wydluzenie = Dlugosc(d) - material.dlugoscSwobodna;
   return material.sztywnosc * wydluzenie * wydluzenie / T(2);
 }
 
@@ -120,8 +133,12 @@ T TlumienieWzgledne(T sztywnosc, T masaZredukowana, T zeta) {
 
 /// The springs of a set as one force: the sum of SilaSprezyny over every spring. Materials
 /// (k, c, L) are shared by the springs that have equal ones. Per spring s between a and b:
-/// stiffness K_s = k (u u^T + (1 - L/|d|) (I - u u^T)) (the transverse term is negative while the
-/// spring is compressed), damping C_s = c u u^T, both acting on x_a - x_b.
+/// stiffness K_s = k (u u^T + max(0, 1 - L/|d|) (I - u u^T)), damping C_s = c u u^T, both acting
+/// on x_a - x_b. A compressed spring's transverse stiffness, k (1 - L/|d|) < 0, is left out, as
+/// Choi and Ko do ("Stable but responsive cloth", 2002): it is a buckling, which grows at any dt,
+/// not an oscillation that limits dt, and it keeps K positive semi-definite. The K without it is
+/// at least the true one, so the stability limit from it is on the safe side; with it, a spring
+/// collapsed to 1e-100 m has k (1 - L/|d|) = -1e102 and hides its axial mode from Lanczos.
 template <typename T, int D = 3>
 class TSprezyny {
  public:
@@ -236,7 +253,7 @@ class TSprezyny {
       const TMaterialSprezyny<T>& m = materialy_[s.material];
       if (!(m.tlumienie > T(0))) continue;
       const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
-      const T dlugosc = d.norm();
+      const T dlugosc = Dlugosc(d);
       if (!(dlugosc > T(0))) continue;
       const TWektor<T, D> os = d / dlugosc;
       const T sila = m.tlumienie * (c.predkosc.col(s.b) - c.predkosc.col(s.a)).dot(os);
@@ -270,17 +287,21 @@ class TSprezyny {
     for (const TSprezyna& s : sprezyny_) {
       const TMaterialSprezyny<T>& m = materialy_[s.material];
       const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
-      const T dlugosc = d.norm();
+      const T dlugosc = Dlugosc(d);
       if (!(dlugosc > T(0))) continue;
       const TWektor<T, D> os = d / dlugosc, dx = x.col(s.a) - x.col(s.b);
       const TWektor<T, D> wzdluz = os * os.dot(dx);
       const TWektor<T, D> k =
-          sztywnosc ? TWektor<T, D>(m.sztywnosc *
-                                    (wzdluz + (T(1) - m.dlugoscSwobodna / dlugosc) * (dx - wzdluz)))
+          sztywnosc ? TWektor<T, D>(m.sztywnosc * (wzdluz + Poprzeczna(m, dlugosc) * (dx - wzdluz)))
                     : TWektor<T, D>(m.tlumienie * wzdluz);
       y.col(s.a) += k;
       y.col(s.b) -= k;
     }
+  }
+
+  /// The transverse factor of K_s: 1 - L/|d| while stretched, 0 while compressed.
+  static T Poprzeczna(const TMaterialSprezyny<T>& m, T dlugosc) {
+    return std::max(T(0), T(1) - m.dlugoscSwobodna / dlugosc);
   }
 
   std::vector<TSprezyna> sprezyny_;
