@@ -130,12 +130,17 @@ void ExpectSameSet(Set<T> a, Set<T> b) {
 
 #if POINTMASS_HAS_EXCEPTIONS
 TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
-  // Every allocation that DodajPunkty, DodajPunkt, DodajSprezyne and PrzywrocStan make is failed
-  // in turn: the call throws std::bad_alloc and leaves the set exactly as it was, until one is
-  // past the call's last allocation and the call succeeds.
+  // Every allocation that DodajPunkty, DodajPunkt, DodajSprezyne, PrzywrocStan and an edit of a
+  // point (its first, with a kept force, lists each point's springs) make is failed in turn: the
+  // call throws std::bad_alloc and leaves the set exactly as it was (its kept force too: the
+  // step after it is compared), until one is past the call's last allocation and succeeds.
   using T = TypeParam;
   if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns malloc";
-  const Set<T> start = BusyCube<T>(3);
+  const Set<T> start = [] {
+    Set<T> s = BusyCube<T>(3);
+    s.Krok(SafeStep(s), Algorytm::VelocityVerlet);  // keeps F(t)
+    return s;
+  }();
   const TMacierz<T, 3> r = start.Polozenia().leftCols(4) * T(1.5), v = r;
   Set<T> other = BusyCube<T>(2);
   other.Krok(SafeStep(other), Algorytm::VelocityVerlet);
@@ -144,7 +149,8 @@ TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
       [&](Set<T>& s) { s.DodajPunkty(TWiersz<T>::Constant(4, T(0.1)), r, v); },
       [&](Set<T>& s) { s.DodajPunkt(T(0.1), Vector<T>(T(0), T(3), T(0))); },
       [&](Set<T>& s) { s.DodajSprezyne(0, 26, T(10), T(0.1), T(4)); },
-      [&](Set<T>& s) { s.PrzywrocStan(snapshot); }};
+      [&](Set<T>& s) { s.PrzywrocStan(snapshot); },
+      [&](Set<T>& s) { s.UstawPolozenie(13, Vector<T>(T(0.1), T(0.2), T(0.3))); }};
   for (const auto& call : calls) {
     long failed = 0;
     for (long n = 1;; ++n) {

@@ -2,6 +2,8 @@
 // changing dt, the two-phase step, building all or nothing, and the diagnostics of a
 // hand-computed state. Forces, pins, contact and stability have their own tests.
 #include <cmath>
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -231,6 +233,129 @@ TYPED_TEST(PointSetTest, StatusNamesTheFirstStepFasterThanTheBound) {
   EXPECT_NEAR(double(set.Status().krokPonadGranica), double(expected), 1.0);
   EXPECT_EQ(set.Status().krokNieskonczony, 0u);
   EXPECT_GT(set.Predkosc(set.Status().punktPonadGranica).norm(), vmax);
+}
+
+/// A jelly cube of 5^3 points under gravity, an anchor and a user force that counts its calls
+/// (one a point a sweep) and throws while `fail` is set; damped: its dashpots, drag and a user
+/// force of v too.
+struct CountedCube {
+  std::size_t calls = 0;
+  bool fail = false;
+  TZbiorPunktowMaterialnych<double, 3> set;
+  explicit CountedCube(bool damped = true) {
+    sceny::TUstawieniaKostki<double> u;
+    u.liczbaNaKrawedz = 5;
+    u.zeta = damped ? 0.05 : 0.0;
+    set = sceny::Kostka(u);
+    set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+    if (damped) set.UstawOporLiniowy(0.1);
+    const double byVelocity = damped ? 0.02 : 0.0;
+    set.DodajKotwice(7, 50, Eigen::Vector3d(0.3, 0.2, 0.1));
+    set.UstawSileUzytkownika([this, byVelocity](std::size_t i, const TWektor<double, 3>& r,
+                                                const TWektor<double, 3>& v, double) {
+      ++calls;
+      if (fail) throw std::runtime_error("user force failed");
+      return TWektor<double, 3>(0.01 * r.y() + byVelocity * v.z(), 0.001 * double(i % 3), 0);
+    });
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+      set.UstawPredkosc(i, Eigen::Vector3d(set.Polozenie(i).y(), 0, -set.Polozenie(i).x()));
+  }
+  CountedCube(const CountedCube&) = delete;
+};
+
+TEST(Edits, AnEditKeepsTheForceAtTheCostOfItsPointNotASweep) {
+  // Velocity Verlet keeps F(t). Moving one point and setting another's velocity update it on
+  // the points and their springs: the next step calls the user force N times (its closing sweep)
+  // plus twice an edit, where re-evaluating F(t) would call it 2N times. Undamped (the kept F is
+  // then of the positions alone), its result is the step from a force evaluated afresh
+  // (UstawPolozenia throws the kept one away), to rounding.
+  CountedCube edited(false);
+  TZbiorPunktowMaterialnych<double, 3>& set = edited.set;
+  const double dt = 1e-3;
+  for (int s = 0; s < 3; ++s) set.Krok(dt, Algorytm::VelocityVerlet);
+  const std::size_t n = set.LiczbaPunktow();
+  edited.calls = 0;
+  set.UstawPolozenie(7, set.Polozenie(7) + Eigen::Vector3d(0.05, -0.02, 0.03));  // anchored
+  set.UstawPredkosc(62, Eigen::Vector3d(1, 2, 3));                               // the centre
+  EXPECT_EQ(edited.calls, 4u);
+  CountedCube fresh(false);
+  fresh.set = set;
+  fresh.set.UstawSileUzytkownika(set.FunkcjaSilyUzytkownika());
+  fresh.set.UstawPolozenia(set.Polozenia());
+  edited.calls = 0;
+  set.Krok(dt, Algorytm::VelocityVerlet);
+  EXPECT_EQ(edited.calls, n);
+  edited.calls = 0;
+  fresh.set.Krok(dt, Algorytm::VelocityVerlet);
+  EXPECT_EQ(edited.calls, 2 * n);  // the copied function counts into `edited`
+  const double scale = fresh.set.Predkosci().cwiseAbs().maxCoeff();
+  EXPECT_LE((set.Predkosci() - fresh.set.Predkosci()).cwiseAbs().maxCoeff(), 1e-12 * scale);
+  EXPECT_LE((set.Polozenia() - fresh.set.Polozenia()).cwiseAbs().maxCoeff(), 1e-14);
+  TZbiorPunktowMaterialnych<double, 3>::Macierz now;
+  set.ObliczSily(set.Polozenia(), set.Predkosci(), set.Czas(), now);
+  EXPECT_GT(now.cwiseAbs().maxCoeff(), 1.0);
+}
+
+TEST(Edits, ANoOpEditChangesNoBitOfTheNextSteps) {
+  // Damped, the kept F(t) holds the dashpots at the step's predicted velocity: an edit changes
+  // it by the edit's change of the forces, so setting a point to what it is changes nothing.
+  CountedCube cube;
+  for (int s = 0; s < 3; ++s) cube.set.Krok(1e-3, Algorytm::VelocityVerlet);
+  TZbiorPunktowMaterialnych<double, 3> untouched = cube.set;
+  for (std::size_t i : {0u, 7u, 62u, 124u}) {
+    cube.set.UstawPolozenie(i, cube.set.Polozenie(i));
+    cube.set.UstawPredkosc(i, cube.set.Predkosc(i));
+  }
+  for (int s = 0; s < 5; ++s) {
+    cube.set.Krok(1e-3, Algorytm::VelocityVerlet);
+    untouched.Krok(1e-3, Algorytm::VelocityVerlet);
+    EXPECT_EQ(cube.set.SkrotStanu(), untouched.SkrotStanu()) << "step " << s;
+  }
+}
+
+TEST(Edits, AThrowingUserForceLeavesAnEditUndone) {
+  CountedCube cube;
+  for (int s = 0; s < 2; ++s) cube.set.Krok(1e-3, Algorytm::VelocityVerlet);
+  const std::uint64_t before = cube.set.SkrotStanu();
+  const std::vector<std::uint8_t> snapshot = cube.set.ZapiszStan();
+  cube.fail = true;
+#if POINTMASS_HAS_EXCEPTIONS
+  EXPECT_THROW(cube.set.UstawPolozenie(3, Eigen::Vector3d(9, 9, 9)), std::runtime_error);
+  EXPECT_THROW(cube.set.UstawPredkosc(3, Eigen::Vector3d(9, 9, 9)), std::runtime_error);
+#endif
+  cube.fail = false;
+  EXPECT_EQ(cube.set.SkrotStanu(), before);
+  EXPECT_EQ(cube.set.ZapiszStan(), snapshot);
+  // From inside the user force an edit is refused, and the outer edit still goes through.
+  bool refused = false;
+  TZbiorPunktowMaterialnych<double, 3>* self = &cube.set;
+  cube.set.UstawSileUzytkownika(
+      [&](std::size_t i, const TWektor<double, 3>&, const TWektor<double, 3>&, double) {
+        if (i == 3) {
+          const std::string message = pointmass_test::RejectionMessage(
+              [&] { self->UstawPolozenie(4, Eigen::Vector3d(0, 0, 0)); });
+          refused = refused || message.find("middle of a step") != std::string::npos;
+        }
+        return TWektor<double, 3>::Zero();
+      });
+  cube.set.Krok(1e-3, Algorytm::VelocityVerlet);
+  cube.set.UstawPolozenie(3, Eigen::Vector3d(0.5, 0.5, 0.5));
+  EXPECT_TRUE(refused);
+  EXPECT_EQ(cube.set.Polozenie(3), Eigen::Vector3d(0.5, 0.5, 0.5));
+}
+
+TEST(Edits, BulkSettersCheckTheirSizeAndValues) {
+  CountedCube cube;
+  TZbiorPunktowMaterialnych<double, 3>& set = cube.set;
+  const std::uint64_t before = set.SkrotStanu();
+  TZbiorPunktowMaterialnych<double, 3>::Macierz r = set.Polozenia();
+  r(1, 17) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_REJECTED(set.UstawPolozenia(r), "UstawPolozenia", "polozenia");
+  EXPECT_REJECTED(set.UstawPredkosci(set.Predkosci().leftCols(3)), "UstawPredkosci", "3");
+  EXPECT_EQ(set.SkrotStanu(), before);
+  r(1, 17) = 0.25;
+  set.UstawPolozenia(r);
+  EXPECT_EQ(set.Polozenie(17).y(), 0.25);
 }
 
 }  // namespace point_set_test

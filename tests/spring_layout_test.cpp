@@ -83,6 +83,37 @@ TYPED_TEST(SpringLayoutTest, ALatticeIsAlmostAllBands) {
   ExpectPlainForces(cube);
 }
 
+/// The cube of sceny::Kostka rebuilt as a mesh loader would: its points at their coordinates, its
+/// springs with the rest length of their ends' distance (DodajSprezyne(a, b, k, c)), which
+/// rounding makes differ in the last bit from spring to spring.
+template <typename T>
+Set<T> CubeFromCoordinates(std::size_t n) {
+  const Set<T> lattice = Cube<T>(n);
+  Set<T> set;
+  set.DodajPunkty(lattice.Masy(), lattice.Polozenia() * T(1.37) + lattice.Polozenia().cwiseAbs2(),
+                  lattice.Predkosci());
+  for (std::size_t s = 0; s < lattice.LiczbaSprezyn(); ++s) {
+    const pointmass::TOpisSprezyny<T> d = lattice.Sprezyna(s);
+    set.DodajSprezyne(d.a, d.b, d.material.sztywnosc, d.material.tlumienie);
+  }
+  set.UstawGrawitacje(lattice.Grawitacja());
+  return set;
+}
+
+TYPED_TEST(SpringLayoutTest, ALatticeWithItsOwnRestLengthsIsAlmostAllBands) {
+  // Rest lengths from warped coordinates: over 200 materials, one (k, c) for all. The
+  // bands read each lane's k L (the issue: half the springs fell out of the bands at 2.5x the
+  // cost per spring).
+  const Set<TypeParam> cube = CubeFromCoordinates<TypeParam>(10);
+  const auto& springs = cube.Sily().template Pobierz<pointmass::TSprezyny<TypeParam, 3>>();
+  ASSERT_GT(springs.Materialy().size(), 200u);  // sceny::Kostka has 3
+  const pointmass::TUkladSprezyn layout = cube.UkladSprezyn();
+  EXPECT_EQ(layout.sprezynyWPasmach + layout.sprezynyPozostale, cube.LiczbaSprezyn());
+  EXPECT_GE(double(layout.sprezynyWPasmach), 0.9 * double(cube.LiczbaSprezyn()));
+  EXPECT_LE(layout.pasma, 13 * ((cube.LiczbaPunktow() + 63) / 64));
+  ExpectPlainForces(cube);
+}
+
 TYPED_TEST(SpringLayoutTest, AnIrregularNetworkIsGatheredAndAgrees) {
   const Set<TypeParam> network = RandomNetwork<TypeParam>(500, 4, 7);
   const pointmass::TUkladSprezyn layout = network.UkladSprezyn();

@@ -29,6 +29,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_support.hpp"
 #include "bullet_peer.hpp"
 #include "counting_malloc.hpp"
 #include "peers.hpp"
@@ -39,35 +40,14 @@
 namespace {
 
 using pointmass::Algorytm;
+using speed::Cube;
 using speed::Set;
+using speed::SetT;
+using speed::TimeStep;
 using speed::Vec;
-template <typename T>
-using SetT = pointmass::TZbiorPunktowMaterialnych<T, 3>;
 
 constexpr int kVerifySteps = 100;
 constexpr double kVerifyTolerance = 1e-9;
-
-// ---- The scene -------------------------------------------------------------------------------
-
-template <typename T>
-SetT<T> Cube(std::size_t n) {
-  pointmass::sceny::TUstawieniaKostki<T> settings;
-  settings.liczbaNaKrawedz = n;
-  settings.srodek = pointmass::TWektor<T, 3>(T(1), T(2), T(3));
-  SetT<T> set = pointmass::sceny::Kostka(settings);
-  set.UstawGrawitacje(pointmass::TWektor<T, 3>(T(0), T(-9.81), T(0)));
-  // v = rate * A (r - centre): spin, shear and stretch, so that every spring is loaded.
-  Eigen::Matrix<T, 3, 3> a;
-  a << T(0.6), T(1.0), T(0.2), T(-1.0), T(-0.3), T(0.5), T(0.1), T(-0.5), T(0.4);
-  const T rate = T(20) / T(n);  // about the same strain per 100 steps at every n
-  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
-    set.UstawPredkosc(i, rate * a * (set.Polozenie(i) - settings.srodek));
-  return set;
-}
-
-/// A quarter of the cube's MaksymalnyStabilnyKrokBezTlumienia(): 2 / sqrt(2 * 26 k / m) / 4, m = 1
-/// kg / n^3, k = 1000 N/m (written out, to avoid building the big cubes once more).
-double TimeStep(std::size_t n) { return 0.5 / std::sqrt(52.0 * 1000.0 * double(n * n * n)); }
 
 // ---- Checksums -------------------------------------------------------------------------------
 
@@ -147,14 +127,6 @@ void Verify(std::size_t n) {
 
 // ---- Memory and bandwidth --------------------------------------------------------------------
 
-double ResidentMiB() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line))
-    if (line.rfind("VmRSS:", 0) == 0) return std::atof(line.c_str() + 6) / 1024.0;
-  return 0;
-}
-
 /// Bytes a Euler-Cromer step of the library's layout must move per point (each array once,
 /// STREAM's counting: no write-allocate traffic): r, v read, m and 1/m read, F, r', v' written,
 /// plus the spring layout as the set reports it (bands, gathered springs, per-point offsets).
@@ -192,20 +164,6 @@ double Triad(int threads) {
 
 std::map<std::string, double> g_seconds;  // median seconds per step, by benchmark name
 std::map<std::string, long> g_stepAllocations;
-
-/// Captures the median of each benchmark for the summary, printing as the console does.
-class Capture : public benchmark::ConsoleReporter {
- public:
-  void ReportRuns(const std::vector<Run>& runs) override {
-    for (const Run& run : runs) {
-      const bool single = run.repetitions <= 1 && run.run_type == Run::RT_Iteration;
-      if (single || (run.run_type == Run::RT_Aggregate && run.aggregate_name == "median"))
-        g_seconds[run.run_name.function_name] =
-            run.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(run.time_unit);
-    }
-    ConsoleReporter::ReportRuns(runs);
-  }
-};
 
 void Counters(benchmark::State& state, double points, double springs, double bytes) {
   state.counters["point_steps/s"] =
@@ -328,10 +286,10 @@ struct HugeRun {
 
 HugeRun RunHuge(int steps) {
   malloc_trim(0);
-  const double before = ResidentMiB();
+  const double before = speed::ResidentMiB();
   Set set = Cube<double>(216);
   HugeRun run;
-  run.mib = ResidentMiB() - before;
+  run.mib = speed::ResidentMiB() - before;
   run.points = double(set.LiczbaPunktow());
   run.springs = double(set.LiczbaSprezyn());
   const double dt = TimeStep(216);
@@ -416,10 +374,10 @@ int main(int argc, char** argv) {
   std::map<std::size_t, double> springsOf, bytesOf;
   for (std::size_t n : sizes) {
     malloc_trim(0);
-    const double before = ResidentMiB();
+    const double before = speed::ResidentMiB();
     {
       const Set set = Cube<double>(n);
-      mib[n] = ResidentMiB() - before;
+      mib[n] = speed::ResidentMiB() - before;
       springsOf[n] = double(set.LiczbaSprezyn());
       bytesOf[n] = BytesPerPointStep(set);
     }
@@ -441,7 +399,7 @@ int main(int argc, char** argv) {
   if (smoke) rest.push_back(const_cast<char*>("--benchmark_min_time=0.001"));
   int restCount = int(rest.size());
   benchmark::Initialize(&restCount, rest.data());
-  Capture reporter;
+  speed::Capture reporter(g_seconds);
   benchmark::RunSpecifiedBenchmarks(&reporter);
 
   // 5. 10^7 points.

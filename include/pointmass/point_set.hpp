@@ -175,15 +175,26 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     plaszczyzny_.back().normalna /= plaszczyzna.normalna.stableNorm();
     przygotowany_ = false;
   }
-  /// Teleports point indeks to polozenie [m]; Verlet restarts from (r, v) at the next step.
+  /// Teleports point indeks to polozenie [m]; Verlet restarts from (r, v) at the next step. A
+  /// force the set keeps (the velocity Verlets' F(t)) is brought up to date at the cost of the
+  /// point's own forces and springs, so the next step still evaluates the forces once.
   void UstawPolozenie(std::size_t indeks, const Wektor& polozenie) {
-    if (SprawdzPunkt("TZbiorPunktowMaterialnych::UstawPolozenie", "polozenie", indeks, polozenie))
-      p_.polozenie.col(Eigen::Index(indeks)) = polozenie;
+    Edytuj("TZbiorPunktowMaterialnych::UstawPolozenie", "polozenie", indeks, polozenie,
+           p_.polozenie);
   }
-  /// Sets the velocity [m/s] of point indeks at the current instant.
+  /// Sets the velocity [m/s] of point indeks at the current instant (the kept force as above).
   void UstawPredkosc(std::size_t indeks, const Wektor& predkosc) {
-    if (SprawdzPunkt("TZbiorPunktowMaterialnych::UstawPredkosc", "predkosc", indeks, predkosc))
-      p_.predkosc.col(Eigen::Index(indeks)) = predkosc;
+    Edytuj("TZbiorPunktowMaterialnych::UstawPredkosc", "predkosc", indeks, predkosc, p_.predkosc);
+  }
+  /// Sets every position [m] at once, a column a point (the next step evaluates F afresh).
+  void UstawPolozenia(const Macierz& polozenia) {
+    UstawWszystkie("TZbiorPunktowMaterialnych::UstawPolozenia", "polozenia", polozenia,
+                   p_.polozenie);
+  }
+  /// Sets every velocity [m/s] at once, a column a point.
+  void UstawPredkosci(const Macierz& predkosci) {
+    UstawWszystkie("TZbiorPunktowMaterialnych::UstawPredkosci", "predkosci", predkosci,
+                   p_.predkosc);
   }
 
   // ---- Stepping ------------------------------------------------------------------------------
@@ -203,10 +214,6 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     nieskonczonyPrzygotowany_.punkt = 0;
     ponadGranicaPrzygotowany_.punkt = 0;
     przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
-    struct Odblokuj {
-      bool& wKroku;
-      ~Odblokuj() { wKroku = false; }
-    };
     wKroku_.tak = true;
     const Odblokuj odblokuj{wKroku_.tak};
     UkladKroku u{*this};
@@ -320,6 +327,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
 
  private:
+  /// Unlocks the set (wKroku_) when a step or an edit that calls the user ends, also by a throw.
+  struct Odblokuj {
+    bool& wKroku;
+    ~Odblokuj() { wKroku = false; }
+  };
   using Migawka = detail::TMigawka<TZbiorPunktowMaterialnych>;
   friend Migawka;
 
@@ -461,14 +473,88 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     return a != b ||
            detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
   }
-  /// Checks an edit of point indeks to `wartosc`; on success the state is about to change.
-  bool SprawdzPunkt(const char* gdzie, const char* nazwa, std::size_t indeks,
-                    const Wektor& wartosc) {
+  /// Sets column indeks of `cel` (the positions or the velocities) to `wartosc`. A kept force
+  /// F(t) changes on the point by its own forces' change, and on each of its springs' ends by
+  /// that spring's: F_i += P_i(new) - P_i(old), F_a += f_s(new) - f_s(old), F_b -= the same.
+  /// A user force that throws leaves everything as it was.
+  void Edytuj(const char* gdzie, const char* nazwa, std::size_t indeks, const Wektor& wartosc,
+              Macierz& cel) {
     if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
-      return false;
+      return;
+    const Eigen::Index i = Eigen::Index(indeks);
+    if (!silaAktualna_) {
+      cel.col(i) = wartosc;
+      Zmieniono();
+      return;
+    }
+    przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
+    const std::uint32_t* sasiedzi = przemiatanie_.Sasiedzi();
+    const std::uint32_t od = przemiatanie_.Pierwszy()[i], doS = przemiatanie_.Pierwszy()[i + 1];
+    const Wektor stara = cel.col(i), sila = p_.sila.col(i);
+    Wektor punktStare, punktNowe;
+    {
+      wKroku_.tak = true;  // the user's forces may read the set, not change it
+      const Odblokuj odblokuj{wKroku_.tak};
+      // Puts back the point and its force if a user force throws.
+      struct Przywroc {
+        Macierz &cel, &sila;
+        Eigen::Index i;
+        const Wektor &stara, &staraSila;
+        bool gotowe = false;
+        ~Przywroc() {
+          if (gotowe) return;
+          cel.col(i) = stara;
+          sila.col(i) = staraSila;
+        }
+      } przywroc{cel, p_.sila, i, stara, sila};
+      punktStare = SilyPunktu(i);
+      cel.col(i) = wartosc;
+      punktNowe = SilyPunktu(i);
+      przywroc.gotowe = true;
+    }
+    // Nothing below calls the user or fails.
+    p_.sila.col(i) = sila + (punktNowe - punktStare);
+    const TSprezyny<T, D>& sprezyny = Sprezyny();
+    // A spring's force with point i's column of cel read as `zamiast`.
+    const auto silaSprezyny = [&](const auto& e, const Wektor& zamiast) {
+      const auto kolumna = [&](const Macierz& x, std::uint32_t j) {
+        return j == std::uint32_t(indeks) && &x == &cel ? zamiast : Wektor(x.col(j));
+      };
+      return SilaSprezyny(Wektor(kolumna(p_.polozenie, e.b) - kolumna(p_.polozenie, e.a)),
+                          Wektor(kolumna(p_.predkosc, e.b) - kolumna(p_.predkosc, e.a)),
+                          sprezyny.Materialy()[e.material]);
+    };
+    for (std::uint32_t k = od; k < doS; ++k) {
+      const auto& e = sprezyny.Lista()[sasiedzi[k]];
+      const Wektor zmiana = silaSprezyny(e, wartosc) - silaSprezyny(e, stara);
+      p_.sila.col(e.a) += zmiana;
+      p_.sila.col(e.b) -= zmiana;
+    }
     Zmieniono();
-    return true;
+    silaAktualna_ = true;
+  }
+  /// Sets every column of `cel` (the positions or the velocities) to `wartosci`.
+  void UstawWszystkie(const char* gdzie, const char* nazwa, const Macierz& wartosci, Macierz& cel) {
+    if (!Wolny(gdzie)) return;
+    if (std::size_t(wartosci.cols()) != LiczbaPunktow()) {
+      detail::Odrzucono(gdzie, "columns", wartosci.cols(), "must equal LiczbaPunktow()");
+      return;
+    }
+    if (!detail::WymagajSkonczonej(gdzie, nazwa, wartosci)) return;
+    cel = wartosci;
+    Zmieniono();
+  }
+  /// The forces of point i but its springs', at the current state, in F's column i.
+  Wektor SilyPunktu(Eigen::Index i) {
+    p_.sila.col(i).setZero();
+    const TChwila<T, D> teraz = Teraz();
+    const auto dodaj = [&](const auto& s) {
+      if (s.Aktywna()) s.DodajSily(teraz, i, 1, p_.sila);
+    };
+    sily_.template DlaPrzed<TSprezyny<T, D>>(dodaj);
+    sily_.template DlaPo<TSprezyny<T, D>>(dodaj);
+    return p_.sila.col(i);
   }
   void Przypnij(std::size_t indeks, Sciezka sciezka) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";

@@ -19,8 +19,9 @@ namespace pointmass::detail {
 constexpr std::size_t kProgWatkow = 30000;
 
 /// First point of part czesc of czesci: equal shares of springs plus points, on the block grid.
-inline std::size_t GranicaCzesci(const TPasmaSprezyn& uklad, std::size_t liczbaSprezyn,
-                                 std::size_t czesc, std::size_t czesci) {
+template <typename Uklad>
+std::size_t GranicaCzesci(const Uklad& uklad, std::size_t liczbaSprezyn, std::size_t czesc,
+                          std::size_t czesci) {
   const std::size_t n = uklad.LiczbaPunktow();
   if (czesc == 0) return 0;
   if (czesc >= czesci) return n;
@@ -29,20 +30,20 @@ inline std::size_t GranicaCzesci(const TPasmaSprezyn& uklad, std::size_t liczbaS
   std::size_t od = 0, doB = uklad.LiczbaBlokow();  // first block k: k 64 + springs before >= cel
   while (od < doB) {
     const std::size_t srodek = od + (doB - od) / 2;
-    if (srodek * TPasmaSprezyn::kPunktyBloku + uklad.SprezynyPrzedBlokiem(srodek) < cel) {
+    if (srodek * Uklad::kPunktyBloku + uklad.SprezynyPrzedBlokiem(srodek) < cel) {
       od = srodek + 1;
     } else {
       doB = srodek;
     }
   }
-  return std::min(n, od * TPasmaSprezyn::kPunktyBloku);
+  return std::min(n, od * Uklad::kPunktyBloku);
 }
 
 /// Runs praca(p0, p1) on every part of the points: on the pool's threads when there is a pool,
 /// the set is large enough and nothing must stay on one thread; otherwise once, on all points.
-template <typename Praca>
-void NaCzesciach(TPulaWatkow* pula, const TPasmaSprezyn& uklad, std::size_t liczbaSprezyn,
-                 bool jedenWatek, Praca&& praca) {
+template <typename Uklad, typename Praca>
+void NaCzesciach(TPulaWatkow* pula, const Uklad& uklad, std::size_t liczbaSprezyn, bool jedenWatek,
+                 Praca&& praca) {
   const std::size_t n = uklad.LiczbaPunktow();
   if (!pula || jedenWatek || n + liczbaSprezyn < kProgWatkow) {
     praca(std::size_t(0), n);

@@ -5,13 +5,17 @@
 ///
 /// Each spring is oriented from its lower end a to its higher end b (exact: d -> -d flips the
 /// force bit for bit) and grouped by the block of kPunktyBloku = 64 lower ends it starts in. In a
-/// block, the springs that share the offset b - a and the material form a band (pasmo): a 64-bit
-/// mask of the lower ends that have such a spring, 16 bytes for up to 64 springs. A lattice
-/// numbered row by row (rope, cloth, jelly cube) is almost all bands: the cube has 13 a block, a
-/// quarter of a byte a spring. The springs that form no band (fewer than kTory alike in a block,
-/// duplicates, packets that would reach past the last point) stay in a list by lower end (CSR: a
-/// 32-bit higher end and an 8-bit material while there are at most 256 materials, else 32 bits).
-/// zasieg = max(b - a) is how far behind its front the sweep touches points.
+/// block, the springs that share the offset b - a and the stiffness and damping (k, c) form a band
+/// (pasmo): a 64-bit mask of the lower ends that have such a spring, 24 bytes for up to 64
+/// springs. When they share the rest length L as well (one material: a lattice of sceny::Kostka)
+/// that is all; when L differs (rest lengths a mesh loader computes from coordinates differ in
+/// the last bit), the band also has a lane per lower end of the block with its spring's k L, read
+/// as packets: 64 sizeof(T) bytes more. A lattice numbered row by row (rope, cloth, jelly cube) is
+/// almost all bands: the cube has 13 a block, a third of a byte a spring. The springs that form
+/// no band (fewer than kTory alike in a block, duplicates, packets that would reach past the last
+/// point) stay in a list by lower end (CSR: a 32-bit higher end and an 8-bit material while there
+/// are at most 256 materials, else 32 bits). zasieg = max(b - a) is how far behind its front the
+/// sweep touches points.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
@@ -21,9 +25,11 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <utility>
 #include <vector>
 
+#include "../forces/spring.hpp"
 #include "../spring_layout_report.hpp"
 
 namespace pointmass {
@@ -35,6 +41,7 @@ void Rezerwuj(W& v, std::size_t n) {
   if (v.capacity() < n) v.reserve(std::max(n, 2 * v.capacity()));
 }
 
+template <typename T>
 class TPasmaSprezyn {
  public:
   static constexpr std::size_t kPunktyBloku = 64;       ///< Lower ends finished together.
@@ -42,11 +49,14 @@ class TPasmaSprezyn {
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
   static constexpr int kKandydaci = 32;  ///< Distinct (offset, material) pairs a block may band.
 
-  /// The springs of one block that share offset and material: bit j of maska is lower end q0 + j.
+  static constexpr std::uint32_t kJednolite = std::numeric_limits<std::uint32_t>::max();
+
+  /// The springs of one block that share offset, k and c: bit j of maska is lower end q0 + j.
   struct TPasmo {
     std::uint64_t maska;
     std::uint32_t przesuniecie;  ///< b - a.
-    std::uint32_t material;
+    std::uint32_t material;      ///< Its k and c; and its L when tory is kJednolite.
+    std::uint32_t tory;  ///< kJednolite (one material), or its lanes' first index in KLTorow().
   };
 
   TPasmaSprezyn() = default;
@@ -72,6 +82,9 @@ class TPasmaSprezyn {
     detail::Rezerwuj(pierwsza_, punkty + 1);
     detail::Rezerwuj(drugiKoniec_, sprezyny);
     detail::Rezerwuj(pasma_, sprezyny / std::size_t(kTory) + 1);
+    // A band of lanes holds at least kTory springs: at most kPunktyBloku / kTory lanes a spring.
+    detail::Rezerwuj(kLTorow_, sprezyny / std::size_t(kTory) * kPunktyBloku);
+    detail::Rezerwuj(klasa_, materialy);
     detail::Rezerwuj(pasmoBloku_, bloki + 1);
     detail::Rezerwuj(sprezynyPrzedBlokiem_, bloki + 1);
     if (materialy <= kMaterialyWaskie) {
@@ -81,12 +94,18 @@ class TPasmaSprezyn {
     }
   }
 
-  /// Builds the layout: a stable counting sort by lower end, then per block the bands and the
-  /// rest compacted in place; O(springs + points). Sprezyna has ends a, b and a material index.
-  template <typename Sprezyna>
-  void Zbuduj(const std::vector<Sprezyna>& sprezyny, std::size_t liczbaMaterialow,
+  /// Builds the layout of `sprezyny` (ends a, b and a material index into `materialy`; klasy(v)
+  /// writes the (k, c) class of each material into v: TSprezyny::Klasy): a stable counting sort
+  /// by lower end, then per block the bands and the rest compacted in place;
+  /// O(springs + points + materials).
+  template <typename Sprezyna, typename Klasy>
+  void Zbuduj(const std::vector<Sprezyna>& sprezyny,
+              const std::vector<TMaterialSprezyny<T>>& materialy, Klasy&& klasy,
               std::size_t liczbaPunktow) {
+    const std::size_t liczbaMaterialow = materialy.size();
     Rezerwuj(sprezyny.size(), liczbaPunktow, liczbaMaterialow);
+    klasy(klasa_);
+    kLTorow_.clear();
     n_ = liczbaPunktow;
     waskie_ = liczbaMaterialow <= kMaterialyWaskie;
     pierwsza_.assign(n_ + 1, 0);
@@ -120,7 +139,7 @@ class TPasmaSprezyn {
     for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
       pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
       sprezynyPrzedBlokiem_[blok] = pierwsza[std::min(n_, blok * kPunktyBloku)];
-      if (blok < bloki) UlozBlok(blok, liczbaPasm, zapis);
+      if (blok < bloki) UlozBlok(blok, materialy.data(), liczbaPasm, zapis);
     }
     pierwsza[n_] = std::uint32_t(zapis);
     liczbaSprezyn_ = sprezyny.size();
@@ -137,6 +156,8 @@ class TPasmaSprezyn {
   const std::uint32_t* Pierwsza() const { return pierwsza_.data(); }
   const std::uint32_t* DrugiKoniec() const { return drugiKoniec_.data(); }
   const std::uint8_t* MaterialyWaskie() const { return materialWaski_.data(); }
+  /// k L [N] of each lane of the bands whose springs differ in L (TPasmo::tory).
+  const T* KLTorow() const { return kLTorow_.data(); }
   const std::uint32_t* MaterialySzerokie() const { return materialSzeroki_.data(); }
   /// Springs whose lower end lies before block `blok` (the thread partition's work measure).
   std::size_t SprezynyPrzedBlokiem(std::size_t blok) const { return sprezynyPrzedBlokiem_[blok]; }
@@ -148,8 +169,8 @@ class TPasmaSprezyn {
     u.sprezynyPozostale = pierwsza_.empty() ? 0 : pierwsza_[n_];
     u.sprezynyWPasmach = liczbaSprezyn_ - u.sprezynyPozostale;
     const std::size_t materialu = waskie_ ? 1 : 4;
-    u.bajtySprezyn = u.pasma * sizeof(TPasmo) + u.sprezynyPozostale * (4 + materialu) +
-                     (n_ + 1) * 4 + (bloki + 1) * 4;
+    u.bajtySprezyn = u.pasma * sizeof(TPasmo) + kLTorow_.size() * sizeof(T) +
+                     u.sprezynyPozostale * (4 + materialu) + (n_ + 1) * 4 + (bloki + 1) * 4;
     return u;
   }
 
@@ -162,6 +183,8 @@ class TPasmaSprezyn {
     materialSzeroki_.assign(inny.materialSzeroki_.begin(), inny.materialSzeroki_.end());
     materialWaski_.assign(inny.materialWaski_.begin(), inny.materialWaski_.end());
     pasma_.assign(inny.pasma_.begin(), inny.pasma_.end());
+    kLTorow_.assign(inny.kLTorow_.begin(), inny.kLTorow_.end());
+    klasa_.assign(inny.klasa_.begin(), inny.klasa_.end());
     pasmoBloku_.assign(inny.pasmoBloku_.begin(), inny.pasmoBloku_.end());
     sprezynyPrzedBlokiem_.assign(inny.sprezynyPrzedBlokiem_.begin(),
                                  inny.sprezynyPrzedBlokiem_.end());
@@ -184,12 +207,18 @@ class TPasmaSprezyn {
     return liczba;
   }
 
-  /// One block of Zbuduj: finds its bands (at least kTory springs alike whose packets stay inside
-  /// the set) and moves its other springs down to zapis in the list.
-  void UlozBlok(std::size_t blok, std::size_t& liczbaPasm, std::size_t& zapis) {
+  /// One block of Zbuduj: finds its bands (at least kTory springs of one offset and (k, c) whose
+  /// packets stay inside the set) and moves its other springs down to zapis in the list.
+  void UlozBlok(std::size_t blok, const TMaterialSprezyny<T>* materialy, std::size_t& liczbaPasm,
+                std::size_t& zapis) {
     struct Kandydat {
-      std::uint32_t przesuniecie, material;
+      std::uint32_t przesuniecie, klasa, material;
+      bool jednolity;              ///< Every spring of it has `material`.
       std::uint64_t maska, wolne;  ///< wolne: bits not yet claimed by a spring.
+      std::uint32_t tory;
+    };
+    const auto kL = [materialy](std::uint32_t m) {
+      return materialy[m].sztywnosc * materialy[m].dlugoscSwobodna;
     };
     constexpr std::uint64_t kBityPakietu =
         kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
@@ -197,20 +226,22 @@ class TPasmaSprezyn {
     int liczba = 0;
     const std::size_t q0 = blok * kPunktyBloku, q1 = std::min(n_, q0 + kPunktyBloku);
     std::uint32_t* pierwsza = pierwsza_.data();
-    const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t m) -> Kandydat* {
+    const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t klasa) -> Kandydat* {
       for (int i = 0; i < liczba; ++i) {
         Kandydat& k = kandydaci[std::size_t(i)];
-        if (k.przesuniecie == przesuniecie && k.material == m) return &k;
+        if (k.przesuniecie == przesuniecie && k.klasa == klasa) return &k;
       }
       return nullptr;
     };
     for (std::size_t a = q0; a < q1; ++a) {
       for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
         const std::uint32_t przesuniecie = drugiKoniec_[s] - std::uint32_t(a), m = Material(s);
-        Kandydat* k = znajdz(przesuniecie, m);
+        Kandydat* k = znajdz(przesuniecie, klasa_[m]);
         if (!k && liczba < kKandydaci)
-          k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, m, 0, 0});
-        if (k) k->maska |= std::uint64_t(1) << (a - q0);
+          k = &(kandydaci[std::size_t(liczba++)] = {przesuniecie, klasa_[m], m, true, 0, 0, 0});
+        if (!k) continue;
+        k->maska |= std::uint64_t(1) << (a - q0);
+        k->jednolity = k->jednolity && k->material == m;
       }
     }
     for (int i = 0; i < liczba; ++i) {
@@ -219,17 +250,22 @@ class TPasmaSprezyn {
         if (q0 + c + std::size_t(kTory) + k.przesuniecie > n_) k.maska &= ~(kBityPakietu << c);
       if (Bity(k.maska) < kTory) k.maska = 0;
       k.wolne = k.maska;
-      if (k.maska) pasma_[liczbaPasm++] = {k.maska, k.przesuniecie, k.material};
+      if (!k.maska) continue;
+      k.tory = k.jednolity ? kJednolite : std::uint32_t(kLTorow_.size());
+      // Lanes without a spring keep the first spring's k L: finite, and their force is masked.
+      if (!k.jednolity) kLTorow_.resize(kLTorow_.size() + kPunktyBloku, kL(k.material));
+      pasma_[liczbaPasm++] = {k.maska, k.przesuniecie, k.material, k.tory};
     }
     for (std::size_t a = q0; a < q1; ++a) {
       const std::uint32_t od = pierwsza[a], doS = pierwsza[a + 1];
       pierwsza[a] = std::uint32_t(zapis);
       for (std::uint32_t s = od; s < doS; ++s) {
         const std::uint32_t m = Material(s);
-        Kandydat* k = znajdz(drugiKoniec_[s] - std::uint32_t(a), m);
+        Kandydat* k = znajdz(drugiKoniec_[s] - std::uint32_t(a), klasa_[m]);
         const std::uint64_t bit = std::uint64_t(1) << (a - q0);
         if (k && (k->wolne & bit)) {
           k->wolne &= ~bit;  // this spring is the band's; a duplicate stays in the list
+          if (k->tory != kJednolite) kLTorow_[k->tory + (a - q0)] = kL(m);
           continue;
         }
         drugiKoniec_[zapis] = drugiKoniec_[s];
@@ -245,6 +281,8 @@ class TPasmaSprezyn {
   std::vector<std::uint32_t> pierwsza_{0}, drugiKoniec_, materialSzeroki_;
   std::vector<std::uint8_t> materialWaski_;
   std::vector<TPasmo> pasma_;  ///< Capacity springs / kTory + 1: a band holds at least kTory.
+  std::vector<T> kLTorow_;     ///< kPunktyBloku lanes for each band of differing L.
+  std::vector<std::uint32_t> klasa_;  ///< The (k, c) class of each material.
   std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
 };
 

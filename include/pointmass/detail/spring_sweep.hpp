@@ -30,9 +30,8 @@
 
 namespace pointmass::detail {
 
-using TPasmo = TPasmaSprezyn::TPasmo;
-constexpr int kTory = TPasmaSprezyn::kTory;
-constexpr std::size_t kPunktyBloku = TPasmaSprezyn::kPunktyBloku;
+constexpr int kTory = TPasmaSprezyn<double>::kTory;
+constexpr std::size_t kPunktyBloku = TPasmaSprezyn<double>::kPunktyBloku;
 
 /// kTory lanes of one coordinate of a packet.
 template <typename T>
@@ -64,7 +63,7 @@ std::array<Wsk, D> Wiersze(M& m) {
 /// are this part's [p0, p1); otherwise only its higher ends there are updated. One compiled copy
 /// serves every sweep (not inlined): one arithmetic path for every spring, and a small build.
 template <typename T, int D>
-EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn& uklad, const TMaterialSprezyny<T>* tabela,
+EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn<T>& uklad, const TMaterialSprezyny<T>* tabela,
                                   const std::array<const T*, D>& rw,
                                   const std::array<const T*, D>& vw, const std::array<T*, D>& fw,
                                   std::size_t q0, std::size_t p0, std::size_t p1, bool wlasny) {
@@ -75,6 +74,7 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn& uklad, const TMaterialSpr
       kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
   const auto& tory = TablicaTorow<T>();
   const std::size_t blok = q0 / kPunktyBloku;
+  using TPasmo = typename TPasmaSprezyn<T>::TPasmo;
   const TPasmo* pierwszePasmo = uklad.Pasma(blok);
   const TPasmo* ostatniePasmo = uklad.Pasma(blok + 1);
   if (pierwszePasmo == ostatniePasmo) return;
@@ -93,10 +93,15 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn& uklad, const TMaterialSpr
         dv[w] = StalaMapa(vw[w] + b) - StalaMapa(vw[w] + a);
       }
       const TMaterialSprezyny<T>& m = tabela[e->material];
-      const T kL = m.sztywnosc * m.dlugoscSwobodna;
+      // One k L for the band, or one a lane (springs of one k and c but their own L).
+      Pakiet s =
+          e->tory == TPasmaSprezyn<T>::kJednolite
+              ? Pakiet(MnoznikSilySprezyny(d, dv, m.sztywnosc, T(m.sztywnosc * m.dlugoscSwobodna),
+                                           m.tlumienie))
+              : Pakiet(MnoznikSilySprezyny(d, dv, m.sztywnosc,
+                                           StalaMapa(uklad.KLTorow() + e->tory + c), m.tlumienie));
       // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
       // exact, as s is finite for every finite state.
-      Pakiet s = MnoznikSilySprezyny(d, dv, m.sztywnosc, kL, m.tlumienie);
       if (bity != kBityPakietu) {
         Pakiet maska;
         for (int g = 0; g < kTory / 8; ++g)
@@ -157,7 +162,7 @@ struct TZebraneSprezyny {
 
 /// The sweep over points [p0, p1) with the list's materials of type M (8 or 32 bits).
 template <typename M, typename T, int D, typename Sily, typename Koniec>
-void PrzemiatajZ(const M* material, const TPasmaSprezyn& uklad, const Sily& sily,
+void PrzemiatajZ(const M* material, const TPasmaSprezyn<T>& uklad, const Sily& sily,
                  const TChwila<T, D>& chwila, TMacierz<T, D>& sila, std::size_t p0, std::size_t p1,
                  Koniec& koniec) {
   if (p0 >= p1) return;
@@ -245,7 +250,7 @@ void PrzemiatajZ(const M* material, const TPasmaSprezyn& uklad, const Sily& sily
 /// Every force of `sily` at `chwila` on points [p0, p1) into sila, with the springs laid out by
 /// `uklad`; koniec(q0, n) is called on each block [q0, q0 + n) as soon as its forces are final.
 template <typename T, int D, typename Sily, typename Koniec>
-void Przemiataj(const TPasmaSprezyn& uklad, const Sily& sily, const TChwila<T, D>& chwila,
+void Przemiataj(const TPasmaSprezyn<T>& uklad, const Sily& sily, const TChwila<T, D>& chwila,
                 TMacierz<T, D>& sila, std::size_t p0, std::size_t p1, Koniec&& koniec) {
   if (uklad.Waskie()) {
     PrzemiatajZ(uklad.MaterialyWaskie(), uklad, sily, chwila, sila, p0, p1, koniec);

@@ -9,6 +9,8 @@
 #endif
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
@@ -28,11 +30,35 @@ class TPrzemiatanie {
     uklad_.Rezerwuj(sprezyny, punkty, materialy);
   }
   /// Springs or points were added: the next step rebuilds the layout.
-  void Zmieniono() { aktualny_ = false; }
+  void Zmieniono() { aktualny_ = sasiedztwoAktualne_ = false; }
+
+  /// The springs of each point (CSR: those of point i are Sasiedzi()[Pierwszy()[i] ..
+  /// Pierwszy()[i + 1]), built on first use after a change: 4 (points + 1) + 8 springs bytes.
+  /// For the edit of one point, which then costs its own springs, not a sweep.
+  void PrzygotujSasiedztwo(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) {
+    if (sasiedztwoAktualne_) return;
+    std::vector<std::uint32_t> pierwszy(liczbaPunktow + 1, 0), sasiedzi(2 * sprezyny.Liczba());
+    for (const auto& e : sprezyny.Lista()) {
+      ++pierwszy[e.a + 1];
+      ++pierwszy[e.b + 1];
+    }
+    for (std::size_t i = 0; i < liczbaPunktow; ++i) pierwszy[i + 1] += pierwszy[i];
+    std::vector<std::uint32_t> zapis(pierwszy.begin(), pierwszy.end() - 1);
+    for (std::size_t s = 0; s < sprezyny.Liczba(); ++s) {
+      const auto& e = sprezyny.Lista()[s];
+      sasiedzi[zapis[e.a]++] = std::uint32_t(s);
+      sasiedzi[zapis[e.b]++] = std::uint32_t(s);
+    }
+    pierwszy_.swap(pierwszy);
+    sasiedzi_.swap(sasiedzi);
+    sasiedztwoAktualne_ = true;
+  }
+  const std::uint32_t* Pierwszy() const { return pierwszy_.data(); }
+  const std::uint32_t* Sasiedzi() const { return sasiedzi_.data(); }
   /// Builds the layout if springs or points were added since it was built.
   void Przygotuj(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) {
     if (aktualny_) return;
-    uklad_.Zbuduj(sprezyny.Lista(), sprezyny.Materialy().size(), liczbaPunktow);
+    Zbuduj(uklad_, sprezyny, liczbaPunktow);
     aktualny_ = true;
   }
 
@@ -67,8 +93,8 @@ class TPrzemiatanie {
   /// The layout of the last step, or the one the next step will build.
   TUkladSprezyn Opis(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) const {
     if (aktualny_) return uklad_.Opis();
-    TPasmaSprezyn uklad;
-    uklad.Zbuduj(sprezyny.Lista(), sprezyny.Materialy().size(), liczbaPunktow);
+    TPasmaSprezyn<T> uklad;
+    Zbuduj(uklad, sprezyny, liczbaPunktow);
     return uklad.Opis();
   }
 
@@ -77,9 +103,17 @@ class TPrzemiatanie {
   void UstawReferencyjne(bool referencyjne) { referencyjne_ = referencyjne; }
 
  private:
-  TPasmaSprezyn uklad_;
+  static void Zbuduj(TPasmaSprezyn<T>& uklad, const TSprezyny<T, D>& sprezyny,
+                     std::size_t liczbaPunktow) {
+    uklad.Zbuduj(
+        sprezyny.Lista(), sprezyny.Materialy(),
+        [&](std::vector<std::uint32_t>& klasa) { sprezyny.Klasy(klasa); }, liczbaPunktow);
+  }
+
+  TPasmaSprezyn<T> uklad_;
   TUchwytPuli pula_;  ///< Threads of UstawLiczbeWatkow (none by default).
-  bool aktualny_ = true;
+  bool aktualny_ = true, sasiedztwoAktualne_ = false;
+  std::vector<std::uint32_t> pierwszy_, sasiedzi_;
 #ifdef POINTMASS_REFERENCE_SWEEP
   bool referencyjne_ = true;
 #else

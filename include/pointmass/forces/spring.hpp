@@ -87,11 +87,11 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
 /// s = k - k L/|d| + c (dv . d)/|d|^2  [N/m],
 /// one reciprocal square root and no division. |d|^2 is clamped to the smallest normal number,
 /// which keeps 1/|d| finite, so coincident ends get exactly zero force. k, kL = k L and c are
-/// scalars or arrays of lanes. Under POINTMASS_DETERMINISTIC 1/|d| is a correctly rounded sqrt
-/// and a division instead, the same bits from every build (docs/determinism.md).
-template <typename A, std::size_t D, typename K, typename C>
+/// scalars or arrays of lanes, each on its own. Under POINTMASS_DETERMINISTIC 1/|d| is a correctly
+/// rounded sqrt and a division instead, the same bits from every build (docs/determinism.md).
+template <typename A, std::size_t D, typename K, typename KL, typename C>
 EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], const K& k,
-                                          const K& kL, const C& c) {
+                                          const KL& kL, const C& c) {
   using T = typename A::Scalar;
   A kwadrat = d[0].square();
   A rzut = dv[0] * d[0];
@@ -192,6 +192,21 @@ class TSprezyny {
   const std::vector<TMaterialSprezyny<T>>& Materialy() const { return materialy_; }
   TOpisSprezyny<T> Opis(std::size_t s) const {
     return {sprezyny_[s].a, sprezyny_[s].b, materialy_[sprezyny_[s].material]};
+  }
+
+  /// Writes into `klasa` the class of each material: materials of equal k and c (whatever their
+  /// L) share one, numbered from 0. O(materials); allocates nothing within klasa's capacity.
+  void Klasy(std::vector<std::uint32_t>& klasa) const {
+    klasa.resize(materialy_.size());
+    std::uint32_t liczba = 0;
+    const std::tuple<T, T, T>* poprzedni = nullptr;
+    for (const auto& [klucz, m] : indeksMaterialu_) {
+      if (poprzedni && (std::get<0>(*poprzedni) != std::get<0>(klucz) ||
+                        std::get<1>(*poprzedni) != std::get<1>(klucz)))
+        ++liczba;
+      klasa[m] = liczba;
+      poprzedni = &klucz;
+    }
   }
 
   /// Adds a spring between points a != b (checked by the caller); returns its index.
