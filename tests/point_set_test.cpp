@@ -254,7 +254,9 @@ struct CountedCube {
     set.UstawSileUzytkownika([this, byVelocity](std::size_t i, const TWektor<double, 3>& r,
                                                 const TWektor<double, 3>& v, double) {
       ++calls;
+#if POINTMASS_HAS_EXCEPTIONS
       if (fail) throw std::runtime_error("user force failed");
+#endif
       return TWektor<double, 3>(0.01 * r.y() + byVelocity * v.z(), 0.001 * double(i % 3), 0);
     });
     for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
