@@ -47,7 +47,7 @@ class TPasmaSprezyn {
   static constexpr std::size_t kPunktyBloku = 64;       ///< Lower ends finished together.
   static constexpr int kTory = 16;                      ///< Lanes of a SIMD packet of a band.
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
-  static constexpr int kKandydaci = 32;  ///< Distinct (offset, material) pairs a block may band.
+  static constexpr int kKandydaci = 32;  ///< Distinct (offset, k and c) a block may band.
 
   static constexpr std::uint32_t kJednolite = std::numeric_limits<std::uint32_t>::max();
 
