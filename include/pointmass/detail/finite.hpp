@@ -16,16 +16,27 @@
 
 namespace pointmass::detail {
 
+/// The bit pattern of an IEEE 754 float or double: its unsigned integer type, the masks of its
+/// exponent and sign, and the pattern of x (read with memcpy, no aliasing).
 template <typename T>
-bool Skonczona(T x) {
+struct TBityLiczby {
   static_assert(std::numeric_limits<T>::is_iec559, "pointmass needs IEEE 754 floating point");
   using Bity = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
   static_assert(sizeof(Bity) == sizeof(T), "float or double");
-  constexpr int kMantysa = std::numeric_limits<T>::digits - 1;
-  constexpr Bity kWykladnik = ((Bity(1) << (8 * sizeof(T) - 1 - kMantysa)) - 1) << kMantysa;
-  Bity bity;
-  std::memcpy(&bity, &x, sizeof x);
-  return (bity & kWykladnik) != kWykladnik;
+  static constexpr int kMantysa = std::numeric_limits<T>::digits - 1;
+  static constexpr Bity kWykladnik = ((Bity(1) << (8 * sizeof(T) - 1 - kMantysa)) - 1) << kMantysa;
+  static constexpr Bity kZnak = Bity(1) << (8 * sizeof(T) - 1);
+  static Bity Z(T x) {
+    Bity bity;
+    std::memcpy(&bity, &x, sizeof x);
+    return bity;
+  }
+};
+
+template <typename T>
+bool Skonczona(T x) {
+  using B = TBityLiczby<T>;
+  return (B::Z(x) & B::kWykladnik) != B::kWykladnik;
 }
 
 /// Every coefficient of m is finite.

@@ -19,9 +19,8 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
-#include <limits>
-#include <type_traits>
+
+#include "finite.hpp"
 
 namespace pointmass::detail {
 
@@ -40,17 +39,12 @@ class TSkrot {
   /// A float or double as its bit pattern, least significant byte first; NaNs as one quiet NaN.
   template <typename T>
   void DodajLiczbe(T x) {
-    static_assert(std::numeric_limits<T>::is_iec559, "pointmass needs IEEE 754 floating point");
-    using Bity = std::conditional_t<sizeof(T) == 4, std::uint32_t, std::uint64_t>;
-    static_assert(sizeof(Bity) == sizeof(T), "float or double");
-    constexpr int kMantysa = std::numeric_limits<T>::digits - 1;
-    constexpr Bity kWykladnik = ((Bity(1) << (8 * sizeof(T) - 1 - kMantysa)) - 1) << kMantysa;
-    constexpr Bity kCichyNan = kWykladnik | (Bity(1) << (kMantysa - 1));
-    Bity bity;
-    std::memcpy(&bity, &x, sizeof x);
+    using B = TBityLiczby<T>;
+    constexpr typename B::Bity kCichyNan =
+        B::kWykladnik | (typename B::Bity(1) << (B::kMantysa - 1));
+    typename B::Bity bity = B::Z(x);
     // NaN: exponent all ones, mantissa not zero (read off the bits: survives -ffast-math).
-    if ((bity & kWykladnik) == kWykladnik &&
-        (bity & ~kWykladnik & ~(Bity(1) << (8 * sizeof(T) - 1))))
+    if ((bity & B::kWykladnik) == B::kWykladnik && (bity & ~B::kWykladnik & ~B::kZnak))
       bity = kCichyNan;
     DodajNajmlodszeBajty(bity, sizeof(T));
   }
