@@ -77,6 +77,9 @@ void Put(std::string& out, const TStatus& s) {
   Put(out, s.punktNieskonczony);
   Put(out, s.krokPonadGranica);
   Put(out, s.punktPonadGranica);
+  Put(out, s.krokNiezbiezny);
+  Put(out, s.iteracjeNiejawne);
+  Put(out, s.residuumNiejawne);
 }
 void Put(std::string& out, const TUkladSprezyn& u) {
   Put(out, u.pasma);
@@ -319,6 +322,12 @@ std::vector<Query<Set<T, D>>> ConstQueries() {
        [](const S& s) { return Of(s.MaksymalnyStabilnyKrokBezTlumienia()); }},
       {"Status", [](const S& s) { return Of(s.Status()); }},
       {"GranicaPredkosci", [](const S& s) { return Of(s.GranicaPredkosci()); }},
+      {"OstatniAlgorytm", [](const S& s) { return Of(int(s.OstatniAlgorytm())); }},
+      {"UstawieniaNiejawnegoEulera",
+       [](const S& s) {
+         return Of(s.UstawieniaNiejawnegoEulera().tolerancja,
+                   s.UstawieniaNiejawnegoEulera().iteracjeNajwyzej);
+       }},
       {"Diagnoza", [](const S& s) { return Of(s.Diagnoza()); }},
       {"ObliczSily(the state)",
        [](const S& s) {

@@ -39,7 +39,8 @@ TYPED_TEST(ContactTest, FloorStopsAFallingPointAndRestitutionSetsTheBounce) {
       if (bounced && set.Predkosc(0)(1) < 0 && apex > 0) break;
     }
     EXPECT_GE(lowest, -pointmass_test::Rounding<T>(4));
-    EXPECT_NEAR(apex, T(0.25) * h, T(0.01) * h);
+    // Implicit Euler's contacts are inelastic (detail/implicit_solver.hpp): it lands and stays.
+    EXPECT_NEAR(apex, algorithm == Algorytm::NiejawnyEuler ? T(0) : T(0.25) * h, T(0.01) * h);
   }
 }
 

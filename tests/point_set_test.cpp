@@ -97,7 +97,7 @@ TYPED_TEST(PointSetTest, TwoPhaseStepEqualsKrokAndPrepareChangesNothing) {
     EXPECT_EQ(a.Polozenia(), b.Polozenia());
     EXPECT_EQ(a.Predkosci(), b.Predkosci());
   }
-  EXPECT_EQ(a.NumerKroku(), 4u);
+  EXPECT_EQ(a.NumerKroku(), WszystkieAlgorytmy.size());
 }
 
 TYPED_TEST(PointSetTest, DiagnosticsOfAHandComputedState) {

@@ -42,6 +42,10 @@ TYPED_TEST(StabilityTest, DampedStabilityLimitIsExactForOneDampedAnchor) {
     auto set = sceny::Oscylator<T, TestFixture::D>(T(1), T(100), Vec<T, TestFixture::D>(1, 0, 0));
     set.UstawOporLiniowy(T(4));  // zeta = 0.2
     const T limit = set.MaksymalnyStabilnyKrok(algorithm);
+    if (algorithm == Algorytm::NiejawnyEuler) {  // A-stable (implicit_euler_test.cpp)
+      EXPECT_EQ(limit, std::numeric_limits<T>::infinity());
+      continue;
+    }
     ASSERT_GT(limit, T(0));
     if (algorithm == Algorytm::EulerCromer) {
       // Jury's criterion on its step map: (w dt)^2 + 2 (gamma/w) (w dt) < 4.

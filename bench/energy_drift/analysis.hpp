@@ -69,12 +69,12 @@ inline std::vector<OrderRow> FitOrders(const Results& results,
                                        const std::vector<std::string>& scalars) {
   std::vector<OrderRow> rows;
   for (const std::string& scalar : scalars)
-    for (Algorytm a : pm::WszystkieAlgorytmy)
+    for (Algorytm a : pm::AlgorytmyArtykulu)
       for (const OrderFit& fit : SweepFits())
         rows.push_back(
             FitOne(results, fit, kSweepFloors, pointmass_theory::ExpectedOrder(a), scalar, a));
   for (const std::string& scalar : scalars)
-    for (Algorytm a : pm::WszystkieAlgorytmy)
+    for (Algorytm a : pm::AlgorytmyArtykulu)
       rows.push_back(FitOne(results, kLedgerFit, kLedgerFloors, 1, scalar, a));
   return rows;
 }

@@ -44,7 +44,7 @@ inline bool AllPass(const Checks& checks) {
 /// The oscillator's headline run against TheoryOscillator, and whether its energy drifts.
 inline void AddHeadlineChecks(const Plan& plan, const Results& runs, Checks* checks) {
   for (const std::string& scalar : plan.scalars) {
-    for (Algorytm a : pm::WszystkieAlgorytmy) {
+    for (Algorytm a : pm::AlgorytmyArtykulu) {
       const RunResult& h = Only(runs, "oscillator", scalar, "headline", a);
       const double theory = HeadlineTheory(a);
       // Rounding: a random walk of sqrt(n) eps, allowed twice over; position Verlet takes its
@@ -130,7 +130,7 @@ inline void AddLedgerShareCheck(const Plan& plan, const RunResult& r, Checks* ch
 /// residual next to what the dampers took.
 inline void AddLedgerChecks(const Plan& plan, const Findings& f, Checks* checks) {
   for (const std::string& scalar : plan.scalars) {
-    for (Algorytm a : pm::WszystkieAlgorytmy) {
+    for (Algorytm a : pm::AlgorytmyArtykulu) {
       AddLedgerOrderCheck(*FindOrder(f.orders, kLedgerFit.scene, kLedgerFit.quantity, scalar, a),
                           checks);
       const RunResult& finest = *Find(f.runs, kLedgerFit.scene, scalar, "sweep", a).back();
@@ -142,7 +142,7 @@ inline void AddLedgerChecks(const Plan& plan, const Findings& f, Checks* checks)
 
 /// Free fall at the shown dt against FreeFallEnergyBias; the Verlets are exact.
 inline void AddFreeFallChecks(const Results& runs, Checks* checks) {
-  for (Algorytm a : pm::WszystkieAlgorytmy) {
+  for (Algorytm a : pm::AlgorytmyArtykulu) {
     for (const RunResult* r : Find(runs, "free_fall", "double", "sweep", a)) {
       if (r->spec.dt != kFreeFallShownDt) continue;
       const std::string name = "free fall dt = 0.01, double, " + Name(a);
@@ -167,7 +167,7 @@ inline void AddFreeFallChecks(const Results& runs, Checks* checks) {
 /// central, angular momentum exactly; Euler drifts.
 inline void AddKeplerChecks(const Plan& plan, const Results& runs, Checks* checks) {
   for (const std::string& scalar : plan.scalars) {
-    for (Algorytm a : pm::WszystkieAlgorytmy) {
+    for (Algorytm a : pm::AlgorytmyArtykulu) {
       const RunResult& k = Only(runs, "kepler", scalar, "long", a);
       if (a == Algorytm::Euler) {
         checks->push_back(

@@ -113,7 +113,7 @@ inline Plan MakePlan(bool quick) {
   p.cubeSpinTime = quick ? 0.25 : 1.0;
   p.keplerOrbits = quick ? 20 : 200;
   for (const std::string& scalar : p.scalars)
-    for (Algorytm a : pm::WszystkieAlgorytmy) {
+    for (Algorytm a : pm::AlgorytmyArtykulu) {
       PlanRuns(p, scalar, a, &p.runs);
       PlanSearches(p, scalar, a, &p.searches);
     }

@@ -25,7 +25,7 @@ namespace energy_drift {
 inline void WriteHeadlineTable(std::ostream& out, const Results& runs) {
   out << "#### Oscillator, w dt = 0.01, 10^5 steps (t = 1000 s): max |dE/E0|\n\n"
          "| algorithm | theory | double | float | drift ratio (double) |\n|---|---|---|---|---|\n";
-  for (Algorytm a : pm::WszystkieAlgorytmy) {
+  for (Algorytm a : pm::AlgorytmyArtykulu) {
     const RunResult& d = Only(runs, "oscillator", "double", "headline", a);
     const RunResult& s = Only(runs, "oscillator", "float", "headline", a);
     const double theory = HeadlineTheory(a);
@@ -60,7 +60,7 @@ inline void WriteFreeFallTable(std::ostream& out, const Results& runs) {
          "| algorithm | dE/E0 at t = 2 s | theory | max position error [m] |\n|---|---|---|---|\n";
   const double bias =
       pointmass_theory::FreeFallEnergyBias(kGravity, kFreeFallShownDt, kFreeFallTime, kFreeFallE0);
-  for (Algorytm a : pm::WszystkieAlgorytmy) {
+  for (Algorytm a : pm::AlgorytmyArtykulu) {
     const std::string sign = a == Algorytm::Euler ? "+" : a == Algorytm::EulerCromer ? "-" : "";
     const std::string theory = pm::CzyDrugiegoRzedu(a) ? "0 (exact)" : Sci(bias, 4);
     for (const RunResult* r : Find(runs, "free_fall", "double", "sweep", a))
@@ -74,7 +74,7 @@ inline void WriteKeplerTable(std::ostream& out, const Plan& plan, const Results&
   out << "\n#### Kepler orbit, e = 0.5, 1000 steps per orbit, " << plan.keplerOrbits
       << " orbits\n\n| algorithm | scalar | max abs dE/E0 | final dE/E0 | drift ratio | "
          "max abs dL/L0 | final position error [m] |\n|---|---|---|---|---|---|---|\n";
-  for (Algorytm a : pm::WszystkieAlgorytmy)
+  for (Algorytm a : pm::AlgorytmyArtykulu)
     for (const std::string& scalar : plan.scalars) {
       const RunResult& k = Only(runs, "kepler", scalar, "long", a);
       out << "| " << Name(a) << " | " << scalar << " | " << Sci(k.maxRel, 3) << " | "
@@ -93,7 +93,7 @@ inline void WriteCubeSpinTable(std::ostream& out, const Plan& plan, const Result
     for (double fraction : plan.cubeSpinFractions) {
       out << "| " << fraction << " | " << scalar;
       double angular = NAN;
-      for (Algorytm a : pm::WszystkieAlgorytmy)
+      for (Algorytm a : pm::AlgorytmyArtykulu)
         for (const RunResult* r : Find(runs, "cube_spin", scalar, "sweep", a))
           if (r->spec.dtLabel == fraction) {
             out << " | " << Sci(r->maxRel, 2);
@@ -111,7 +111,7 @@ inline void WriteLedgerTable(std::ostream& out, const Plan& plan, const Results&
          "| algorithm | scalar | dt / dt_pred | K | U | springs | drag | contacts | grab | "
          "external | max abs residual / E0 (t < 2.9 s) | kick jump [J] | max abs residual / E0 |\n"
          "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  for (Algorytm a : pm::WszystkieAlgorytmy)
+  for (Algorytm a : pm::AlgorytmyArtykulu)
     for (const std::string& scalar : plan.scalars)
       for (const RunResult* r : Find(runs, "cube_damped", scalar, "sweep", a)) {
         const LedgerRow& l = r->ledger;
@@ -149,7 +149,7 @@ inline void PrintReport(const Plan& plan, const Findings& f, double seconds,
             << " runs, " << f.stability.size() << " stability searches in " << Fmt(seconds, 3)
             << " s; results in " << std::filesystem::absolute(dir).string() << "\n\n";
   std::cout << "oscillator, w dt = 0.01, 1e5 steps: max |dE/E0| (double / float / theory)\n";
-  for (Algorytm a : pm::WszystkieAlgorytmy) {
+  for (Algorytm a : pm::AlgorytmyArtykulu) {
     const RunResult& d = Only(f.runs, "oscillator", "double", "headline", a);
     const RunResult& s = Only(f.runs, "oscillator", "float", "headline", a);
     const double theory = HeadlineTheory(a);

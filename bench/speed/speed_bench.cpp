@@ -94,7 +94,7 @@ void Verify(std::size_t n) {
   const double dt = TimeStep(n);
   // Every algorithm up to n = 46; at n = 100 (minutes per algorithm on this machine) the one that
   // the peers are timed with, Euler-Cromer.
-  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
+  for (Algorytm algorithm : pointmass::AlgorytmyArtykulu) {
     if (n > 46 && algorithm != Algorytm::EulerCromer) continue;
     Set library = Cube<double>(n);
     speed::ArticlePeer article(library);
@@ -388,9 +388,9 @@ int main(int argc, char** argv) {
   std::vector<std::string> order;
   for (std::size_t n : sizes) {
     const double dt = TimeStep(n);
-    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy)
+    for (Algorytm algorithm : pointmass::AlgorytmyArtykulu)
       RegisterLibrary<double>(n, dt, algorithm, 1);
-    for (Algorytm algorithm : pointmass::WszystkieAlgorytmy)
+    for (Algorytm algorithm : pointmass::AlgorytmyArtykulu)
       RegisterLibrary<double>(n, dt, algorithm, 2);
     RegisterLibrary<float>(n, dt, Algorytm::EulerCromer, 1);
     RegisterLibrary<float>(n, dt, Algorytm::EulerCromer, 2);

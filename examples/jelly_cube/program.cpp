@@ -258,12 +258,14 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                  cube.points, rope.points, cloth.points))
           ->check(kNonNegative);
   app.add_option("-a,--algorithm", algorithmName,
-                 "Integrator: euler, euler-cromer, verlet, velocity-verlet")
-      ->check(CLI::IsMember({"euler", "euler-cromer", "verlet", "velocity-verlet"}))
+                 "Integrator: euler, euler-cromer, verlet, velocity-verlet, implicit-euler")
+      ->check(
+          CLI::IsMember({"euler", "euler-cromer", "verlet", "velocity-verlet", "implicit-euler"}))
       ->capture_default_str();
   auto* dtOption = app.add_option("--dt", dt,
                                   "Time step [s] (default: automatic, at most 1 ms "
-                                  "and below 40 % of the stability limit)")
+                                  "and below 40 % of the stability limit; implicit-euler, "
+                                  "which has none: 1/60 s)")
                        ->check(kFinite)
                        ->check(kPositive);
   app.add_flag("--allow-unstable", allowUnstable,

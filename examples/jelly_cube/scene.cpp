@@ -104,6 +104,9 @@ std::size_t MaxPoints(SceneKind scene) {
 
 StepLimit StableStepLimit(const Set& set, Algorytm algorithm) {
   const pointmass::TGranicaStabilnosci<double> limit = set.GranicaStabilnosci(algorithm);
+  if (algorithm == Algorytm::NiejawnyEuler)
+    return {limit.krok, "implicit Euler: stable at any dt; modes up to w_max = " +
+                            Number(limit.omegaMax) + " rad/s, damped out where w dt > 1"};
   if (!std::isfinite(limit.krok)) return {limit.krok, "no springs"};
   const std::string modes =
       "modes up to w_max = " + Number(limit.omegaMax) + " rad/s, damped " +
@@ -120,6 +123,7 @@ StepLimit StableStepLimit(const Set& set, Algorytm algorithm) {
 
 double AutomaticTimeStep(double limitSeconds) {
   if (!(limitSeconds > 0)) return 0;
+  if (std::isinf(limitSeconds)) return 1.0 / 60;  // no limit (implicit Euler): a game's frame
   const double target = 0.4 * limitSeconds;
   if (target >= 1e-3) return 1e-3;
   return 1e-3 / std::ceil(1e-3 / target);

@@ -23,19 +23,31 @@ enum class Algorytm {
   /// Velocity Verlet (kick-drift-kick): the same trajectory as Verlet in exact arithmetic,
   /// self-starting, velocity and position at one instant.
   VelocityVerlet,
+  /// Linearly implicit (backward) Euler of Baraff and Witkin ("Large steps in cloth simulation",
+  /// SIGGRAPH 1998, eq. 16): (M + dt C + dt^2 K) dv = dt (F - dt K v), then v += dv, r += v dt,
+  /// with K = -dF/dr and C = -dF/dv (implicit_euler.hpp). First order; stable at any dt on the
+  /// linearised system, so a game steps it at its frame rate; it pays in energy: an oscillator's
+  /// is multiplied by 1 / (1 + (w dt)^2) a step. Sets only (a point has no Jacobian of its force).
+  NiejawnyEuler,
 };
 
 /// Every algorithm, in the order above.
-inline constexpr std::array<Algorytm, 4> WszystkieAlgorytmy = {
+inline constexpr std::array<Algorytm, 5> WszystkieAlgorytmy = {
+    Algorytm::Euler, Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet,
+    Algorytm::NiejawnyEuler};
+
+/// The article's four, all explicit: those its design, and the benchmarks' peers, can step.
+inline constexpr std::array<Algorytm, 4> AlgorytmyArtykulu = {
     Algorytm::Euler, Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet};
 
-/// Command-line name: "euler", "euler-cromer", "verlet", "velocity-verlet".
+/// Command-line name: "euler", "euler-cromer", "verlet", "velocity-verlet", "implicit-euler".
 constexpr std::string_view NazwaAlgorytmu(Algorytm algorytm) {
   switch (algorytm) {
     case Algorytm::Euler: return "euler";
     case Algorytm::EulerCromer: return "euler-cromer";
     case Algorytm::Verlet: return "verlet";
     case Algorytm::VelocityVerlet: return "velocity-verlet";
+    case Algorytm::NiejawnyEuler: return "implicit-euler";
   }
   return "unknown";
 }

@@ -34,10 +34,13 @@ struct TSkladnikiBilansu {
   std::array<T, Sily::kLiczba> rozproszonaSilami{};  ///< Dissipated by each registered force [J].
   std::array<T, Sily::kLiczba> pracaSil{};           ///< Supplied by each registered force [J].
   T rozproszonaKontaktami = T(0);  ///< Taken by contact impulses and projections [J].
-  T pracaZewnetrzna = T(0);        ///< Done by one-step external forces, sum F . dr [J].
-  T pracaKinematyczna = T(0);      ///< Done by the pins on their paths [J].
-  T pracaZmian = T(0);             ///< Jumps of K + U at edits accepted by UwzglednijZmiane [J].
-  T energiaPoczatkowa = T(0);      ///< E0 = K + U when the ledger started [J].
+  /// Taken by implicit Euler itself: a step's (dv^T M dv + dt^2 v+^T K v+) / 2 [J], its loss on
+  /// the linearised system (docs/physics.md); 0 for the explicit algorithms.
+  T rozproszonaNumerycznie = T(0);
+  T pracaZewnetrzna = T(0);    ///< Done by one-step external forces, sum F . dr [J].
+  T pracaKinematyczna = T(0);  ///< Done by the pins on their paths [J].
+  T pracaZmian = T(0);         ///< Jumps of K + U at edits accepted by UwzglednijZmiane [J].
+  T energiaPoczatkowa = T(0);  ///< E0 = K + U when the ledger started [J].
 
   /// Dissipated by force S, e.g. Rozproszona<TSprezyny>() for the dashpots [J].
   template <template <typename, int> class S>
@@ -49,8 +52,10 @@ struct TSkladnikiBilansu {
   T Praca() const {
     return pracaSil[Sily::template kIndeks<S<T, D>>];
   }
-  /// D: everything the dampers took [J].
-  T Rozproszona() const { return Suma(rozproszonaSilami) + rozproszonaKontaktami; }
+  /// D: everything the dampers took, and implicit Euler's own loss [J].
+  T Rozproszona() const {
+    return Suma(rozproszonaSilami) + rozproszonaKontaktami + rozproszonaNumerycznie;
+  }
   /// W: everything done on the set from outside [J].
   T Praca() const { return Suma(pracaSil) + pracaZewnetrzna + pracaKinematyczna + pracaZmian; }
   /// K + U + D - W - E0 [J]: zero up to the integrator's error.
@@ -140,6 +145,8 @@ class TBilansEnergii {
       praca_[k] += (mocePoczatku[k].praca + moceKonca[k].praca) * dt / Suma(2);
     }
     pracaZewnetrzna_ += Suma(zbior.PracaSilZewnetrznychKroku());
+    if (zbior.OstatniAlgorytm() == Algorytm::NiejawnyEuler)
+      rozproszonaNumerycznie_ += StrataNiejawna(zbior, poczatek, dt);
     rozproszonaKontaktami_ += EnergiaZabranaPrzezKontakty(zbior);
     pracaKinematyczna_ += PracaPrzypiec(zbior);  // leaves the force of the new state in sila_
     Zapamietaj(zbior, false);
@@ -210,6 +217,25 @@ class TBilansEnergii {
     return moce;
   }
 
+  /// Implicit Euler's own loss over the step from `poczatek`: on the linearised system
+  /// E+ - E = -dt v+^T C v+ - (dv^T M dv + dt^2 v+^T K v+) / 2 exactly (docs/physics.md); the
+  /// second term, over the free points, with K of the step's start [J].
+  Suma StrataNiejawna(const Zbior& zbior, const TChwila<T, D>& poczatek, Suma dt) {
+    const Macierz& v = zbior.Predkosci();
+    kv_.setZero(D, v.cols());
+    zbior.Sily().DlaKazdej([&](const auto& s) {
+      if (s.Aktywna()) s.DodajIloczynSztywnosci(poczatek, v, kv_);
+    });
+    Suma strata = Suma(0);
+    for (Eigen::Index i = 0; i < v.cols(); ++i) {
+      if (przypiety_[std::size_t(i)]) continue;
+      const Wektor dv = v.col(i) - predkosc_.col(i);
+      strata += Suma(zbior.Masa(std::size_t(i))) * Suma(dv.squaredNorm()) +
+                dt * dt * Suma(v.col(i).dot(kv_.col(i)));
+    }
+    return strata / Suma(2);
+  }
+
   /// -(dK + dU) of the contact jumps of the last step, over the free points [J].
   Suma EnergiaZabranaPrzezKontakty(const Zbior& zbior) {
     const auto& skoki = zbior.SkokiKontaktow();
@@ -268,8 +294,8 @@ class TBilansEnergii {
   }
 
   Suma NiedomkniecieSumy() const {
-    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ - pracaZewnetrzna_ -
-                pracaKinematyczna_ - pracaZmian_ - energiaPoczatkowa_;
+    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ + rozproszonaNumerycznie_ -
+                pracaZewnetrzna_ - pracaKinematyczna_ - pracaZmian_ - energiaPoczatkowa_;
     for (std::size_t k = 0; k < Sily::kLiczba; ++k) suma += rozproszona_[k] - praca_[k];
     return suma;
   }
@@ -282,6 +308,7 @@ class TBilansEnergii {
       skladniki_.pracaSil[k] = T(praca_[k]);
     }
     skladniki_.rozproszonaKontaktami = T(rozproszonaKontaktami_);
+    skladniki_.rozproszonaNumerycznie = T(rozproszonaNumerycznie_);
     skladniki_.pracaZewnetrzna = T(pracaZewnetrzna_);
     skladniki_.pracaKinematyczna = T(pracaKinematyczna_);
     skladniki_.pracaZmian = T(pracaZmian_);
@@ -292,8 +319,9 @@ class TBilansEnergii {
   Suma kinetyczna_ = Suma(0), potencjalna_ = Suma(0);
   std::array<Suma, Sily::kLiczba> rozproszona_{}, praca_{};
   Suma rozproszonaKontaktami_ = Suma(0), pracaZewnetrzna_ = Suma(0);
+  Suma rozproszonaNumerycznie_ = Suma(0);
   Suma pracaKinematyczna_ = Suma(0), pracaZmian_ = Suma(0);
-  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_;
+  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_, kv_;
   T czas_ = T(0);
   std::size_t numerKroku_ = 0, liczbaPunktow_ = 0;
   std::vector<unsigned char> przypiety_, dotknal_;

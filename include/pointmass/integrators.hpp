@@ -84,4 +84,15 @@ void Dryf(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& vPol, T dt,
   rNastepne = r + vPol * dt;
 }
 
+/// Linearly implicit Euler's update once its velocity change dv = v(t+dt) - v(t) is solved
+/// (Baraff and Witkin 1998, eq. 16; implicit_euler.hpp): v(t+dt) = v(t) + dv,
+/// r(t+dt) = r(t) + v(t+dt) dt, the velocity first, as in Euler-Cromer.
+template <typename R, typename V, typename DV, typename RN, typename VN, typename T>
+void NiejawnyEuler(const Eigen::MatrixBase<R>& r, const Eigen::MatrixBase<V>& v,
+                   const Eigen::MatrixBase<DV>& dv, T dt, Eigen::MatrixBase<RN>& rNastepne,
+                   Eigen::MatrixBase<VN>& vNastepne) {
+  vNastepne = v + dv;
+  rNastepne = r + vNastepne * dt;
+}
+
 }  // namespace pointmass::calkowanie

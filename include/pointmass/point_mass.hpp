@@ -52,13 +52,21 @@ class TPunktMaterialny {
 
   /// Computes the next state from sila [N], the force at the current state, over krokCzasowy
   /// [s] > 0, with the steps of steppers.hpp. Does not change the current state; a second call
-  /// replaces the prepared one.
+  /// replaces the prepared one. Algorytm::NiejawnyEuler is rejected: it needs the force's
+  /// Jacobian, which a point given only its force does not have (a set has its forces').
   void PrzygotujRuch(const Wektor& sila, T krokCzasowy, Algorytm algorytm) {
     constexpr const char* gdzie = "TPunktMaterialny::PrzygotujRuch";
     if (!detail::WymagajSkonczonej(gdzie, "sila", sila) ||
         !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
         !detail::WymagajAlgorytmu(gdzie, algorytm))
       return;
+    if (algorytm == Algorytm::NiejawnyEuler) {
+      detail::Odrzuc(
+          "pointmass: TPunktMaterialny::PrzygotujRuch: algorytm NiejawnyEuler needs the Jacobian "
+          "of the force, which a point given only its force does not have; step a "
+          "TZbiorPunktowMaterialnych, whose forces provide theirs");
+      return;
+    }
     przygotowanyKrok = T(0);
     const Wektor przyspieszenie = sila / masa;
     switch (algorytm) {
@@ -68,6 +76,7 @@ class TPunktMaterialny {
       case Algorytm::VelocityVerlet:
         PrzygotujRuch_VelocityVerlet(przyspieszenie, krokCzasowy);
         break;
+      case Algorytm::NiejawnyEuler: return;  // rejected above
     }
     przygotowanyAlgorytm = algorytm;
     przygotowanyKrok = krokCzasowy;

@@ -45,6 +45,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
+  using Stan::przyrostAktualny_, Stan::ustawieniaNiejawne_, Stan::niejawny_;
+  using Stan::raportPrzygotowany_, Stan::niejawnyKontakt_;
   using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_, Stan::status_;
 
  public:
@@ -218,7 +220,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     const Odblokuj odblokuj{wKroku_.tak};
     UkladKroku u{*this};
     kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
-    // A first-order step's pins and contacts come after its sweep: its state is checked whole.
+    // A first-order or implicit step's pins and contacts come after its forces: its state is
+    // checked whole.
     if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
     przygotowany_ = true;
     przygotowanyKrok_ = krokCzasowy;
@@ -245,6 +248,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     p_.predkosc.swap(p_.nastepnaPredkosc);
     const bool drugiegoRzedu = CzyDrugiegoRzedu(przygotowanyAlgorytm_);
     if (drugiegoRzedu) p_.sila.swap(p_.nastepnaSila);
+    const bool niejawny = przygotowanyAlgorytm_ == Algorytm::NiejawnyEuler;
+    if (niejawny) {
+      p_.przyrostPredkosci.swap(niejawny_.Przyrost());
+      przyrostAktualny_ = true;
+    }
     silaAktualna_ = drugiegoRzedu;
     historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
                        kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
@@ -261,6 +269,22 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     przygotowany_ = false;
     Zanotuj(nieskonczonyPrzygotowany_, status_.krokNieskonczony, status_.punktNieskonczony);
     Zanotuj(ponadGranicaPrzygotowany_, status_.krokPonadGranica, status_.punktPonadGranica);
+    if (niejawny) {
+      status_.iteracjeNiejawne = raportPrzygotowany_.iteracje;
+      status_.residuumNiejawne = raportPrzygotowany_.residuum;
+      if (!raportPrzygotowany_.zbiezny && status_.krokNiezbiezny == 0)
+        status_.krokNiezbiezny = numerKroku_;
+    }
+  }
+
+  /// The settings of implicit Euler's linear solve (implicit_euler.hpp); rejected ones change
+  /// nothing.
+  void UstawNiejawnyEuler(const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawNiejawnyEuler";
+    if (Wolny(gdzie) && ustawienia.Sprawdz(gdzie)) {
+      ustawieniaNiejawne_ = ustawienia;
+      przygotowany_ = false;
+    }
   }
 
   /// Forgets what Status() reports.
@@ -419,10 +443,53 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
           z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc);
       if (zly >= 0) z.nieskonczonyPrzygotowany_.punkt = std::size_t(zly) + 1;
     }
+    void KrokNiejawny(T dt) {
+      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
+                             [](Eigen::Index, Eigen::Index) {});
+      z.raportPrzygotowany_ = z.niejawny_.Rozwiaz(
+          z.sily_, z.Teraz(), z.p_.odwrotnaMasa, SilaKroku(), z.p_.nastepnaPredkosc,
+          z.p_.przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
+      Przesun(dt);
+      for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
+        const TChwila<T, D> potem{z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc, z.czas_ + dt,
+                                  z.p_.masa};
+        z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
+                               [](Eigen::Index, Eigen::Index) {});
+        const TRaportNiejawny raport =
+            z.niejawny_.Popraw(z.sily_, potem, SilaKroku(), dt, z.ustawieniaNiejawne_);
+        z.raportPrzygotowany_.iteracje += raport.iteracje;
+        z.raportPrzygotowany_.residuum = raport.residuum;
+        z.raportPrzygotowany_.zbiezny = z.raportPrzygotowany_.zbiezny && raport.zbiezny;
+        Przesun(dt);
+      }
+      z.niejawnyKontakt_ = true;
+    }
+    /// nastepnaSila plus this step's one-step forces.
+    const Macierz& SilaKroku() {
+      if (!z.zewnetrzna_.Aktywna()) return z.p_.nastepnaSila;
+      z.p_.silaKroku = z.p_.nastepnaSila + z.zewnetrzna_.Sily();
+      return z.p_.silaKroku;
+    }
+    /// The free points' r(t + dt) and v(t + dt) from the solved dv.
+    void Przesun(T dt) {
+      const Macierz& dv = z.niejawny_.Przyrost();
+      for (Eigen::Index i = 0; i < dv.cols(); ++i) {
+        if (!(z.p_.odwrotnaMasa(i) > T(0))) continue;
+        auto rN = z.p_.nastepnePolozenie.col(i);
+        auto vN = z.p_.nastepnaPredkosc.col(i);
+        calkowanie::NiejawnyEuler(z.p_.polozenie.col(i), z.p_.predkosc.col(i), dv.col(i), dt, rN,
+                                  vN);
+      }
+    }
     void Kontakty() {
       z.liczbaKontaktow_ = RozwiazKontakty(
           z.plaszczyzny_, z.przypiecia_.Maska(), z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc,
           z.p_.kontakt, z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
+      if (z.niejawnyKontakt_) {
+        z.niejawnyKontakt_ = false;
+        z.liczbaKontaktow_ +=
+            z.niejawny_.Kontakty(z.plaszczyzny_, z.p_.masa, z.p_.nastepnaPredkosc, z.p_.kontakt);
+      }
     }
   };
 

@@ -4,10 +4,11 @@
 /// after J. Matulewski, "Podstawy mechaniki klasycznej dla programistow gier" (Programista).
 /// Include this header; it includes every concept. docs/architecture.md draws the layers.
 
-#include "algorithm.hpp"             // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet
+#include "algorithm.hpp"             // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet, ...
 #include "energy_ledger.hpp"         // TBilansEnergii: K + U + dissipated - work = E0
 #include "error.hpp"                 // rejected calls: exceptions or a handler
 #include "forces/forces.hpp"         // the forces, one type each, and their registry
+#include "implicit_euler.hpp"        // NiejawnyEuler's settings and report
 #include "integrators.hpp"           // the stepping formulas, once
 #include "pins.hpp"                  // kinematic points
 #include "plane_contact.hpp"         // floors and walls

@@ -15,12 +15,14 @@
 
 #include "algorithm.hpp"
 #include "forces/forces.hpp"
+#include "implicit_euler.hpp"
 #include "pins.hpp"
 #include "plane_contact.hpp"
 #include "stability.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/hash.hpp"
+#include "detail/implicit_solver.hpp"
 #include "detail/set_points.hpp"
 #include "detail/sweep.hpp"
 #include "detail/validation.hpp"
@@ -43,6 +45,9 @@ struct TStatus {
   std::size_t punktNieskonczony = 0;  ///< A point with a non-finite position or velocity.
   std::size_t krokPonadGranica = 0;   ///< 0: no point passed the speed bound.
   std::size_t punktPonadGranica = 0;  ///< A point faster than the bound.
+  std::size_t krokNiezbiezny = 0;     ///< 0: every implicit Euler solve met its tolerance.
+  std::size_t iteracjeNiejawne = 0;   ///< Conjugate-gradient iterations of the last implicit step.
+  double residuumNiejawne = 0;        ///< Its final relative residual (implicit_euler.hpp).
 };
 
 /// The state of a set of point masses in D dimensions, and its queries (the article's
@@ -75,11 +80,14 @@ class TStanZbioru {
   const Macierz& Predkosci() const { return p_.predkosc; }   ///< All velocities [m/s].
   const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
   T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
+  /// The algorithm of the last committed step (Euler-Cromer before the first).
+  Algorytm OstatniAlgorytm() const { return ostatniAlgorytm_; }
   std::size_t NumerKroku() const { return numerKroku_; }
   /// A 64-bit hash (FNV-1a, detail/hash.hpp) of the state the next step starts from: the number
   /// of points, every position and velocity, Czas(), NumerKroku(), the dt of Verlet's last
   /// history, and while the set holds them Verlet's previous positions with its last dt and the
-  /// velocity Verlets' kept force F(t).
+  /// velocity Verlets' kept force F(t), and after an implicit Euler step its dv (the next warm
+  /// start).
   /// Equal states hash equal on every machine and byte order, whatever the thread count; a
   /// changed bit changes it (but for a chance of 2^-64). -0.0 and +0.0 differ; every NaN hashes
   /// alike. Parameters (masses, springs, forces, pins, planes) are not in it: it compares runs of
@@ -100,6 +108,7 @@ class TStanZbioru {
     }
     skrot.DodajCalkowita(silaAktualna_);
     if (silaAktualna_) skrot.DodajMacierz(p_.sila);
+    if (przyrostAktualny_) skrot.DodajMacierz(p_.przyrostPredkosci);
     return skrot.Wartosc();
   }
   const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
@@ -197,6 +206,10 @@ class TStanZbioru {
 
   /// What the steps found since the last ZerujStatus() (TStatus).
   const TStatus& Status() const { return status_; }
+  /// The settings of implicit Euler's solve (UstawNiejawnyEuler).
+  const TUstawieniaNiejawnegoEulera<T>& UstawieniaNiejawnegoEulera() const {
+    return ustawieniaNiejawne_;
+  }
   /// The speed above which a point is reported in Status() [m/s]; infinite (none) by default.
   T GranicaPredkosci() const { return granicaPredkosci_; }
 
@@ -273,6 +286,11 @@ class TStanZbioru {
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
+  bool przyrostAktualny_ = false;  ///< p_.przyrostPredkosci holds an implicit step's dv.
+  TUstawieniaNiejawnegoEulera<T> ustawieniaNiejawne_;
+  detail::TNiejawnyEuler<T, D> niejawny_;  ///< Implicit Euler's storage; scratch between steps.
+  TRaportNiejawny raportPrzygotowany_;     ///< Of the prepared implicit step.
+  bool niejawnyKontakt_ = false;           ///< The step solved implicitly: its contacts to resolve.
   /// A point index + 1 written by the step's blocks (from several threads: atomic), 0 when none.
   struct TZnacznik {
     std::atomic<std::size_t> punkt{0};

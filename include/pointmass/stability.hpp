@@ -71,6 +71,12 @@ struct TOscylatorTestowy {
   }
   void Kinematyka(double) {}
   void Kontakty() {}
+  /// Implicit Euler on the oscillator, where the linearisation is exact: (1 + dt gamma +
+  /// dt^2 w2) dv = dt (a - dt w2 v), a = -w2 x - gamma v.
+  void KrokNiejawny(double dt) {
+    const M dv = (dt * (-w2 * r - gamma * v) - dt * dt * w2 * v) / (1 + dt * gamma + dt * dt * w2);
+    calkowanie::NiejawnyEuler(r, v, dv, dt, rNastepne, vNastepne);
+  }
 };
 
 /// The linear map of one step of `algorytm` on (x, v, a). The second-order algorithms carry
@@ -105,10 +111,12 @@ inline double PromienSpektralny(Eigen::Matrix3d m) {
 /// Largest dt [s] at which `algorytm` does not amplify the oscillator w2 [1/s^2], gamma [1/s]:
 /// bisection on the spectral radius of MacierzKroku, in the units where the oscillator's larger
 /// rate is 1, so that the result is scale-free. 0 when no step is stable (explicit Euler without
-/// damping), infinite without stiffness and damping.
+/// damping), infinite without stiffness and damping, and for implicit Euler, whose map
+/// 1 / (1 - dt lambda) has radius below 1 for every dt on a mode with Re lambda <= 0 (A-stable).
 template <typename T>
 T KrokStabilnyOscylatora(Algorytm algorytm, T w2, T gamma) {
-  if (!(w2 > T(0)) && !(gamma > T(0))) return std::numeric_limits<T>::infinity();
+  if ((!(w2 > T(0)) && !(gamma > T(0))) || algorytm == Algorytm::NiejawnyEuler)
+    return std::numeric_limits<T>::infinity();
   if (algorytm == Algorytm::Euler && !(gamma > T(0))) return T(0);
   if (!detail::Skonczona(double(w2)) || !detail::Skonczona(double(gamma))) return T(0);
   const double skala = std::max(std::sqrt(double(w2)), double(gamma));

@@ -6,6 +6,8 @@
 /// analyses is exactly what the set runs.
 ///
 /// A step has up to three phases:
+///  0. implicit Euler: the kinematic points' r(t+dt), then the solve for dv and the update of
+///     the free points (NiejawnyEuler), in one call of the system;
 ///  1. first order: r(t+dt), v(t+dt) from a(t) (PierwszegoRzedu);
 ///  2. second order, opening: r(t+dt) and the half-step velocity v(t+dt/2) from a(t)
 ///     (OtworzDrugiegoRzedu);
@@ -105,10 +107,19 @@ bool ZostawiaHistorieVerleta(T dt, T& krokHistorii) {
 ///    lambda = 1/2), block by block as above;
 ///  - Kinematyka(dt): kinematic points (pins, paths) take r(t+dt) and their velocity over the
 ///    step, the one place they are moved; they have zero inverse mass, so no formula moves them;
-///  - Kontakty(): contact resolution on the prepared state.
+///  - Kontakty(): contact resolution on the prepared state;
+///  - KrokNiejawny(dt): implicit Euler's solve for dv = v(t+dt) - v(t) (implicit_euler.hpp),
+///    with the kinematic points' v(t+dt) as its constraints, and calkowanie::NiejawnyEuler on the
+///    free points.
 template <typename Uklad, typename T>
 void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
   const auto s = u.Stan();
+  if (algorytm == Algorytm::NiejawnyEuler) {
+    u.Kinematyka(dt);
+    u.KrokNiejawny(dt);
+    u.Kontakty();
+    return;
+  }
   if (!CzyDrugiegoRzedu(algorytm)) {
     u.PrzyspieszeniaTeraz([&](Eigen::Index q0, Eigen::Index n, const auto& a) {
       auto rN = s.nastepnePolozenie.middleCols(q0, n);

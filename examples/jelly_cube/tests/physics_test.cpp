@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "scene.hpp"
@@ -180,6 +181,12 @@ TEST_P(EveryAlgorithm, RunsAtItsReportedLimitAndBlowsUpAtThreeTimesIt) {
   s.duration =
       8;  // the whole script: weakly damped Verlet fails late (5.5 s at 70 % of the linear limit)
   const double limit = Simulation(s).Limit().seconds;
+  if (GetParam() == Algorytm::NiejawnyEuler) {  // no limit: it runs the script at a frame step
+    EXPECT_EQ(limit, std::numeric_limits<double>::infinity());
+    s.timeStep = 1.0 / 60;
+    EXPECT_TRUE(Simulation(s).AdvanceTo(s.duration));
+    return;
+  }
   ASSERT_GT(limit, 0.0);
   s.timeStep = limit;
   EXPECT_TRUE(Simulation(s).AdvanceTo(s.duration));

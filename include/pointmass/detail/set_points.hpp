@@ -21,7 +21,8 @@ struct TPunktyZbioru {
   TWiersz<T> masa, odwrotnaMasa;  ///< m, and 1/m or 0 on kinematic points (nothing moves them).
   Macierz nastepnePolozenie, nastepnaPredkosc, predkoscPrzewidywana;  ///< Prepared; scratch.
   Macierz sila, nastepnaSila, silaKroku;  ///< F of the state (kept by the Verlets), the next F.
-  std::vector<unsigned char> kontakt;     ///< Touched a plane in the last step.
+  Macierz przyrostPredkosci;  ///< dv of the last implicit Euler step (its next warm start), or 0.
+  std::vector<unsigned char> kontakt;  ///< Touched a plane in the last step.
 
   Eigen::Index Liczba() const { return polozenie.cols(); }
 
@@ -37,6 +38,7 @@ struct TPunktyZbioru {
     dolacz(p.polozenie, polozenie, r);
     dolacz(p.predkosc, predkosc, v);
     dolacz(p.poprzedniePolozenie, poprzedniePolozenie, r);
+    dolacz(p.przyrostPredkosci, przyrostPredkosci, Macierz::Zero(D, k));
     p.masa.resize(n + k);
     p.masa.head(n) = masa;
     p.odwrotnaMasa.resize(n + k);

@@ -23,6 +23,7 @@
 #include "../algorithm.hpp"
 #include "../error.hpp"
 #include "../forces/forces.hpp"
+#include "../implicit_euler.hpp"
 #include "../pins.hpp"
 #include "../plane_contact.hpp"
 #include "hash.hpp"
@@ -47,7 +48,7 @@ struct TTypStanu {};
 /// "PMSS", the format version, sizeof(T), D, then the payload's length and its FNV-1a checksum.
 struct TNaglowekStanu {
   static constexpr std::uint8_t kZnak[4] = {'P', 'M', 'S', 'S'};
-  static constexpr std::uint32_t kWersja = 1;
+  static constexpr std::uint32_t kWersja = 2;
   static constexpr std::size_t kRozmiar = 4 + 4 + 1 + 1 + 2 + 8 + 8;
 };
 
@@ -277,27 +278,33 @@ struct TMigawka {
     T granicaPredkosci = T(0);
     std::size_t numerKroku = 0, liczbaKontaktow = 0;
     std::size_t krokNieskonczony = 0, punktNieskonczony = 0, krokPonadGranica = 0,
-                punktPonadGranica = 0;
+                punktPonadGranica = 0, krokNiezbiezny = 0, iteracjeNiejawne = 0;
+    double residuumNiejawne = 0;
+    TUstawieniaNiejawnegoEulera<T> niejawne;
     Algorytm ostatniAlgorytm = Algorytm::EulerCromer;
-    bool historiaVerleta = false, silaAktualna = false;
+    bool historiaVerleta = false, silaAktualna = false, przyrostAktualny = false;
 
     template <typename A, typename Ja>
     static void Pola(A& a, Ja& ja) {
       for (auto* x : {&ja.czas, &ja.krokPoprzedni, &ja.krokHistorii, &ja.pracaZewnetrzna,
                       &ja.granicaPredkosci})
         a(*x);
-      for (auto* x : {&ja.numerKroku, &ja.liczbaKontaktow, &ja.krokNieskonczony,
-                      &ja.punktNieskonczony, &ja.krokPonadGranica, &ja.punktPonadGranica})
+      for (auto* x :
+           {&ja.numerKroku, &ja.liczbaKontaktow, &ja.krokNieskonczony, &ja.punktNieskonczony,
+            &ja.krokPonadGranica, &ja.punktPonadGranica, &ja.krokNiezbiezny, &ja.iteracjeNiejawne})
         a(*x);
+      a(ja.residuumNiejawne);
+      TUstawieniaNiejawnegoEulera<T>::Pola(a, ja.niejawne);
       a(ja.ostatniAlgorytm);
       a(ja.historiaVerleta);
       a(ja.silaAktualna);
+      a(ja.przyrostAktualny);
     }
   };
 
-  /// The format (docs/snapshots.md): the scalars, the points (Verlet's history and the cached
-  /// force only when the set holds them), every registered force, the one-step forces, the pins,
-  /// the planes.
+  /// The format (docs/snapshots.md): the scalars, the points (Verlet's history, the cached
+  /// force and implicit Euler's last dv only when the set holds them), every registered force, the
+  /// one-step forces, the pins, the planes.
   template <typename A, typename Punkty, typename Sily, typename Zewnetrzna, typename Przypiecia,
             typename Plaszczyzny>
   static void Pola(A& a, TSkalary& skalary, Punkty& p, Sily& sily, Zewnetrzna& zewnetrzna,
@@ -308,6 +315,7 @@ struct TMigawka {
     a(p.predkosc);
     if (skalary.historiaVerleta) a(p.poprzedniePolozenie);
     if (skalary.silaAktualna) a(p.sila);
+    if (skalary.przyrostAktualny) a(p.przyrostPredkosci);
     a(p.kontakt);
     sily.DlaKazdej([&](auto& s) { std::decay_t<decltype(s)>::Pola(a, s); });
     std::decay_t<Zewnetrzna>::Pola(a, zewnetrzna);
@@ -328,9 +336,14 @@ struct TMigawka {
     s.punktNieskonczony = z.status_.punktNieskonczony;
     s.krokPonadGranica = z.status_.krokPonadGranica;
     s.punktPonadGranica = z.status_.punktPonadGranica;
+    s.krokNiezbiezny = z.status_.krokNiezbiezny;
+    s.iteracjeNiejawne = z.status_.iteracjeNiejawne;
+    s.residuumNiejawne = z.status_.residuumNiejawne;
+    s.niejawne = z.ustawieniaNiejawne_;
     s.ostatniAlgorytm = z.ostatniAlgorytm_;
     s.historiaVerleta = z.historiaVerleta_;
     s.silaAktualna = z.silaAktualna_;
+    s.przyrostAktualny = z.przyrostAktualny_;
     const auto przypiecia = z.przypiecia_.Zapis();
     TPisarzStanu a;
     Pola(a, s, z.p_, z.sily_, z.zewnetrzna_, przypiecia, z.plaszczyzny_);
@@ -355,6 +368,7 @@ struct TMigawka {
     const std::size_t n = std::size_t(p.masa.size());
     if (!s.historiaVerleta) p.poprzedniePolozenie = p.polozenie;
     if (!s.silaAktualna) p.sila.setZero(D, Eigen::Index(n));
+    if (!s.przyrostAktualny) p.przyrostPredkosci.setZero(D, Eigen::Index(n));
     decltype(z.przypiecia_) przypiecia;
     if (!SprawdzPunkty(gdzie, p, n) || !SprawdzSkalary(gdzie, s, n) ||
         !zewnetrzna.Sprawdz(gdzie, n) || !SprawdzSily(gdzie, sily, n) ||
@@ -383,7 +397,10 @@ struct TMigawka {
     z.granicaPredkosci_ = s.granicaPredkosci;
     z.numerKroku_ = s.numerKroku;
     z.liczbaKontaktow_ = s.liczbaKontaktow;
-    z.status_ = {s.krokNieskonczony, s.punktNieskonczony, s.krokPonadGranica, s.punktPonadGranica};
+    z.status_ = {s.krokNieskonczony, s.punktNieskonczony, s.krokPonadGranica, s.punktPonadGranica,
+                 s.krokNiezbiezny,   s.iteracjeNiejawne,  s.residuumNiejawne};
+    z.ustawieniaNiejawne_ = s.niejawne;
+    z.przyrostAktualny_ = s.przyrostAktualny;
     z.ostatniAlgorytm_ = s.ostatniAlgorytm;
     z.historiaVerleta_ = s.historiaVerleta;
     z.silaAktualna_ = s.silaAktualna;
@@ -395,7 +412,8 @@ struct TMigawka {
  private:
   template <typename Punkty>
   static bool SprawdzPunkty(const char* gdzie, const Punkty& p, std::size_t n) {
-    for (const auto* m : {&p.polozenie, &p.predkosc, &p.poprzedniePolozenie, &p.sila})
+    for (const auto* m :
+         {&p.polozenie, &p.predkosc, &p.poprzedniePolozenie, &p.sila, &p.przyrostPredkosci})
       if (std::size_t(m->cols()) != n)
         return Odrzucono(gdzie, "columns of a point matrix", m->cols(),
                          "must equal the number of masses");
@@ -403,9 +421,9 @@ struct TMigawka {
       return Odrzucono(gdzie, "contact flags", p.kontakt.size(), "must be one a point");
     for (std::size_t i = 0; i < n; ++i)
       if (!WymagajMasy(gdzie, "masa", p.masa(Eigen::Index(i)))) return false;
-    // The cached force is not checked: a force may overflow at a finite state (k |d| past the
-    // range of T), and the set's own snapshot of it restores, to report in Status() the step that
-    // uses it, as the saved set would.
+    // The cached force and implicit Euler's dv are not checked: a force may overflow at a finite
+    // state (k |d| past the range of T), and the set's own snapshot of it restores, to report in
+    // Status() the step that uses it, as the saved set would.
     return WymagajSkonczonej(gdzie, "polozenie", p.polozenie) &&
            WymagajSkonczonej(gdzie, "predkosc", p.predkosc) &&
            WymagajSkonczonej(gdzie, "poprzedniePolozenie", p.poprzedniePolozenie);
@@ -417,7 +435,7 @@ struct TMigawka {
            WymagajSkonczonej(gdzie, "pracaZewnetrzna", s.pracaZewnetrzna) &&
            (s.granicaPredkosci == std::numeric_limits<T>::infinity() ||
             WymagajDodatniej(gdzie, "granicaPredkosci", s.granicaPredkosci)) &&
-           WymagajAlgorytmu(gdzie, s.ostatniAlgorytm) &&
+           WymagajAlgorytmu(gdzie, s.ostatniAlgorytm) && s.niejawne.Sprawdz(gdzie) &&
            (s.liczbaKontaktow <= n ||
             !Odrzucono(gdzie, "liczbaKontaktow", s.liczbaKontaktow, "exceeds the points"));
   }

@@ -296,22 +296,66 @@ class TSprezyny {
     Iloczyn(c, x, y, false);
   }
 
+  /// Spring s's block of w_K K_s + w_C C_s (the class comment), a I + b u u^T on x_a - x_b:
+  /// a = w_K k max(0, 1 - L/|d|), b = w_K k + w_C c - a, u = d/|d|. Coincident ends have no
+  /// axis: a zero block (false).
+  static bool Blok(const TMaterialSprezyny<T>& m, const TWektor<T, D>& d, T wK, T wC,
+                   TWektor<T, D>& os, T& a, T& b) {
+    const T dlugosc = Dlugosc(d);
+    if (!(dlugosc > T(0))) return false;
+    os = d / dlugosc;
+    a = wK * m.sztywnosc * Poprzeczna(m, dlugosc);
+    b = wK * m.sztywnosc + wC * m.tlumienie - a;
+    return true;
+  }
+  /// Every spring's block of w_K K + w_C C at instant c (Blok): its axis in a column of osie,
+  /// a in izotropowe, b in osiowe; zero for coincident ends. Allocates nothing at their sizes.
+  void Bloki(const TChwila<T, D>& c, T wK, T wC, TMacierz<T, D>& osie, TWiersz<T>& izotropowe,
+             TWiersz<T>& osiowe) const {
+    const Eigen::Index n = Eigen::Index(sprezyny_.size());
+    osie.resize(D, n);
+    izotropowe.resize(n);
+    osiowe.resize(n);
+    for (Eigen::Index k = 0; k < n; ++k) {
+      const TSprezyna& s = sprezyny_[std::size_t(k)];
+      TWektor<T, D> os = TWektor<T, D>::Zero();
+      T a = T(0), b = T(0);
+      if (!Blok(materialy_[s.material], TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
+                wK, wC, os, a, b))
+        a = b = T(0);
+      osie.col(k) = os;
+      izotropowe(k) = a;
+      osiowe(k) = b;
+    }
+  }
+  /// y += the blocks of Bloki times x: f = a dx + b u (u . dx), dx = x_a - x_b, onto a and -f
+  /// onto b.
+  void DodajIloczynBlokow(const TMacierz<T, D>& osie, const TWiersz<T>& izotropowe,
+                          const TWiersz<T>& osiowe, const TMacierz<T, D>& x,
+                          TMacierz<T, D>& y) const {
+    for (std::size_t k = 0; k < sprezyny_.size(); ++k) {
+      const Eigen::Index j = Eigen::Index(k);
+      DodajBlok(sprezyny_[k], TWektor<T, D>(osie.col(j)), izotropowe(j), osiowe(j), x, y);
+    }
+  }
+
  private:
   void Iloczyn(const TChwila<T, D>& c, const TMacierz<T, D>& x, TMacierz<T, D>& y,
                bool sztywnosc) const {
     for (const TSprezyna& s : sprezyny_) {
-      const TMaterialSprezyny<T>& m = materialy_[s.material];
-      const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
-      const T dlugosc = Dlugosc(d);
-      if (!(dlugosc > T(0))) continue;
-      const TWektor<T, D> os = d / dlugosc, dx = x.col(s.a) - x.col(s.b);
-      const TWektor<T, D> wzdluz = os * os.dot(dx);
-      const TWektor<T, D> k =
-          sztywnosc ? TWektor<T, D>(m.sztywnosc * (wzdluz + Poprzeczna(m, dlugosc) * (dx - wzdluz)))
-                    : TWektor<T, D>(m.tlumienie * wzdluz);
-      y.col(s.a) += k;
-      y.col(s.b) -= k;
+      TWektor<T, D> os = TWektor<T, D>::Zero();
+      T a = T(0), b = T(0);
+      if (Blok(materialy_[s.material], TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
+               T(sztywnosc), T(!sztywnosc), os, a, b))
+        DodajBlok(s, os, a, b, x, y);
     }
+  }
+  static void DodajBlok(const TSprezyna& s, const TWektor<T, D>& os, T a, T b,
+                        const TMacierz<T, D>& x, TMacierz<T, D>& y) {
+    const TWektor<T, D> dx = x.col(s.a) - x.col(s.b);
+    const TWektor<T, D> f = a * dx + (b * os.dot(dx)) * os;
+    y.col(s.a) += f;
+    y.col(s.b) -= f;
   }
 
   /// The transverse factor of K_s: 1 - L/|d| while stretched, 0 while compressed.

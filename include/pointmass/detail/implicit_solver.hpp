@@ -1,0 +1,407 @@
+#pragma once
+/// \file
+/// The linear solve of Algorytm::NiejawnyEuler (implicit_euler.hpp): preconditioned conjugate
+/// gradients, matrix-free, on D x N matrices kept by the set between steps (TNiejawnyEuler).
+///
+/// Not Eigen's ConjugateGradient, for two reasons: it allocates its four work vectors in every
+/// solve (IterativeLinearSolvers/ConjugateGradient.h), which a step must not; and its dot products
+/// are Eigen reductions, associated by the packet width, so that an -mavx2 build would round
+/// differently from an SSE2 one (docs/determinism.md). The tests hold this solve to Eigen's sparse
+/// Cholesky factorisation of the assembled matrix.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <type_traits>
+#include <vector>
+
+#include "../forces/force.hpp"
+#include "../forces/spring.hpp"
+#include "../implicit_euler.hpp"
+#include "../plane_contact.hpp"
+#include "../types.hpp"
+#include "finite.hpp"
+
+namespace pointmass::detail {
+
+/// x . y summed in double, coefficient by coefficient in storage order: the same bits from every
+/// instruction set and thread count.
+template <typename T, int D>
+double Skalarny(const TMacierz<T, D>& x, const TMacierz<T, D>& y) {
+  const T* a = x.data();
+  const T* b = y.data();
+  double suma = 0;
+  for (Eigen::Index k = 0; k < x.size(); ++k) suma += double(a[k]) * double(b[k]);
+  return suma;
+}
+
+/// The sum of a row's coefficients, in double and in order (as Skalarny).
+template <typename R>
+double SumaPoKolei(const Eigen::DenseBase<R>& wiersz) {
+  double suma = 0;
+  for (Eigen::Index k = 0; k < wiersz.size(); ++k) suma += double(wiersz(k));
+  return suma;
+}
+
+/// The work vectors of GradientySprzezone.
+template <typename T, int D>
+struct TPraceGradientow {
+  TMacierz<T, D> r, z, p, q;
+};
+
+/// Baraff and Witkin's filtered preconditioned conjugate gradients (1998, sec. 5.3) on A x = b
+/// with the constraints S x = S x0 left alone: filtruj(m) applies the filter S (the projection off
+/// the constrained directions) to m in place; uklad(x, y) sets y = A x; warunek(r, z) sets
+/// z = S P^-1 S r, which keeps the search off the constrained directions. x holds the start, its
+/// constrained components at their fixed values, which stay; b is the free components' right-hand
+/// side, S (b_full - A (I - S) x), so that S b = b. Stops when r^T z <= tolerancja^2 delta0,
+/// delta0 = b^T P^-1 b (returned) or `odniesienie` if larger (a Newton correction's is its step's
+/// first), after iteracjeNajwyzej iterations, or when p^T A p is not positive (a non-finite
+/// state).
+template <typename T, int D, typename Filtr, typename Uklad, typename Warunek>
+TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& warunek,
+                                   const TMacierz<T, D>& b, T tolerancja,
+                                   std::size_t iteracjeNajwyzej, TMacierz<T, D>& x,
+                                   TPraceGradientow<T, D>& w, double& delta0,
+                                   double odniesienie = 0) {
+  TRaportNiejawny raport;
+  warunek(b, w.z);
+  delta0 = Skalarny(b, w.z);
+  if (delta0 == 0 || !Skonczona(delta0)) {
+    // b = 0: the free components' answer is 0 exactly. A non-finite b (a force that overflowed,
+    // a user force's NaN) makes its own points' answer NaN, for the set's check of the state to
+    // name them; the others' is 0.
+    w.p = x;
+    filtruj(w.p);
+    x -= w.p;
+    if (delta0 == 0) return raport;
+    w.p =
+        b.unaryExpr([](T e) { return Skonczona(e) ? T(0) : std::numeric_limits<T>::quiet_NaN(); });
+    filtruj(w.p);
+    x += w.p;
+    raport.residuum = std::numeric_limits<double>::quiet_NaN();
+    raport.zbiezny = false;
+    return raport;
+  }
+  w.p = x;
+  filtruj(w.p);
+  uklad(w.p, w.q);
+  w.r = b - w.q;
+  warunek(w.r, w.z);
+  w.p = w.z;
+  double delta = Skalarny(w.r, w.z);
+  const double prog = double(tolerancja) * double(tolerancja) * std::max(delta0, odniesienie);
+  while (delta > prog && raport.iteracje < iteracjeNajwyzej) {
+    uklad(w.p, w.q);
+    const double krzywizna = Skalarny(w.p, w.q);
+    if (!(krzywizna > 0)) break;
+    const T alfa = T(delta / krzywizna);
+    x += alfa * w.p;
+    w.r -= alfa * w.q;
+    warunek(w.r, w.z);
+    const double nowa = Skalarny(w.r, w.z);
+    w.p = w.z + T(nowa / delta) * w.p;
+    delta = nowa;
+    ++raport.iteracje;
+  }
+  raport.residuum = std::sqrt(delta / std::max(delta0, odniesienie));
+  raport.zbiezny = delta <= prog;
+  return raport;
+}
+
+/// The implicit step's storage and its solve: (M + dt C + dt^2 K) dv = dt (F - dt K v) on the
+/// free points (implicit_euler.hpp). Sized at a set's first implicit step after it grew (that
+/// step allocates), never after.
+template <typename T, int D>
+class TNiejawnyEuler {
+ public:
+  using Macierz = TMacierz<T, D>;
+
+  /// Solves for dv (Przyrost()) at instant c, F = sila (every force and the one-step forces) on
+  /// points of inverse masses w (0: kinematic); the kinematic points' dv is taken from their
+  /// prepared velocity vNastepne, the free points start from `start`. A free point on or moving
+  /// into a plane (depth + v_n dt <= 0) is constrained to arrive on it, v(t+dt) . n = -depth / dt
+  /// (a speculative contact, as Box2D's; Baraff and Witkin constrain cloth contacts in the solve
+  /// likewise), unless the plane would have to pull it (a negative contact impulse): then it is
+  /// released and the system solved again, at most kRozwiazan times in all.
+  template <typename Sily>
+  TRaportNiejawny Rozwiaz(const Sily& sily, const TChwila<T, D>& c, const TWiersz<T>& w,
+                          const Macierz& sila, const Macierz& vNastepne, const Macierz& start,
+                          const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, T dt,
+                          const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+    const Eigen::Index n = w.size();
+    for (Macierz* m :
+         {&b_, &bPelne_, &dv_, &prace_.r, &prace_.z, &prace_.p, &prace_.q, &skalowane_, &normalne_})
+      m->resize(D, n);
+    rodzaj_.resize(std::size_t(n));
+    plaszczyzna_.resize(std::size_t(n));
+    impuls_.setZero(n);
+    const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
+    sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
+    // The start: the kinematic points' dv from their paths, a contact's normal part its landing.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      rodzaj_[std::size_t(i)] = w(i) > T(0) ? kWolny : kKinematyczny;
+      if (rodzaj_[std::size_t(i)] == kKinematyczny) {
+        dv_.col(i) = vNastepne.col(i) - c.predkosc.col(i);
+        continue;
+      }
+      // A step that went non-finite leaves no guess worth starting from.
+      if (WszystkieSkonczone(start.col(i))) {
+        dv_.col(i) = start.col(i);
+      } else {
+        dv_.col(i).setZero();
+      }
+      for (const TPlaszczyzna<T, D>& plaszczyzna : plaszczyzny) {
+        const T glebokosc = (c.polozenie.col(i) - plaszczyzna.punkt).dot(plaszczyzna.normalna);
+        const T vn = c.predkosc.col(i).dot(plaszczyzna.normalna);
+        if (!(glebokosc + dt * vn <= T(0))) continue;
+        rodzaj_[std::size_t(i)] = kKontakt;
+        plaszczyzna_[std::size_t(i)] = std::uint32_t(&plaszczyzna - plaszczyzny.data());
+        normalne_.col(i) = plaszczyzna.normalna;
+        const T dvn = -glebokosc / dt - vn;
+        dv_.col(i) += (dvn - dv_.col(i).dot(plaszczyzna.normalna)) * plaszczyzna.normalna;
+        break;
+      }
+    }
+    ZbudujWarunek(sily, sprezyny, c.masa, dt);
+    // b = dt F - dt^2 K v.
+    skalowane_ = c.predkosc * (dt * dt);
+    prace_.q.setZero();
+    sily.DlaKazdej([&](const auto& s) {
+      if (s.Aktywna()) s.DodajIloczynSztywnosci(c, skalowane_, prace_.q);
+    });
+    bPelne_ = sila * dt - prace_.q;
+    const auto uklad = [&](const Macierz& x, Macierz& y) { Iloczyn(sily, sprezyny, c, dt, x, y); };
+    TRaportNiejawny raport;
+    for (int rozwiazanie = 0; rozwiazanie < kRozwiazan; ++rozwiazanie) {
+      // Less the pull of the constrained components on the free ones.
+      b_ = bPelne_;
+      prace_.p = dv_;
+      Filtruj(prace_.p);
+      prace_.r = dv_ - prace_.p;
+      if (!prace_.r.isZero(0)) {
+        uklad(prace_.r, prace_.q);
+        b_ -= prace_.q;
+      }
+      Filtruj(b_);
+      const TRaportNiejawny r = GradientySprzezone<T, D>(
+          [&](Macierz& m) { Filtruj(m); }, uklad,
+          [&](const Macierz& x, Macierz& z) { Warunek(x, z); }, b_, ustawienia.tolerancja,
+          ustawienia.iteracjeNajwyzej, dv_, prace_, delta0_);
+      raport.iteracje += r.iteracje;
+      raport.residuum = r.residuum;
+      raport.zbiezny = r.zbiezny;
+      if (!ZwolnijPrzyciagane(uklad)) break;
+    }
+    Domknij(uklad, c.masa, dt, dv_);
+    return raport;
+  }
+
+  /// One Newton iteration on the nonlinear backward Euler M dv = dt F(r + dt (v + dv), v + dv),
+  /// after Rozwiaz: with F = sila at the predicted instant c = (r + dt (v + dv), v + dv, t + dt),
+  /// solves (M + dt C + dt^2 K) delta = dt F - M dv, K and C at c, on the free components (the
+  /// constraints of Rozwiaz keep theirs), and adds delta to dv.
+  template <typename Sily>
+  TRaportNiejawny Popraw(const Sily& sily, const TChwila<T, D>& c, const Macierz& sila, T dt,
+                         const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+    const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
+    sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
+    ZbudujWarunek(sily, sprezyny, c.masa, dt);
+    bPelne_ = sila * dt - (dv_.array().rowwise() * c.masa).matrix();
+    b_ = bPelne_;
+    Filtruj(b_);
+    poprawka_.setZero(D, dv_.cols());
+    double delta0Poprawki = 0;
+    const auto uklad = [&](const Macierz& x, Macierz& y) { Iloczyn(sily, sprezyny, c, dt, x, y); };
+    const TRaportNiejawny raport = GradientySprzezone<T, D>(
+        [&](Macierz& m) { Filtruj(m); }, uklad,
+        [&](const Macierz& x, Macierz& z) { Warunek(x, z); }, b_, ustawienia.tolerancja,
+        ustawienia.iteracjeNajwyzej, poprawka_, prace_, delta0Poprawki, delta0_);
+    Domknij(uklad, c.masa, dt, poprawka_);
+    dv_ += poprawka_;
+    return raport;
+  }
+
+  /// After the step's update: each contact's response. Inelastic: a point that arrived on its
+  /// plane keeps no approaching normal velocity, v_n = max(0, v_n). (A bounce, -e v_n as
+  /// RozwiazKontakt gives the other algorithms, sends a stiff body's bottom layer into the rest
+  /// at a frame step; the compressed springs' buckling, which K leaves out, then gains energy: a
+  /// 4^3 cube of k = 10^4 N/m went from 6.6 J to 362 J.) Coulomb friction takes at most mu J off
+  /// its tangential velocity, J = max(0, lambda) / m + max(0, -v_n) the normal impulse a unit of
+  /// mass received. Marks kontakt; returns how many points it marked.
+  std::size_t Kontakty(const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, const TWiersz<T>& masa,
+                       Macierz& vNastepne, std::vector<unsigned char>& kontakt) const {
+    std::size_t liczba = 0;
+    for (Eigen::Index i = 0; i < vNastepne.cols(); ++i) {
+      if (rodzaj_[std::size_t(i)] != kKontakt) continue;
+      const TPlaszczyzna<T, D>& p = plaszczyzny[plaszczyzna_[std::size_t(i)]];
+      const TWektor<T, D> vN = vNastepne.col(i);
+      const T vn = vN.dot(p.normalna);
+      const TWektor<T, D> vt = vN - vn * p.normalna;
+      const T impuls = std::max(T(0), impuls_(i)) / masa(i) + std::max(T(0), -vn);
+      const T vtDlugosc = vt.norm();
+      const T zostaje =
+          vtDlugosc > T(0) ? std::max(T(0), T(1) - p.tarcie * impuls / vtDlugosc) : T(0);
+      vNastepne.col(i) = vt * zostaje + std::max(T(0), vn) * p.normalna;
+      if (!kontakt[std::size_t(i)]) ++liczba;
+      kontakt[std::size_t(i)] = 1;
+    }
+    return liczba;
+  }
+
+  /// dv of the last solve: the kinematic points' from their paths, the free points' solved.
+  Macierz& Przyrost() { return dv_; }
+
+ private:
+  static constexpr int kRozwiazan = 3;
+
+  /// The contacts' impulses lambda = n . (A x - b) [N s], added up; and, on a set with no
+  /// constraint, the solution x shifted along the uniform shifts, so that the step keeps the
+  /// momentum of the internal forces exactly (their products sum to zero; a residual of CG need
+  /// not).
+  template <typename Uklad>
+  void Domknij(Uklad& uklad, const TWiersz<T>& masa, T dt, Macierz& x) {
+    uklad(x, prace_.q);
+    bool ograniczony = false;
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      if (rodzaj_[std::size_t(i)] == kWolny) continue;
+      ograniczony = true;
+      if (rodzaj_[std::size_t(i)] == kKontakt)
+        impuls_(i) += TWektor<T, D>(normalne_.col(i)).dot(prace_.q.col(i) - bPelne_.col(i));
+    }
+    if (ograniczony || x.cols() == 0) return;
+    // The Galerkin correction on the uniform shifts u: (u^T A u) delta = u^T r, where u^T A u is
+    // the total mass plus the point forces' dt c + dt^2 k (the springs' products of a shift are 0).
+    TWektor<T, D> reszta;
+    for (int d = 0; d < D; ++d) reszta(d) = T(SumaPoKolei(bPelne_.row(d) - prace_.q.row(d)));
+    if (!WszystkieSkonczone(reszta)) return;  // a non-finite point keeps its NaN to itself
+    x.colwise() += reszta / T(SumaPoKolei(masa) + double(dt) * SumaPoKolei(sumaC_) +
+                              double(dt) * double(dt) * SumaPoKolei(sumaK_));
+  }
+
+  /// Frees the contacts whose impulse n . (A dv - b) came out negative (the plane pulling the
+  /// point); whether any was freed.
+  template <typename Uklad>
+  bool ZwolnijPrzyciagane(Uklad& uklad) {
+    bool zwolnione = false;
+    for (const Rodzaj r : rodzaj_) zwolnione = zwolnione || r == kKontakt;
+    if (!zwolnione) return false;
+    uklad(dv_, prace_.q);
+    zwolnione = false;
+    for (Eigen::Index i = 0; i < dv_.cols(); ++i) {
+      if (rodzaj_[std::size_t(i)] != kKontakt) continue;
+      const TWektor<T, D> normalna = normalne_.col(i);
+      if (normalna.dot(prace_.q.col(i) - bPelne_.col(i)) < T(0)) {
+        rodzaj_[std::size_t(i)] = kWolny;
+        zwolnione = true;
+      }
+    }
+    return zwolnione;
+  }
+
+  /// What constrains a point's dv: nothing, its path (all of it), a plane (its normal part).
+  enum Rodzaj : unsigned char { kWolny, kKinematyczny, kKontakt };
+
+  template <typename S>
+  static constexpr bool kSprezyny = std::is_same_v<std::decay_t<S>, TSprezyny<T, D>>;
+
+  /// y = (M + dt C + dt^2 K) x: the springs from their blocks, every other force from its own
+  /// products with dt^2 x and dt x.
+  template <typename Sily>
+  void Iloczyn(const Sily& sily, const TSprezyny<T, D>& sprezyny, const TChwila<T, D>& c, T dt,
+               const Macierz& x, Macierz& y) {
+    y = (x.array().rowwise() * c.masa).matrix();
+    sprezyny.DodajIloczynBlokow(osie_, izotropowe_, osiowe_, x, y);
+    bool przeskalowane = false;
+    sily.DlaKazdej([&](const auto& s) {
+      if constexpr (!kSprezyny<decltype(s)>) {
+        if (!s.Aktywna()) return;
+        if (!przeskalowane) {
+          skalowane_ = x * (dt * dt);
+          skalowaneC_ = x * dt;
+          przeskalowane = true;
+        }
+        s.DodajIloczynSztywnosci(c, skalowane_, y);
+        s.DodajIloczynTlumienia(c, skalowaneC_, y);
+      }
+    });
+  }
+
+  /// Block Jacobi: each free point's D x D block of the matrix, inverted; zero on the kinematic
+  /// points (the filter). The forces other than the springs act point by point and isotropically,
+  /// so their Gershgorin sums (DodajSztywnoscPunktow) are their blocks.
+  template <typename Sily>
+  void ZbudujWarunek(const Sily& sily, const TSprezyny<T, D>& sprezyny, const TWiersz<T>& masa,
+                     T dt) {
+    const Eigen::Index n = masa.size();
+    sumaK_.setZero(n);
+    sumaC_.setZero(n);
+    skalowaneC_.resize(D, n);
+    sily.DlaKazdej([&](const auto& s) {
+      if constexpr (!kSprezyny<decltype(s)>) {
+        if (s.Aktywna()) s.DodajSztywnoscPunktow(sumaK_, sumaC_);
+      }
+    });
+    bloki_.setZero(D, D * n);
+    for (std::size_t k = 0; k < sprezyny.Liczba(); ++k) {
+      const Eigen::Index j = Eigen::Index(k);
+      const TWektor<T, D> os = osie_.col(j);
+      const Eigen::Matrix<T, D, D> blok =
+          izotropowe_(j) * Eigen::Matrix<T, D, D>::Identity() + osiowe_(j) * (os * os.transpose());
+      bloki_.template block<D, D>(0, D * Eigen::Index(sprezyny.Lista()[k].a)) += blok;
+      bloki_.template block<D, D>(0, D * Eigen::Index(sprezyny.Lista()[k].b)) += blok;
+    }
+    for (Eigen::Index i = 0; i < n; ++i) {
+      auto blok = bloki_.template block<D, D>(0, D * i);
+      if (rodzaj_[std::size_t(i)] == kKinematyczny) {
+        blok.setZero();
+        continue;
+      }
+      blok.diagonal().array() += masa(i) + dt * sumaC_(i) + dt * dt * sumaK_(i);
+      const Eigen::Matrix<T, D, D> odwrotny = Eigen::Matrix<T, D, D>(blok).inverse();
+      blok = odwrotny;
+    }
+  }
+
+  /// S m: the kinematic points' columns zeroed, a contact's normal part taken out.
+  void Filtruj(Macierz& m) const {
+    for (Eigen::Index i = 0; i < m.cols(); ++i) {
+      if (rodzaj_[std::size_t(i)] == kKinematyczny) {
+        m.col(i).setZero();
+      } else if (rodzaj_[std::size_t(i)] == kKontakt) {
+        const TWektor<T, D> normalna = normalne_.col(i);
+        m.col(i) -= normalna.dot(m.col(i)) * normalna;
+      }
+    }
+  }
+  /// z = S P^-1 S r.
+  void Warunek(const Macierz& r, Macierz& z) const {
+    for (Eigen::Index i = 0; i < r.cols(); ++i) {
+      const auto blok = bloki_.template block<D, D>(0, D * i);
+      if (rodzaj_[std::size_t(i)] != kKontakt) {
+        z.col(i) = blok * r.col(i);
+        continue;
+      }
+      const TWektor<T, D> normalna = normalne_.col(i);
+      TWektor<T, D> wynik = r.col(i) - normalna.dot(r.col(i)) * normalna;
+      wynik = blok * wynik;
+      z.col(i) = wynik - normalna.dot(wynik) * normalna;
+    }
+  }
+
+  Macierz osie_, bloki_, b_, bPelne_, dv_, poprawka_, skalowane_, skalowaneC_, normalne_;
+  TWiersz<T> izotropowe_, osiowe_, sumaK_, sumaC_;
+  double delta0_ = 0;  ///< b^T P^-1 b of the step's first solve: the Newton corrections' scale.
+  TWiersz<T> impuls_;  ///< A contact's lambda [N s].
+  std::vector<Rodzaj> rodzaj_;
+  std::vector<std::uint32_t> plaszczyzna_;  ///< A contact's plane.
+  TPraceGradientow<T, D> prace_;
+};
+
+}  // namespace pointmass::detail

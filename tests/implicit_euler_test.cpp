@@ -1,0 +1,362 @@
+// Algorytm::NiejawnyEuler (implicit_euler.hpp) against closed forms: backward Euler's exact
+// energy factor and eigenvalues on the oscillator, free fall, a direct solve of the system with
+// its matrix from finite differences of the forces, and stiff bodies at a game's frame step.
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <algorithm>
+#include <complex>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace {
+
+using pointmass::Algorytm;
+using pointmass_test::Set;
+using pointmass_test::Vector;
+
+constexpr double kKlatka = 1.0 / 60;  // a game's frame step [s]
+
+template <typename T>
+class ImplicitEulerTest : public ::testing::Test {};
+TYPED_TEST_SUITE(ImplicitEulerTest, pointmass_test::Scalars);
+
+/// One point of mass m on an anchor k at the origin.
+template <typename T>
+Set<T> AnchoredPoint(T m, T k, const Vector<T>& r, const Vector<T>& v) {
+  Set<T> set;
+  set.DodajPunkt(m, r, v);
+  set.DodajKotwice(0, k, Vector<T>::Zero());
+  return set;
+}
+
+TYPED_TEST(ImplicitEulerTest, AnOscillatorKeepsExactlyOneOverOnePlusWDtSquaredOfItsEnergy) {
+  // F = -k x is linear, so the linearised step is backward Euler exactly; its map is unitary
+  // times 1 / sqrt(1 + (w dt)^2) in energy coordinates.
+  using T = TypeParam;
+  const T m = T(0.5), k = T(200), w = std::sqrt(k / m);
+  for (double wdt : {0.1, 2.0, 30.0}) {
+    SCOPED_TRACE(wdt);
+    const T dt = T(wdt) / w;
+    Set<T> set =
+        AnchoredPoint(m, k, Vector<T>(T(0.1), T(-0.2), T(0.05)), Vector<T>(T(1), T(0.5), T(-2)));
+    for (int s = 0; s < 5; ++s) {
+      const T before = set.EnergiaCalkowita();
+      set.Krok(dt, Algorytm::NiejawnyEuler);
+      const T expected = before / T(1 + wdt * wdt);
+      EXPECT_NEAR(set.EnergiaCalkowita(), expected,
+                  expected * pointmass_test::Rounding<T>(64 * (1 + wdt * wdt)));
+    }
+    EXPECT_TRUE(set.Status().krokNiezbiezny == 0);
+  }
+}
+
+TYPED_TEST(ImplicitEulerTest, ADampedOscillatorsStepHasBackwardEulersEigenvalues) {
+  // x'' = -w^2 x - g x': backward Euler's map has eigenvalues 1 / (1 - dt lambda), lambda the
+  // roots of lambda^2 + g lambda + w^2 = 0. The set's step (an anchor and drag) must be that map.
+  using T = TypeParam;
+  const T m = T(2), k = T(50), gamma = T(3);
+  const double w2 = double(k / m), g = double(gamma / m);
+  for (double dt : {0.01, 0.3, 5.0}) {
+    SCOPED_TRACE(dt);
+    Eigen::Matrix2d map;
+    for (int column = 0; column < 2; ++column) {
+      Set<T> set = AnchoredPoint(m, k, Vector<T>(T(column == 0), T(0), T(0)),
+                                 Vector<T>(T(column == 1), T(0), T(0)));
+      set.UstawOporLiniowy(gamma);
+      set.Krok(T(dt), Algorytm::NiejawnyEuler);
+      map.col(column) << double(set.Polozenie(0).x()), double(set.Predkosc(0).x());
+    }
+    const std::complex<double> root = std::sqrt(std::complex<double>(g * g / 4 - w2));
+    std::vector<std::complex<double>> expected = {1.0 / (1.0 - dt * (-g / 2 + root)),
+                                                  1.0 / (1.0 - dt * (-g / 2 - root))};
+    const double half = map.trace() / 2;
+    const std::complex<double> spread =
+        std::sqrt(std::complex<double>(half * half - map.determinant()));
+    std::vector<std::complex<double>> got = {half + spread, half - spread};
+    const auto order = [](std::complex<double> a, std::complex<double> b) {
+      return a.imag() < b.imag() || (a.imag() == b.imag() && a.real() < b.real());
+    };
+    std::sort(expected.begin(), expected.end(), order);
+    std::sort(got.begin(), got.end(), order);
+    const double tolerance = sizeof(T) == 4 ? 1e-5 : 1e-12;
+    for (int i = 0; i < 2; ++i) EXPECT_LT(std::abs(got[i] - expected[i]), tolerance) << i;
+    // And the stability analysis holds the same map (stability.hpp).
+    const Eigen::Matrix3d analysed =
+        pointmass::detail::MacierzKroku(Algorytm::NiejawnyEuler, w2, g, dt);
+    EXPECT_LT((analysed.topLeftCorner<2, 2>() - map).cwiseAbs().maxCoeff(), tolerance);
+    EXPECT_LE(pointmass::detail::PromienSpektralny(analysed), 1.0);
+  }
+  EXPECT_EQ(pointmass::detail::KrokStabilnyOscylatora(Algorytm::NiejawnyEuler, w2, g),
+            std::numeric_limits<double>::infinity());
+}
+
+TYPED_TEST(ImplicitEulerTest, FreeFallHasTheExactVelocityAndEulerCromersPositionError) {
+  // No stiffness: v(t) = v0 + g t exactly, r(t) = r0 + v0 t + g t^2/2 + g t dt/2 (the velocity is
+  // updated first): first order.
+  using T = TypeParam;
+  const Vector<T> g(T(0), T(-9.81), T(0)), v0(T(1), T(2), T(0));
+  for (T dt : {T(0.1), T(0.05)}) {
+    Set<T> set;
+    set.DodajPunkt(T(1), Vector<T>::Zero(), v0);
+    set.UstawGrawitacje(g);
+    const int steps = int(std::lround(1 / dt));
+    for (int s = 0; s < steps; ++s) set.Krok(dt, Algorytm::NiejawnyEuler);
+    const T t = set.Czas();
+    const T scale = T(steps) * pointmass_test::Rounding<T>(8);
+    EXPECT_LT((set.Predkosc(0) - (v0 + g * t)).norm(), scale * T(10));
+    const Vector<T> exact = v0 * t + g * (t * t / 2);
+    EXPECT_LT((set.Polozenie(0) - exact - g * (t * dt / 2)).norm(), scale * T(10));
+  }
+}
+
+/// A jittered lattice with every force that has a Jacobian, every spring stretched (so that K is
+/// the exact Jacobian: no compressed spring's transverse term is left out) and at rest (so that
+/// the dashpots' turning with their axes, which K leaves out, is zero).
+Set<double> StretchedNet() {
+  Set<double> set;
+  std::uint32_t seed = 7;
+  const auto jitter = [&seed] {
+    seed = seed * 1664525u + 1013904223u;
+    return double(seed >> 8) / double(1u << 24) - 0.5;
+  };
+  const int n = 3;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        set.DodajPunkt(0.01 * (1 + 0.5 * jitter()),
+                       Vector<double>(i + 0.2 * jitter(), j + 0.2 * jitter(), k + 0.2 * jitter()));
+  for (std::size_t a = 0; a < set.LiczbaPunktow(); ++a)
+    for (std::size_t b = a + 1; b < set.LiczbaPunktow(); ++b) {
+      const double d = (set.Polozenie(b) - set.Polozenie(a)).norm();
+      if (d < 1.5) set.DodajSprezyne(a, b, 1e4 * (1 + jitter()), 2 * (1 + jitter()), 0.8 * d);
+    }
+  set.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+  set.UstawOporLiniowy(0.05);
+  set.DodajKotwice(4, 300, set.Polozenie(4) + Vector<double>(0.1, 0, 0));
+  set.ChwycPunkt(9, set.Polozenie(9) + Vector<double>(0, 0.2, 0), 80, 3);
+  set.PrzypnijPunkt(0);
+  return set;
+}
+
+TEST(ImplicitEulerSolve, MatchesADirectSolveWithTheMatrixFromFiniteDifferencesOfTheForces) {
+  Set<double> set = StretchedNet();
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.tolerancja = 1e-13;
+  settings.iteracjeNajwyzej = 10000;
+  set.UstawNiejawnyEuler(settings);
+  const double dt = kKlatka;
+  const Eigen::Index n = Eigen::Index(set.LiczbaPunktow()), dof = 3 * n;
+  const pointmass::TMacierz<double, 3> r = set.Polozenia(), v = set.Predkosci();
+  pointmass::TMacierz<double, 3> f0;
+  set.ObliczSily(r, v, set.Czas(), f0);
+  // A = M - dt dF/dv - dt^2 dF/dr, column by column from central differences.
+  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(dof, dof);
+  const double h = 1e-6;
+  for (Eigen::Index c = 0; c < dof; ++c) {
+    for (bool position : {true, false}) {
+      pointmass::TMacierz<double, 3> rp = r, rm = r, vp = v, vm = v, fp, fm;
+      (position ? rp : vp)(c % 3, c / 3) += h;
+      (position ? rm : vm)(c % 3, c / 3) -= h;
+      set.ObliczSily(rp, vp, set.Czas(), fp);
+      set.ObliczSily(rm, vm, set.Czas(), fm);
+      for (Eigen::Index row = 0; row < dof; ++row)
+        a(row, c) -=
+            (position ? dt * dt : dt) * (fp(row % 3, row / 3) - fm(row % 3, row / 3)) / (2 * h);
+    }
+    a(c, c) += set.Masa(std::size_t(c / 3));
+  }
+  // The pinned point 0 does not move: its rows and columns leave the system.
+  Eigen::VectorXd b(dof);
+  for (Eigen::Index row = 0; row < dof; ++row) b(row) = dt * f0(row % 3, row / 3);
+  const Eigen::VectorXd dv = a.bottomRightCorner(dof - 3, dof - 3).ldlt().solve(b.tail(dof - 3));
+  set.Krok(dt, Algorytm::NiejawnyEuler);
+  EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
+  EXPECT_EQ(set.Predkosc(0), Vector<double>::Zero());
+  double worst = 0;
+  for (Eigen::Index i = 1; i < n; ++i) {
+    const Vector<double> expected = dv.segment<3>(3 * (i - 1));
+    worst = std::max(worst, (set.Predkosc(std::size_t(i)) - expected).norm() / dv.norm());
+    EXPECT_LT((set.Polozenie(std::size_t(i)) - (Vector<double>(r.col(i)) + dt * expected)).norm(),
+              1e-7);
+  }
+  EXPECT_LT(worst, 1e-6);
+}
+
+/// The energy of a set never rises by more than 1e-6 of its start in a step (the solve's
+/// tolerance); returns the set at its end.
+Set<double> ExpectNoEnergyGained(Set<double> set, int steps) {
+  const double start = set.EnergiaCalkowita();
+  double before = start, worst = 0;
+  for (int s = 0; s < steps; ++s) {
+    set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    const double now = set.EnergiaCalkowita();
+    worst = std::max(worst, (now - before) / std::abs(start));
+    before = now;
+  }
+  EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  EXPECT_LT(worst, 1e-6) << "the energy rose by this fraction of its start in one step";
+  EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
+  return set;
+}
+
+TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAtAFramesStep) {
+  // From 10^3 to 10^6 N/m (10^2, a cloth crumpling on a floor or swinging down at k >= 10^5 are
+  // open: docs/physics.md).
+  for (double k : {1e3, 1e4, 1e5, 1e6}) {
+    SCOPED_TRACE(k);
+    pointmass::sceny::TUstawieniaKostkiNadPodloga<double> cube;
+    cube.kostka.liczbaNaKrawedz = 6;
+    cube.kostka.sztywnosc = k;
+    cube.kostka.srodek = Vector<double>(0, 1, 0);
+    Set<double> set = pointmass::sceny::KostkaNadPodloga(cube);
+    // Explicit steps need dt below 2 / w_max, far below a frame.
+    EXPECT_LT(set.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), kKlatka / 10);
+    EXPECT_EQ(set.MaksymalnyStabilnyKrok(Algorytm::NiejawnyEuler),
+              std::numeric_limits<double>::infinity());
+    const double weight = 9.81 * cube.kostka.masaCalkowita;
+    set = ExpectNoEnergyGained(set, 240);
+    EXPECT_LT(set.EnergiaKinetyczna(), 1e-4 * weight) << "the cube is not at rest";
+    EXPECT_NEAR(set.SrodekMasy().y(), 0.5, 0.01) << "the cube does not rest on the floor";
+
+    pointmass::sceny::TUstawieniaLiny<double> rope;
+    rope.sztywnosc = k;
+    rope.poczatek = Vector<double>(0, 1, 0);
+    Set<double> line = pointmass::sceny::Lina(rope);
+    line.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+    line.OdepnijPunkt(0);
+    line.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{});
+    line = ExpectNoEnergyGained(line, 600);
+    EXPECT_LT(line.EnergiaKinetyczna(), 1e-4 * 9.81 * rope.masaCalkowita) << "rope not at rest";
+    EXPECT_LT(line.Polozenia().row(1).maxCoeff(), 1e-9) << "the rope does not lie on the floor";
+
+    // A cloth swinging down from two corners at k >= 10^5 gains energy in its first steps (the
+    // linearisation's drift stretches the springs that turn about the pins): open.
+    if (k > 1e4) continue;
+    pointmass::sceny::TUstawieniaTkaniny<double> cloth;
+    cloth.sztywnosc = k;
+    Set<double> flag = pointmass::sceny::Tkanina(cloth);
+    flag.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+    flag.PrzypnijPunkt(0);
+    flag.PrzypnijPunkt(cloth.liczbaX - 1);
+    ExpectNoEnergyGained(flag, 600);
+  }
+}
+
+TEST(ImplicitEulerLedger, ClosesWithTheNumericalDissipationAsItsOwnTerm) {
+  // An anchored point: the linearised step is exact, so the ledger closes to rounding and its
+  // numerical term is all the energy lost.
+  {
+    Set<double> set = AnchoredPoint(0.5, 200.0, Vector<double>(0.1, 0, 0), Vector<double>(0, 1, 0));
+    pointmass::TBilansEnergii<double> ledger(set);
+    const double start = set.EnergiaCalkowita();
+    for (int s = 0; s < 50; ++s) {
+      set.Krok(0.1, Algorytm::NiejawnyEuler);  // w dt = 2
+      ledger.Aktualizuj(set);
+    }
+    EXPECT_NEAR(ledger.Skladniki().rozproszonaNumerycznie, start - set.EnergiaCalkowita(),
+                1e-12 * start);
+    EXPECT_LT(std::abs(ledger.Niedomkniecie()), 1e-12 * start);
+  }
+  // A damped cube stretched and spinning at a frame step: nonlinear, so the ledger closes only
+  // to the linearisation's error, a small part of what the step took.
+  pointmass::sceny::TUstawieniaKostki<double> cube;
+  cube.liczbaNaKrawedz = 5;
+  cube.sztywnosc = 1e4;
+  Set<double> set = pointmass::sceny::Kostka(cube);
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) {
+    const Vector<double> r = set.Polozenie(i);
+    set.UstawPolozenie(i, 1.05 * r);
+    set.UstawPredkosc(i, Vector<double>(-r.y(), r.x(), 0));
+  }
+  pointmass::TBilansEnergii<double> ledger(set);
+  for (int s = 0; s < 60; ++s) {
+    set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    ledger.Aktualizuj(set);
+  }
+  const auto& terms = ledger.Skladniki();
+  EXPECT_GT(terms.rozproszonaNumerycznie, 0.5 * terms.energiaPoczatkowa);
+  EXPECT_LT(std::abs(ledger.Niedomkniecie()), 0.02 * terms.Rozproszona())
+      << "numerical " << terms.rozproszonaNumerycznie << ", dampers "
+      << terms.Rozproszona() - terms.rozproszonaNumerycznie;
+}
+
+TEST(ImplicitEulerNewton, IterationsKeepASpinningCubesAngularMomentum) {
+  // A free cube spinning at 5 rad/s, k = 10^5 N/m, at a frame step. The internal forces are
+  // central, so L is conserved exactly by the motion; one linearisation's drift stretches the
+  // turning springs, whose pull back through K takes most of L within 10 frames; Newton
+  // iterations on the nonlinear step take the drift's error out (docs/physics.md).
+  pointmass::sceny::TUstawieniaKostki<double> cube;
+  cube.liczbaNaKrawedz = 6;
+  cube.sztywnosc = 1e5;
+  Set<double> spinning = pointmass::sceny::Kostka(cube);
+  for (std::size_t i = 0; i < spinning.LiczbaPunktow(); ++i) {
+    const Vector<double> r = spinning.Polozenie(i);
+    spinning.UstawPredkosc(i, Vector<double>(5 * r.y(), -5 * r.x(), 0));
+  }
+  const double l0 = spinning.MomentPedu().z();
+  double kept[3] = {};
+  for (std::size_t newton : {1, 3}) {
+    Set<double> set = spinning;
+    pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+    settings.iteracjeNewtona = newton;
+    set.UstawNiejawnyEuler(settings);
+    for (int s = 0; s < 10; ++s) set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
+    kept[newton - 1] = set.MomentPedu().z() / l0;
+  }
+  EXPECT_LT(kept[0], 0.1) << "one linearisation: the weakness the docs state";
+  EXPECT_GT(kept[2], 0.9) << "three Newton iterations";
+}
+
+TEST(ImplicitEulerStatus, AStepThatRunsOutOfIterationsIsReportedAndStaysFinite) {
+  pointmass::sceny::TUstawieniaKostki<double> cube;
+  cube.liczbaNaKrawedz = 5;
+  cube.sztywnosc = 1e5;
+  Set<double> set = pointmass::sceny::Kostka(cube);
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+    set.UstawPredkosc(i, Vector<double>(0, set.Polozenie(i).x(), 0));
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.iteracjeNajwyzej = 1;
+  set.UstawNiejawnyEuler(settings);
+  set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+  set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+  EXPECT_EQ(set.Status().krokNiezbiezny, 1u);
+  EXPECT_EQ(set.Status().iteracjeNiejawne, 1u);
+  EXPECT_GT(set.Status().residuumNiejawne, settings.tolerancja);
+  EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  set.ZerujStatus();
+  settings.iteracjeNajwyzej = 500;
+  set.UstawNiejawnyEuler(settings);
+  set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+  EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
+  EXPECT_GT(set.Status().iteracjeNiejawne, 1u);
+  EXPECT_LE(set.Status().residuumNiejawne, settings.tolerancja);
+}
+
+TEST(ImplicitEulerBoundary, BadSettingsAndAPointAreRejectedByName) {
+  Set<double> set = AnchoredPoint(1.0, 10.0, Vector<double>(1, 0, 0), Vector<double>(0, 0, 0));
+  pointmass::TUstawieniaNiejawnegoEulera<double> bad;
+  for (double tolerance : {0.0, -1.0, 2.0, std::numeric_limits<double>::quiet_NaN()}) {
+    bad.tolerancja = tolerance;
+    EXPECT_REJECTED(set.UstawNiejawnyEuler(bad), "UstawNiejawnyEuler", "tolerancja");
+  }
+  bad = {};
+  bad.iteracjeNajwyzej = 0;
+  EXPECT_REJECTED(set.UstawNiejawnyEuler(bad), "UstawNiejawnyEuler", "iteracjeNajwyzej");
+  bad = {};
+  bad.iteracjeNewtona = 0;
+  EXPECT_REJECTED(set.UstawNiejawnyEuler(bad), "UstawNiejawnyEuler", "iteracjeNewtona");
+  EXPECT_EQ(set.UstawieniaNiejawnegoEulera().tolerancja,
+            pointmass::TUstawieniaNiejawnegoEulera<double>{}.tolerancja);
+  EXPECT_EQ(set.UstawieniaNiejawnegoEulera().iteracjeNajwyzej,
+            pointmass::TUstawieniaNiejawnegoEulera<double>{}.iteracjeNajwyzej);
+
+  pointmass::TPunktMaterialny<double> point(1.0, Vector<double>::Zero(), Vector<double>::Zero());
+  EXPECT_REJECTED(point.PrzygotujRuch(Vector<double>::UnitX(), 0.01, Algorytm::NiejawnyEuler),
+                  "NiejawnyEuler", "Jacobian");
+}
+
+}  // namespace
