@@ -234,13 +234,13 @@ std::size_t Index(Input& in, std::size_t size) {
   }
 }
 
-/// An algorithm: mostly one of the four, sometimes an enumerator value that names none.
+/// An algorithm: mostly one of the library's, sometimes an enumerator value that names none.
 Algorytm Algorithm(Input& in) {
   const std::uint8_t b = in.Byte();
-  if (b < 0xF0) return Algorytm(b % 4);
+  if (b < 0xF0) return pointmass::WszystkieAlgorytmy[b % pointmass::WszystkieAlgorytmy.size()];
   switch (b & 3) {
     case 0: return Algorytm(-1);
-    case 1: return Algorytm(4);
+    case 1: return Algorytm(pointmass::WszystkieAlgorytmy.size());
     case 2: return Algorytm(std::numeric_limits<int>::max());
     default: return Algorytm(in.Raw<std::int32_t>());
   }
@@ -268,7 +268,16 @@ bool SameBits(const M& a, const M& b) {
 
 bool SameStatus(const pointmass::TStatus& a, const pointmass::TStatus& b) {
   return a.krokNieskonczony == b.krokNieskonczony && a.punktNieskonczony == b.punktNieskonczony &&
-         a.krokPonadGranica == b.krokPonadGranica && a.punktPonadGranica == b.punktPonadGranica;
+         a.krokPonadGranica == b.krokPonadGranica && a.punktPonadGranica == b.punktPonadGranica &&
+         a.krokNiezbiezny == b.krokNiezbiezny && a.iteracjeNiejawne == b.iteracjeNiejawne &&
+         Same(a.residuumNiejawne, b.residuumNiejawne);
+}
+
+/// One of pointmass::WszystkieAlgorytmy.
+bool Known(Algorytm alg) {
+  for (Algorytm known : pointmass::WszystkieAlgorytmy)
+    if (alg == known) return true;
+  return false;
 }
 
 /// Whether the set has snapshots (ZapiszStan / PrzywrocStan, docs/snapshots.md): the snapshot
@@ -833,8 +842,7 @@ class Run {
     }
     // A valid dt is finite, positive, and keeps Czas() finite.
     const bool validDt = std::isfinite(dt) && dt > T(0) && std::isfinite(kept.time + dt);
-    const bool validAlg = alg == Algorytm::Euler || alg == Algorytm::EulerCromer ||
-                          alg == Algorytm::Verlet || alg == Algorytm::VelocityVerlet;
+    const bool validAlg = Known(alg);
     if (!ok) {
       if (InnerRejections() == inner) {
         if (validDt && validAlg) Fail(op_, "a step of a valid dt and algorithm was rejected");
@@ -1050,8 +1058,7 @@ class Run {
     if (stabilityQueries_ >= kMaxStabilityQueries) return;
     ++stabilityQueries_;
     const Before before = Take();
-    const bool validAlg = alg == Algorytm::Euler || alg == Algorytm::EulerCromer ||
-                          alg == Algorytm::Verlet || alg == Algorytm::VelocityVerlet;
+    const bool validAlg = Known(alg);
     switch (b % 3) {
       case 0: {
         const pointmass::TDiagnoza d = set_.Diagnoza();
