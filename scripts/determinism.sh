@@ -2,8 +2,8 @@
 # The determinism mode's promise (docs/determinism.md): tests/determinism/hash_scene.cpp, a game's
 # build consuming pointmass with POINTMASS_DETERMINISTIC=ON, is built with -O2, -O2 -mavx2 -mfma
 # and -O3 -march=native (and, when clang++ is installed, with clang at -O2 and -O3 -march=native);
-# every build must print the same state hashes (1000 steps of each algorithm, double and float,
-# one and two threads). Exits non-zero on any difference. The same three GCC builds without the
+# every build must print the same state hashes (1000 steps of each algorithm, implicit Euler 100,
+# double and float, one and two threads). Exits non-zero on any difference. The same three GCC builds without the
 # mode are shown beside them: they differ, which is why the mode exists (informational only).
 #
 #   bash scripts/determinism.sh [build folder, default build/determinism]

@@ -14,7 +14,7 @@ add_executable(pointmass_tests
   contact_test.cpp stability_test.cpp
   spring_layout_test.cpp determinism_test.cpp conservation_test.cpp validation_test.cpp
   scenes_test.cpp energy_ledger_test.cpp snapshot_test.cpp implicit_euler_test.cpp)
-set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(pointmass_tests PRIVATE pointmass_test_support)
 pointmass_strict_warnings(pointmass_tests)
 gtest_discover_tests(pointmass_tests DISCOVERY_TIMEOUT 120)

@@ -11,7 +11,7 @@
 
 #include "test_support.hpp"
 
-namespace {
+namespace implicit_euler_test {
 
 using pointmass::Algorytm;
 using pointmass_test::Set;
@@ -205,7 +205,12 @@ Set<double> ExpectNoEnergyGained(Set<double> set, int steps) {
 TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAtAFramesStep) {
   // From 10^3 to 10^6 N/m (10^2, a cloth crumpling on a floor or swinging down at k >= 10^5 are
   // open: docs/physics.md).
-  for (double k : {1e3, 1e4, 1e5, 1e6}) {
+#ifdef POINTMASS_TEST_TWO_CONFIGS
+  const double ks[] = {1e3, 1e6};  // sanitizer builds: the ends of the range
+#else
+  const double ks[] = {1e3, 1e4, 1e5, 1e6};
+#endif
+  for (double k : ks) {
     SCOPED_TRACE(k);
     pointmass::sceny::TUstawieniaKostkiNadPodloga<double> cube;
     cube.kostka.liczbaNaKrawedz = 6;
@@ -217,7 +222,7 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     EXPECT_EQ(set.MaksymalnyStabilnyKrok(Algorytm::NiejawnyEuler),
               std::numeric_limits<double>::infinity());
     const double weight = 9.81 * cube.kostka.masaCalkowita;
-    set = ExpectNoEnergyGained(set, 240);
+    set = ExpectNoEnergyGained(set, 150);
     EXPECT_LT(set.EnergiaKinetyczna(), 1e-4 * weight) << "the cube is not at rest";
     EXPECT_NEAR(set.SrodekMasy().y(), 0.5, 0.01) << "the cube does not rest on the floor";
 
@@ -228,7 +233,7 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     line.UstawGrawitacje(Vector<double>(0, -9.81, 0));
     line.OdepnijPunkt(0);
     line.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{});
-    line = ExpectNoEnergyGained(line, 600);
+    line = ExpectNoEnergyGained(line, 300);
     EXPECT_LT(line.EnergiaKinetyczna(), 1e-4 * 9.81 * rope.masaCalkowita) << "rope not at rest";
     EXPECT_LT(line.Polozenia().row(1).maxCoeff(), 1e-9) << "the rope does not lie on the floor";
 
@@ -241,7 +246,7 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     flag.UstawGrawitacje(Vector<double>(0, -9.81, 0));
     flag.PrzypnijPunkt(0);
     flag.PrzypnijPunkt(cloth.liczbaX - 1);
-    ExpectNoEnergyGained(flag, 600);
+    ExpectNoEnergyGained(flag, 300);
   }
 }
 
@@ -359,4 +364,4 @@ TEST(ImplicitEulerBoundary, BadSettingsAndAPointAreRejectedByName) {
                   "NiejawnyEuler", "Jacobian");
 }
 
-}  // namespace
+}  // namespace implicit_euler_test

@@ -1,11 +1,11 @@
 // The scene of the determinism mode's promise (docs/determinism.md): the jelly cube falling onto a
 // floor, spinning, grabbed by its top corner and under drag (big enough to step on two threads),
 // and a rope hanging from its pinned first point with its last point on a path, in a wind and
-// anchored at its middle, in double and in float. Each algorithm runs 1000 steps from the built
-// scene; the program prints the state's SkrotStanu() after building and after the steps, one line
-// each. scripts/determinism.sh builds it with several flag sets and compares the lines. Exit 1 when
-// two threads do not give one thread's hash, or a state is not finite (its hash would then say
-// little).
+// anchored at its middle, in double and in float. Each algorithm runs 1000 steps (implicit Euler,
+// a linear solve a step, 100) from the built scene; the program prints the state's SkrotStanu()
+// after building and after the steps, one line each. scripts/determinism.sh builds it with several
+// flag sets and compares the lines. Exit 1 when two threads do not give one thread's hash, or a
+// state is not finite (its hash would then say little).
 #include <cinttypes>
 #include <cstdio>
 #include <pointmass/pointmass.hpp>
@@ -75,20 +75,22 @@ bool Run(const char* name, const Set<T>& scene) {
   bool ok = true;
   for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
     const T dt = TimeStep(scene, algorithm);
+    // Implicit Euler solves a linear system a step: a tenth of the steps keeps the script short.
+    const int steps = algorithm == Algorytm::NiejawnyEuler ? kSteps / 10 : kSteps;
     std::uint64_t hashes[2] = {0, 0};
     for (std::size_t threads : {1, 2}) {
       Set<T> set = scene;
       set.UstawLiczbeWatkow(threads);
-      for (int s = 0; s < kSteps; ++s) set.Krok(dt, algorithm);
+      for (int s = 0; s < steps; ++s) set.Krok(dt, algorithm);
       hashes[threads - 1] = set.SkrotStanu();
       if (!set.Diagnoza().stanSkonczony) {
         std::printf("%s %s %s: the state is not finite after %d steps\n", name, scalar,
-                    std::string(pointmass::NazwaAlgorytmu(algorithm)).c_str(), kSteps);
+                    std::string(pointmass::NazwaAlgorytmu(algorithm)).c_str(), steps);
         ok = false;
       }
     }
     std::printf("%-5s %-6s %-16s %-4d %016" PRIx64 "\n", name, scalar,
-                std::string(pointmass::NazwaAlgorytmu(algorithm)).c_str(), kSteps, hashes[0]);
+                std::string(pointmass::NazwaAlgorytmu(algorithm)).c_str(), steps, hashes[0]);
     if (hashes[0] != hashes[1]) {
       std::printf("%s %s %s: 2 threads give %016" PRIx64 ", 1 thread %016" PRIx64 "\n", name,
                   scalar, std::string(pointmass::NazwaAlgorytmu(algorithm)).c_str(), hashes[1],

@@ -134,6 +134,7 @@ TEST_P(EveryAlgorithm, UndampedCubeInFreeFlightKeepsItsMomentum) {
   s.zeta = 0, s.gravity = false, s.floor = false, s.script = false;
   s.timeStep = 2e-4, s.duration = 1;
   if (GetParam() == Algorytm::Euler) s.duration = 0.2;  // before undamped Euler runs away
+  if (GetParam() == Algorytm::NiejawnyEuler) s.timeStep = 1.0 / 60;  // its frame step
   Simulation simulation(s);
   Set set = simulation.Points();
   const Vec spin(0.3, 2.0, -1.0), drift(1.0, -0.5, 2.0);
