@@ -185,6 +185,139 @@ TEST(ImplicitEulerSolve, MatchesADirectSolveWithTheMatrixFromFiniteDifferencesOf
   EXPECT_LT(worst, 1e-6);
 }
 
+/// The jelly cube stretched by 2 % and spinning (every spring's transverse term and dashpot
+/// act), rebuilt as a mesh loader would when `loader`: rest lengths from the coordinates, the
+/// points in a shuffled order when `shuffled`; resting on a floor, one point pinned, one
+/// anchored.
+Set<double> TwinCube(bool loader, bool shuffled) {
+  pointmass::sceny::TUstawieniaKostki<double> u;
+  u.liczbaNaKrawedz = 6;
+  u.sztywnosc = 1e5;
+  const Set<double> lattice = pointmass::sceny::Kostka(u);
+  const std::size_t n = lattice.LiczbaPunktow();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  std::uint32_t seed = 11;
+  for (std::size_t i = n - 1; shuffled && i > 0; --i) {  // Fisher-Yates
+    seed = seed * 1664525u + 1013904223u;
+    std::swap(order[i], order[(seed >> 8) % (i + 1)]);
+  }
+  pointmass::TWiersz<double> m(1, Eigen::Index(n));
+  pointmass::TMacierz<double, 3> r(3, Eigen::Index(n)), v(3, Eigen::Index(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Index j = Eigen::Index(order[i]);
+    m(j) = lattice.Masa(i);
+    r.col(j) = 1.02 * lattice.Polozenie(i);
+    v.col(j) = Vector<double>(-3 * r(1, j), 3 * r(0, j) - 2, 0.5);
+  }
+  Set<double> set;
+  set.DodajPunkty(m, r, v);
+  for (std::size_t s = 0; s < lattice.LiczbaSprezyn(); ++s) {
+    const pointmass::TOpisSprezyny<double> d = lattice.Sprezyna(s);
+    const std::size_t a = order[d.a], b = order[d.b];
+    if (loader) {
+      set.DodajSprezyne(a, b, d.material.sztywnosc, d.material.tlumienie);
+    } else {
+      set.DodajSprezyne(a, b, d.material.sztywnosc, d.material.tlumienie,
+                        d.material.dlugoscSwobodna);
+    }
+  }
+  set.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+  set.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{
+      Vector<double>(0, r.row(1).minCoeff() + 0.01, 0), Vector<double>(0, 1, 0)});
+  set.PrzypnijPunkt(order[n - 1]);
+  set.DodajKotwice(order[n / 2], 500, set.Polozenie(order[n / 2]) + Vector<double>(0.05, 0, 0));
+  return set;
+}
+
+TEST(ImplicitEulerSolve, TheLaidOutProductsMatchTheirPlainTwinOnEveryNumbering) {
+  // The solve's springs from the force sweep's layout (bands of one material, bands with a rest
+  // length a lane, listed springs) against a spring at a time in the order added (the reference
+  // sweep's twin, which the direct solve above checks): the same dv to the solve's tolerance.
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.tolerancja = 1e-12;
+  settings.iteracjeNajwyzej = 5000;
+  for (const auto& [loader, shuffled] : {std::pair{false, false}, {true, false}, {true, true}}) {
+    SCOPED_TRACE(testing::Message() << "loader " << loader << ", shuffled " << shuffled);
+    Set<double> fast = TwinCube(loader, shuffled);
+    const pointmass::TUkladSprezyn layout = fast.UkladSprezyn();
+    if (shuffled) {
+      EXPECT_GT(layout.sprezynyPozostale, fast.LiczbaSprezyn() / 2);
+    } else {
+      EXPECT_GT(layout.sprezynyWPasmach, fast.LiczbaSprezyn() / 2);
+    }
+    Set<double> plain = fast;
+    plain.UstawPrzemiatanieReferencyjne(true);
+    for (Set<double>* set : {&fast, &plain}) {
+      set->UstawNiejawnyEuler(settings);
+      set->Krok(kKlatka, Algorytm::NiejawnyEuler);
+      EXPECT_GT(set->LiczbaKontaktow(), 0u);
+      for (int s = 0; s < 2; ++s) set->Krok(kKlatka, Algorytm::NiejawnyEuler);
+      EXPECT_EQ(set->Status().krokNiezbiezny, 0u);
+    }
+    const double scale = plain.Predkosci().cwiseAbs().maxCoeff();
+    EXPECT_LT((fast.Predkosci() - plain.Predkosci()).cwiseAbs().maxCoeff(), 1e-9 * scale);
+    EXPECT_LT((fast.Polozenia() - plain.Polozenia()).cwiseAbs().maxCoeff(), 1e-9 * scale);
+  }
+}
+
+/// A cloth of n x n points hanging from two corners under gravity, its springs k.
+Set<double> HangingCloth(std::size_t n, double k) {
+  pointmass::sceny::TUstawieniaTkaniny<double> u;
+  u.liczbaX = u.liczbaZ = n;
+  u.sztywnosc = k;
+  Set<double> set = pointmass::sceny::Tkanina(u);
+  set.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+  set.PrzypnijPunkt(0);
+  set.PrzypnijPunkt(n - 1);
+  return set;
+}
+
+/// Steps `set` with implicit Euler preconditioned by the multigrid V-cycle or by block Jacobi
+/// alone; returns the conjugate-gradient iterations it took.
+std::size_t StepWith(Set<double>& set, bool multigrid, int steps, double tolerance) {
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.tolerancja = tolerance;
+  settings.iteracjeNajwyzej = 20000;
+  settings.wielosiatkaOd = multigrid ? 0 : std::numeric_limits<std::size_t>::max();
+  set.UstawNiejawnyEuler(settings);
+  std::size_t iterations = 0;
+  for (int s = 0; s < steps; ++s) {
+    set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    iterations += set.Status().iteracjeNiejawne;
+  }
+  EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
+  return iterations;
+}
+
+TEST(ImplicitEulerMultigrid, TheVCycleSolvesTheSameSystemAsBlockJacobi) {
+  // A preconditioner changes the path of conjugate gradients, not their answer: with a tight
+  // tolerance both end on the same dv, through the pin, the anchor, the floor's contacts (the
+  // cube, two levels) and the pinned corners (the cloth, three).
+  for (int scene = 0; scene < 3; ++scene) {
+    SCOPED_TRACE(scene);
+    Set<double> multigrid = scene == 2 ? HangingCloth(40, 1e4) : TwinCube(true, scene == 1);
+    Set<double> jacobi = multigrid;
+    StepWith(multigrid, true, 3, 1e-12);
+    StepWith(jacobi, false, 3, 1e-12);
+    if (scene < 2) {
+      EXPECT_GT(multigrid.LiczbaKontaktow(), 0u);
+    }
+    const double scale = jacobi.Predkosci().cwiseAbs().maxCoeff();
+    EXPECT_LT((multigrid.Predkosci() - jacobi.Predkosci()).cwiseAbs().maxCoeff(), 1e-8 * scale);
+  }
+}
+
+TEST(ImplicitEulerMultigrid, CutsALargeClothsIterationsSeveralFold) {
+  // Block Jacobi's count grows with the cloth's width in springs, the V-cycle's hardly: at 48 x 48
+  // points and k = 10^4 N/m five frame steps take Jacobi 806 iterations, the V-cycle 123.
+  Set<double> multigrid = HangingCloth(48, 1e4);
+  Set<double> jacobi = multigrid;
+  const std::size_t withMultigrid = StepWith(multigrid, true, 5, 1e-5);
+  const std::size_t withJacobi = StepWith(jacobi, false, 5, 1e-5);
+  EXPECT_LT(4 * withMultigrid, withJacobi) << withMultigrid << " against " << withJacobi;
+}
+
 /// The energy of a set never rises by more than 1e-6 of its start in a step (the solve's
 /// tolerance); returns the set at its end.
 Set<double> ExpectNoEnergyGained(Set<double> set, int steps) {

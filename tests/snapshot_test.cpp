@@ -143,15 +143,15 @@ TYPED_TEST(SnapshotTest, AWrongVersionTypeOrCraftedValueIsNamed) {
   const Bytes saved = set.ZapiszStan();
   const std::uint64_t hash = set.SkrotStanu();
   Bytes version = saved;
-  version[4] = 3;
-  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 2");
+  version[4] = 2;
+  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 2", "reads version 3");
   pointmass_test::Set<T, TestFixture::Dim == 3 ? 2 : 3> otherDimension;
   EXPECT_REJECTED(otherDimension.PrzywrocStan(saved), "-D");
   // The first mass, after the scalars and the mass row's length: made negative, checksum redone.
   Bytes crafted = saved;
-  // (5 scalars and the implicit tolerance in T, 8 counters, the residual, the iteration caps, the
-  // algorithm, 3 flags.)
-  const std::size_t firstMass = kHeader + 6 * sizeof(T) + 8 * 8 + 8 + 8 + 8 + 1 + 3 + 8;
+  // (5 scalars and the implicit tolerance in T, 8 counters, the residual, the iteration caps and
+  // the multigrid's threshold, the algorithm, 3 flags.)
+  const std::size_t firstMass = kHeader + 6 * sizeof(T) + 8 * 8 + 8 + 8 + 8 + 8 + 1 + 3 + 8;
   const T minusOne = T(-1);
   std::memcpy(crafted.data() + firstMass, &minusOne, sizeof(T));
   Reseal(crafted);

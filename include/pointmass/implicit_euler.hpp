@@ -45,6 +45,13 @@ struct TUstawieniaNiejawnegoEulera {
   /// (a force evaluation and a solve each), which takes out the linearisation's error (docs/
   /// physics.md: turning springs stretched by the drift).
   std::size_t iteracjeNewtona = 1;
+  /// The preconditioner: from this many points on, an aggregation multigrid V-cycle
+  /// (detail/implicit_multigrid.hpp), below it block Jacobi. Jacobi's iterations grow with a
+  /// body's size in springs, the V-cycle's hardly, at three products an iteration to Jacobi's
+  /// one: on a 10^4-point cloth at k = 10^4 N/m and dt = 1/60 s, 84 iterations against 790 and
+  /// half the time; on the 1,000-point cube, 26 against 58 but 1.3x the time (docs/benchmarks.md).
+  /// 0: always; SIZE_MAX: never.
+  std::size_t wielosiatkaOd = 4096;
 
   /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
   template <typename A, typename Ja>
@@ -52,6 +59,7 @@ struct TUstawieniaNiejawnegoEulera {
     a(ja.tolerancja);
     a(ja.iteracjeNajwyzej);
     a(ja.iteracjeNewtona);
+    a(ja.wielosiatkaOd);
   }
   /// 0 < tolerancja <= 1, 1 <= iteracjeNajwyzej <= 10^9, 1 <= iteracjeNewtona <= 100: false
   /// after reporting.

@@ -447,8 +447,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
                              [](Eigen::Index, Eigen::Index) {});
       z.raportPrzygotowany_ = z.niejawny_.Rozwiaz(
-          z.sily_, z.Teraz(), z.p_.odwrotnaMasa, SilaKroku(), z.p_.nastepnaPredkosc,
-          z.p_.przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
+          z.sily_, z.przemiatanie_.UkladIloczynow(), z.Teraz(), z.p_.odwrotnaMasa, SilaKroku(),
+          z.p_.nastepnaPredkosc, z.p_.przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
       Przesun(dt);
       for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
         const TChwila<T, D> potem{z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc, z.czas_ + dt,
@@ -456,7 +456,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
         z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
                                [](Eigen::Index, Eigen::Index) {});
         const TRaportNiejawny raport =
-            z.niejawny_.Popraw(z.sily_, potem, SilaKroku(), dt, z.ustawieniaNiejawne_);
+            z.niejawny_.Popraw(z.sily_, z.przemiatanie_.UkladIloczynow(), potem, SilaKroku(), dt,
+                               z.ustawieniaNiejawne_);
         z.raportPrzygotowany_.iteracje += raport.iteracje;
         z.raportPrzygotowany_.residuum = raport.residuum;
         z.raportPrzygotowany_.zbiezny = z.raportPrzygotowany_.zbiezny && raport.zbiezny;

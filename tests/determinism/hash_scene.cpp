@@ -1,7 +1,8 @@
 // The scene of the determinism mode's promise (docs/determinism.md): the jelly cube falling onto a
 // floor, spinning, grabbed by its top corner and under drag (big enough to step on two threads),
 // and a rope hanging from its pinned first point with its last point on a path, in a wind and
-// anchored at its middle, in double and in float. Each algorithm runs 1000 steps (implicit Euler,
+// anchored at its middle, in double and in float (implicit Euler's multigrid on the cube, block
+// Jacobi on the rope). Each algorithm runs 1000 steps (implicit Euler,
 // a linear solve a step, 100) from the built scene; the program prints the state's SkrotStanu()
 // after building and after the steps, one line each. scripts/determinism.sh builds it with several
 // flag sets and compares the lines. Exit 1 when two threads do not give one thread's hash, or a
@@ -35,6 +36,10 @@ Set<T> Cube() {
   const Vec<T> omega(T(2), T(-3), T(5));
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
     set.UstawPredkosc(i, Vec<T>(set.Predkosc(i) + omega.cross(set.Polozenie(i) - u.kostka.srodek)));
+  // Implicit Euler preconditioned by the multigrid V-cycle here, by block Jacobi on the rope.
+  pointmass::TUstawieniaNiejawnegoEulera<T> niejawny;
+  niejawny.wielosiatkaOd = 0;
+  set.UstawNiejawnyEuler(niejawny);
   return set;
 }
 

@@ -66,4 +66,16 @@ void PierwiastkiDokladne(T* x) {
   for (std::size_t i = kWektorami; i < N; ++i) x[i] = std::sqrt(x[i]);
 }
 
+/// The square roots of an Eigen array of fixed size: correctly rounded (PierwiastkiDokladne)
+/// under POINTMASS_DETERMINISTIC, Eigen's packet sqrt otherwise.
+template <typename A>
+A Pierwiastki(A a) {
+#ifdef POINTMASS_DETERMINISTIC
+  PierwiastkiDokladne<std::size_t(A::SizeAtCompileTime)>(a.data());
+  return a;
+#else
+  return a.sqrt();
+#endif
+}
+
 }  // namespace pointmass::detail

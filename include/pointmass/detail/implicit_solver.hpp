@@ -27,18 +27,27 @@
 #include "../plane_contact.hpp"
 #include "../types.hpp"
 #include "finite.hpp"
+#include "implicit_multigrid.hpp"
+#include "implicit_product.hpp"
+#include "spring_layout.hpp"
 
 namespace pointmass::detail {
 
-/// x . y summed in double, coefficient by coefficient in storage order: the same bits from every
-/// instruction set and thread count.
+/// x . y summed in double in one fixed order, the same bits from every instruction set and thread
+/// count: coefficient k in storage order onto partial sum k mod 8 (lane by lane, so that SIMD
+/// adds them with no reassociation), then the eight pairwise.
 template <typename T, int D>
 double Skalarny(const TMacierz<T, D>& x, const TMacierz<T, D>& y) {
+  using Osiem = Eigen::Array<double, 8, 1>;
+  using Mapa = Eigen::Map<const Eigen::Array<T, 8, 1>>;
   const T* a = x.data();
   const T* b = y.data();
-  double suma = 0;
-  for (Eigen::Index k = 0; k < x.size(); ++k) suma += double(a[k]) * double(b[k]);
-  return suma;
+  Osiem s = Osiem::Zero();
+  Eigen::Index k = 0;
+  for (; k + 8 <= x.size(); k += 8)
+    s += Mapa(a + k).template cast<double>() * Mapa(b + k).template cast<double>();
+  for (int j = 0; k < x.size(); ++k, ++j) s(j) += double(a[k]) * double(b[k]);
+  return ((s(0) + s(1)) + (s(2) + s(3))) + ((s(4) + s(5)) + (s(6) + s(7)));
 }
 
 /// The sum of a row's coefficients, in double and in order (as Skalarny).
@@ -124,26 +133,30 @@ class TNiejawnyEuler {
   using Macierz = TMacierz<T, D>;
 
   /// Solves for dv (Przyrost()) at instant c, F = sila (every force and the one-step forces) on
-  /// points of inverse masses w (0: kinematic); the kinematic points' dv is taken from their
+  /// points of inverse masses w (0: kinematic), the springs' blocks laid out by `uklad` (the
+  /// force sweep's, TBlokiPasmowe) or, when it is null, a spring at a time in the order added
+  /// (the plain twin, TSprezyny::Bloki); the kinematic points' dv is taken from their
   /// prepared velocity vNastepne, the free points start from `start`. A free point on or moving
   /// into a plane (depth + v_n dt <= 0) is constrained to arrive on it, v(t+dt) . n = -depth / dt
   /// (a speculative contact, as Box2D's; Baraff and Witkin constrain cloth contacts in the solve
   /// likewise), unless the plane would have to pull it (a negative contact impulse): then it is
   /// released and the system solved again, at most kRozwiazan times in all.
   template <typename Sily>
-  TRaportNiejawny Rozwiaz(const Sily& sily, const TChwila<T, D>& c, const TWiersz<T>& w,
-                          const Macierz& sila, const Macierz& vNastepne, const Macierz& start,
-                          const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, T dt,
-                          const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+  TRaportNiejawny Rozwiaz(const Sily& sily, const TPasmaSprezyn<T>* uklad, const TChwila<T, D>& c,
+                          const TWiersz<T>& w, const Macierz& sila, const Macierz& vNastepne,
+                          const Macierz& start, const std::vector<TPlaszczyzna<T, D>>& plaszczyzny,
+                          T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const Eigen::Index n = w.size();
     for (Macierz* m :
          {&b_, &bPelne_, &dv_, &prace_.r, &prace_.z, &prace_.p, &prace_.q, &skalowane_, &normalne_})
       m->resize(D, n);
     rodzaj_.resize(std::size_t(n));
+    kontakty_.reserve(std::size_t(n));
+    kontakty_.clear();
     plaszczyzna_.resize(std::size_t(n));
     impuls_.setZero(n);
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
+    PrzygotujSprezyny(sprezyny, uklad, c, dt);
     // The start: the kinematic points' dv from their paths, a contact's normal part its landing.
     for (Eigen::Index i = 0; i < n; ++i) {
       rodzaj_[std::size_t(i)] = w(i) > T(0) ? kWolny : kKinematyczny;
@@ -162,6 +175,7 @@ class TNiejawnyEuler {
         const T vn = c.predkosc.col(i).dot(plaszczyzna.normalna);
         if (!(glebokosc + dt * vn <= T(0))) continue;
         rodzaj_[std::size_t(i)] = kKontakt;
+        kontakty_.push_back(i);
         plaszczyzna_[std::size_t(i)] = std::uint32_t(&plaszczyzna - plaszczyzny.data());
         normalne_.col(i) = plaszczyzna.normalna;
         const T dvn = -glebokosc / dt - vn;
@@ -169,7 +183,7 @@ class TNiejawnyEuler {
         break;
       }
     }
-    ZbudujWarunek(sily, sprezyny, c.masa, dt);
+    ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
     // b = dt F - dt^2 K v.
     skalowane_ = c.predkosc * (dt * dt);
     prace_.q.setZero();
@@ -177,7 +191,7 @@ class TNiejawnyEuler {
       if (s.Aktywna()) s.DodajIloczynSztywnosci(c, skalowane_, prace_.q);
     });
     bPelne_ = sila * dt - prace_.q;
-    const auto uklad = [&](const Macierz& x, Macierz& y) { Iloczyn(sily, sprezyny, c, dt, x, y); };
+    const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
     TRaportNiejawny raport;
     for (int rozwiazanie = 0; rozwiazanie < kRozwiazan; ++rozwiazanie) {
       // Less the pull of the constrained components on the free ones.
@@ -186,44 +200,46 @@ class TNiejawnyEuler {
       Filtruj(prace_.p);
       prace_.r = dv_ - prace_.p;
       if (!prace_.r.isZero(0)) {
-        uklad(prace_.r, prace_.q);
+        macierz(prace_.r, prace_.q);
         b_ -= prace_.q;
       }
       Filtruj(b_);
       const TRaportNiejawny r = GradientySprzezone<T, D>(
-          [&](Macierz& m) { Filtruj(m); }, uklad,
-          [&](const Macierz& x, Macierz& z) { Warunek(x, z); }, b_, ustawienia.tolerancja,
+          [&](Macierz& m) { Filtruj(m); }, macierz,
+          [&](const Macierz& x, Macierz& z) { Przybliz(macierz, x, z); }, b_, ustawienia.tolerancja,
           ustawienia.iteracjeNajwyzej, dv_, prace_, delta0_);
       raport.iteracje += r.iteracje;
       raport.residuum = r.residuum;
       raport.zbiezny = r.zbiezny;
-      if (!ZwolnijPrzyciagane(uklad)) break;
+      if (!ZwolnijPrzyciagane(macierz)) break;
     }
-    Domknij(uklad, c.masa, dt, dv_);
+    Domknij(macierz, dv_);
     return raport;
   }
 
   /// One Newton iteration on the nonlinear backward Euler M dv = dt F(r + dt (v + dv), v + dv),
-  /// after Rozwiaz: with F = sila at the predicted instant c = (r + dt (v + dv), v + dv, t + dt),
+  /// after Rozwiaz (and with its `uklad`): with F = sila at the predicted instant
+  /// c = (r + dt (v + dv), v + dv, t + dt),
   /// solves (M + dt C + dt^2 K) delta = dt F - M dv, K and C at c, on the free components (the
   /// constraints of Rozwiaz keep theirs), and adds delta to dv.
   template <typename Sily>
-  TRaportNiejawny Popraw(const Sily& sily, const TChwila<T, D>& c, const Macierz& sila, T dt,
+  TRaportNiejawny Popraw(const Sily& sily, const TPasmaSprezyn<T>* uklad, const TChwila<T, D>& c,
+                         const Macierz& sila, T dt,
                          const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
-    ZbudujWarunek(sily, sprezyny, c.masa, dt);
+    PrzygotujSprezyny(sprezyny, uklad, c, dt);
+    ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
     bPelne_ = sila * dt - (dv_.array().rowwise() * c.masa).matrix();
     b_ = bPelne_;
     Filtruj(b_);
     poprawka_.setZero(D, dv_.cols());
     double delta0Poprawki = 0;
-    const auto uklad = [&](const Macierz& x, Macierz& y) { Iloczyn(sily, sprezyny, c, dt, x, y); };
+    const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
     const TRaportNiejawny raport = GradientySprzezone<T, D>(
-        [&](Macierz& m) { Filtruj(m); }, uklad,
-        [&](const Macierz& x, Macierz& z) { Warunek(x, z); }, b_, ustawienia.tolerancja,
+        [&](Macierz& m) { Filtruj(m); }, macierz,
+        [&](const Macierz& x, Macierz& z) { Przybliz(macierz, x, z); }, b_, ustawienia.tolerancja,
         ustawienia.iteracjeNajwyzej, poprawka_, prace_, delta0Poprawki, delta0_);
-    Domknij(uklad, c.masa, dt, poprawka_);
+    Domknij(macierz, poprawka_);
     dv_ += poprawka_;
     return raport;
   }
@@ -265,9 +281,9 @@ class TNiejawnyEuler {
   /// constraint, the solution x shifted along the uniform shifts, so that the step keeps the
   /// momentum of the internal forces exactly (their products sum to zero; a residual of CG need
   /// not).
-  template <typename Uklad>
-  void Domknij(Uklad& uklad, const TWiersz<T>& masa, T dt, Macierz& x) {
-    uklad(x, prace_.q);
+  template <typename Iloczyny>
+  void Domknij(Iloczyny& macierz, Macierz& x) {
+    macierz(x, prace_.q);
     bool ograniczony = false;
     for (Eigen::Index i = 0; i < x.cols(); ++i) {
       if (rodzaj_[std::size_t(i)] == kWolny) continue;
@@ -277,22 +293,21 @@ class TNiejawnyEuler {
     }
     if (ograniczony || x.cols() == 0) return;
     // The Galerkin correction on the uniform shifts u: (u^T A u) delta = u^T r, where u^T A u is
-    // the total mass plus the point forces' dt c + dt^2 k (the springs' products of a shift are 0).
+    // the sum of the diagonal przekatna_ (the springs' products of a shift are exactly 0).
     TWektor<T, D> reszta;
     for (int d = 0; d < D; ++d) reszta(d) = T(SumaPoKolei(bPelne_.row(d) - prace_.q.row(d)));
     if (!WszystkieSkonczone(reszta)) return;  // a non-finite point keeps its NaN to itself
-    x.colwise() += reszta / T(SumaPoKolei(masa) + double(dt) * SumaPoKolei(sumaC_) +
-                              double(dt) * double(dt) * SumaPoKolei(sumaK_));
+    x.colwise() += reszta / T(SumaPoKolei(przekatna_));
   }
 
   /// Frees the contacts whose impulse n . (A dv - b) came out negative (the plane pulling the
   /// point); whether any was freed.
-  template <typename Uklad>
-  bool ZwolnijPrzyciagane(Uklad& uklad) {
+  template <typename Iloczyny>
+  bool ZwolnijPrzyciagane(Iloczyny& macierz) {
     bool zwolnione = false;
     for (const Rodzaj r : rodzaj_) zwolnione = zwolnione || r == kKontakt;
     if (!zwolnione) return false;
-    uklad(dv_, prace_.q);
+    macierz(dv_, prace_.q);
     zwolnione = false;
     for (Eigen::Index i = 0; i < dv_.cols(); ++i) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
@@ -311,62 +326,101 @@ class TNiejawnyEuler {
   template <typename S>
   static constexpr bool kSprezyny = std::is_same_v<std::decay_t<S>, TSprezyny<T, D>>;
 
-  /// y = (M + dt C + dt^2 K) x: the springs from their blocks, every other force from its own
-  /// products with dt^2 x and dt x.
-  template <typename Sily>
-  void Iloczyn(const Sily& sily, const TSprezyny<T, D>& sprezyny, const TChwila<T, D>& c, T dt,
-               const Macierz& x, Macierz& y) {
-    y = (x.array().rowwise() * c.masa).matrix();
-    sprezyny.DodajIloczynBlokow(osie_, izotropowe_, osiowe_, x, y);
-    bool przeskalowane = false;
-    sily.DlaKazdej([&](const auto& s) {
-      if constexpr (!kSprezyny<decltype(s)>) {
-        if (!s.Aktywna()) return;
-        if (!przeskalowane) {
-          skalowane_ = x * (dt * dt);
-          skalowaneC_ = x * dt;
-          przeskalowane = true;
-        }
-        s.DodajIloczynSztywnosci(c, skalowane_, y);
-        s.DodajIloczynTlumienia(c, skalowaneC_, y);
-      }
-    });
+  /// The springs' blocks of dt^2 K + dt C at instant c: from the layout, or a spring at a time.
+  void PrzygotujSprezyny(const TSprezyny<T, D>& sprezyny, const TPasmaSprezyn<T>* uklad,
+                         const TChwila<T, D>& c, T dt) {
+    pasmowe_ = uklad != nullptr;
+    if (pasmowe_) {
+      blokiPasm_.Przygotuj(*uklad, sprezyny.Materialy().data(), c.polozenie, dt * dt, dt);
+    } else {
+      sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
+    }
+  }
+  /// f(a, b, w, w_a) for every spring's block w_a I + w w^T.
+  template <typename F>
+  void DlaBlokowSprezyn(const TSprezyny<T, D>& sprezyny, F&& f) const {
+    if (pasmowe_) {
+      blokiPasm_.DlaKazdego(f);
+      return;
+    }
+    for (std::size_t k = 0; k < sprezyny.Liczba(); ++k) {
+      const Eigen::Index j = Eigen::Index(k);
+      f(std::size_t(sprezyny.Lista()[k].a), std::size_t(sprezyny.Lista()[k].b),
+        TWektor<T, D>(std::sqrt(osiowe_(j)) * osie_.col(j)), izotropowe_(j));
+    }
+  }
+
+  /// y = (M + dt C + dt^2 K) x: the point forces' diagonal (ZbudujWarunek), then the springs
+  /// from their blocks.
+  void Iloczyn(const TSprezyny<T, D>& sprezyny, const Macierz& x, Macierz& y) const {
+    y = (x.array().rowwise() * przekatna_).matrix();
+    if (pasmowe_) {
+      blokiPasm_.Dodaj(x, y);
+    } else {
+      sprezyny.DodajIloczynBlokow(osie_, izotropowe_, osiowe_, x, y);
+    }
   }
 
   /// Block Jacobi: each free point's D x D block of the matrix, inverted; zero on the kinematic
-  /// points (the filter). The forces other than the springs act point by point and isotropically,
-  /// so their Gershgorin sums (DodajSztywnoscPunktow) are their blocks.
+  /// points (the filter). The forces other than the springs act point by point and isotropically
+  /// (forces/force.hpp), so their Gershgorin sums (DodajSztywnoscPunktow) are their blocks: with
+  /// the mass they are the diagonal przekatna_ = m + dt sum c + dt^2 sum k, exact in products.
   template <typename Sily>
   void ZbudujWarunek(const Sily& sily, const TSprezyny<T, D>& sprezyny, const TWiersz<T>& masa,
-                     T dt) {
+                     T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const Eigen::Index n = masa.size();
     sumaK_.setZero(n);
     sumaC_.setZero(n);
-    skalowaneC_.resize(D, n);
     sily.DlaKazdej([&](const auto& s) {
       if constexpr (!kSprezyny<decltype(s)>) {
         if (s.Aktywna()) s.DodajSztywnoscPunktow(sumaK_, sumaC_);
       }
     });
-    bloki_.setZero(D, D * n);
-    for (std::size_t k = 0; k < sprezyny.Liczba(); ++k) {
-      const Eigen::Index j = Eigen::Index(k);
-      const TWektor<T, D> os = osie_.col(j);
-      const Eigen::Matrix<T, D, D> blok =
-          izotropowe_(j) * Eigen::Matrix<T, D, D>::Identity() + osiowe_(j) * (os * os.transpose());
-      bloki_.template block<D, D>(0, D * Eigen::Index(sprezyny.Lista()[k].a)) += blok;
-      bloki_.template block<D, D>(0, D * Eigen::Index(sprezyny.Lista()[k].b)) += blok;
-    }
+    przekatna_ = masa + dt * sumaC_ + (dt * dt) * sumaK_;
+    odwrotne_.setZero(D * D, n);
+    DlaBlokowSprezyn(sprezyny,
+                     [&](std::size_t a, std::size_t b, const TWektor<T, D>& os, T izotropowy) {
+                       Eigen::Matrix<T, D, D> blok = os * os.transpose();
+                       blok.diagonal().array() += izotropowy;
+                       const Eigen::Map<const Eigen::Array<T, D * D, 1>> wspolczynniki(blok.data());
+                       odwrotne_.col(Eigen::Index(a)) += wspolczynniki;
+                       odwrotne_.col(Eigen::Index(b)) += wspolczynniki;
+                     });
     for (Eigen::Index i = 0; i < n; ++i) {
-      auto blok = bloki_.template block<D, D>(0, D * i);
       if (rodzaj_[std::size_t(i)] == kKinematyczny) {
-        blok.setZero();
+        odwrotne_.col(i).setZero();
         continue;
       }
-      blok.diagonal().array() += masa(i) + dt * sumaC_(i) + dt * dt * sumaK_(i);
-      const Eigen::Matrix<T, D, D> odwrotny = Eigen::Matrix<T, D, D>(blok).inverse();
-      blok = odwrotny;
+      Eigen::Matrix<T, D, D> blok = Odwrotny(i);
+      blok.diagonal().array() += przekatna_(i);
+      const Eigen::Matrix<T, D, D> odwrotny = blok.inverse();
+      odwrotne_.col(i) = Eigen::Map<const Eigen::Array<T, D * D, 1>>(odwrotny.data());
     }
+    wielosiatkowy_ = std::size_t(n) >= ustawienia.wielosiatkaOd;
+    if (!wielosiatkowy_) return;
+    wielosiatka_.Przygotuj(
+        przekatna_, [&](auto&& f) { DlaBlokowSprezyn(sprezyny, f); },
+        [&](std::size_t i) { return rodzaj_[i] != kKinematyczny; });
+    wielosiatkowy_ = wielosiatka_.Aktywna();
+  }
+
+  /// z = the preconditioner on r: the multigrid V-cycle on a set of at least
+  /// TUstawieniaNiejawnegoEulera::wielosiatkaOd points that has coarse levels, else block Jacobi.
+  template <typename Iloczyny>
+  void Przybliz(Iloczyny& macierz, const Macierz& r, Macierz& z) {
+    if (!wielosiatkowy_) {
+      Warunek(r, z);
+      return;
+    }
+    wielosiatka_.Zastosuj(
+        r, z, macierz, [&](const Macierz& x, Macierz& y) { Warunek(x, y); },
+        [&](Macierz& m) { Filtruj(m); });
+  }
+  /// Point i's block of odwrotne_.
+  Eigen::Matrix<T, D, D> Odwrotny(Eigen::Index i) const {
+    Eigen::Matrix<T, D, D> blok;
+    Eigen::Map<Eigen::Array<T, D * D, 1>>(blok.data()) = odwrotne_.col(i);
+    return blok;
   }
 
   /// S m: the kinematic points' columns zeroed, a contact's normal part taken out.
@@ -380,25 +434,34 @@ class TNiejawnyEuler {
       }
     }
   }
-  /// z = S P^-1 S r.
+  /// z = S P^-1 S r: every point's block at once, coefficient row by coefficient row (a
+  /// kinematic point's is zero), then a contact's with its normal part taken out before and after.
   void Warunek(const Macierz& r, Macierz& z) const {
-    for (Eigen::Index i = 0; i < r.cols(); ++i) {
-      const auto blok = bloki_.template block<D, D>(0, D * i);
-      if (rodzaj_[std::size_t(i)] != kKontakt) {
-        z.col(i) = blok * r.col(i);
-        continue;
-      }
+    for (int w = 0; w < D; ++w) {
+      auto wiersz = z.row(w).array();
+      wiersz = odwrotne_.row(w) * r.row(0).array();
+      for (int k = 1; k < D; ++k) wiersz += odwrotne_.row(k * D + w) * r.row(k).array();
+    }
+    for (const Eigen::Index i : kontakty_) {
+      if (rodzaj_[std::size_t(i)] != kKontakt) continue;
       const TWektor<T, D> normalna = normalne_.col(i);
       TWektor<T, D> wynik = r.col(i) - normalna.dot(r.col(i)) * normalna;
-      wynik = blok * wynik;
+      wynik = RazyBlok<T, D>(Odwrotny(i).data(), wynik);
       z.col(i) = wynik - normalna.dot(wynik) * normalna;
     }
   }
 
-  Macierz osie_, bloki_, b_, bPelne_, dv_, poprawka_, skalowane_, skalowaneC_, normalne_;
-  TWiersz<T> izotropowe_, osiowe_, sumaK_, sumaC_;
+  Macierz osie_, b_, bPelne_, dv_, poprawka_, skalowane_, normalne_;
+  TWiersz<T> izotropowe_, osiowe_, sumaK_, sumaC_, przekatna_;
+  TWielosiatka<T, D> wielosiatka_;
+  TBlokiPasmowe<T, D> blokiPasm_;  ///< The springs' blocks when laid out (pasmowe_).
+  bool pasmowe_ = false, wielosiatkowy_ = false;
   double delta0_ = 0;  ///< b^T P^-1 b of the step's first solve: the Newton corrections' scale.
   TWiersz<T> impuls_;  ///< A contact's lambda [N s].
+  /// Block Jacobi: point i's inverted D x D block, column-major, in column i; stored row by row,
+  /// so that Warunek runs along the points.
+  Eigen::Array<T, D * D, Eigen::Dynamic, Eigen::RowMajor> odwrotne_;
+  std::vector<Eigen::Index> kontakty_;  ///< The points that were contacts (rodzaj_ tells if still).
   std::vector<Rodzaj> rodzaj_;
   std::vector<std::uint32_t> plaszczyzna_;  ///< A contact's plane.
   TPraceGradientow<T, D> prace_;

@@ -48,7 +48,7 @@ struct TTypStanu {};
 /// "PMSS", the format version, sizeof(T), D, then the payload's length and its FNV-1a checksum.
 struct TNaglowekStanu {
   static constexpr std::uint8_t kZnak[4] = {'P', 'M', 'S', 'S'};
-  static constexpr std::uint32_t kWersja = 2;
+  static constexpr std::uint32_t kWersja = 3;
   static constexpr std::size_t kRozmiar = 4 + 4 + 1 + 1 + 2 + 8 + 8;
 };
 

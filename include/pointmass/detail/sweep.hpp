@@ -90,6 +90,12 @@ class TPrzemiatanie {
     }
   }
 
+  /// The layout for the products of implicit Euler's solve (implicit_product.hpp) once Przygotuj
+  /// built it; null under the reference loop, whose twin is a spring at a time.
+  const TPasmaSprezyn<T>* UkladIloczynow() const {
+    return aktualny_ && !referencyjne_ ? &uklad_ : nullptr;
+  }
+
   /// The layout of the last step, or the one the next step will build.
   TUkladSprezyn Opis(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) const {
     if (aktualny_) return uklad_.Opis();

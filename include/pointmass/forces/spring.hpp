@@ -82,33 +82,55 @@ Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> SilaSprezyny(const Eigen::MatrixBase<
   return sila * os;
 }
 
+/// 1/|d| of packets of springs from |d|^2, clamped to the smallest normal number (so that it stays
+/// finite for coincident ends): one reciprocal square root. Under POINTMASS_DETERMINISTIC a
+/// correctly rounded sqrt and a division instead, the same bits from every build
+/// (docs/determinism.md; Eigen's packet rsqrt is an approximation refined by Newton on some
+/// instruction sets: detail/exact_sqrt.hpp).
+template <typename A>
+EIGEN_ALWAYS_INLINE A OdwrotnoscDlugosci(const A& kwadrat) {
+  using T = typename A::Scalar;
+#ifdef POINTMASS_DETERMINISTIC
+  A dlugosc = kwadrat.max(std::numeric_limits<T>::min());
+  detail::PierwiastkiDokladne<std::size_t(A::SizeAtCompileTime)>(dlugosc.data());
+  return dlugosc.inverse();
+#else
+  return kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+#endif
+}
+
 /// The same force in the form a set evaluates on packets of springs (A: an Eigen array, one lane
 /// a spring; d, dv: its D coordinates): F_i = s d with
 /// s = k - k L/|d| + c (dv . d)/|d|^2  [N/m],
-/// one reciprocal square root and no division. |d|^2 is clamped to the smallest normal number,
-/// which keeps 1/|d| finite, so coincident ends get exactly zero force. k, kL = k L and c are
-/// scalars or arrays of lanes, each on its own. Under POINTMASS_DETERMINISTIC 1/|d| is a correctly
-/// rounded sqrt and a division instead, the same bits from every build (docs/determinism.md).
+/// 1/|d| from OdwrotnoscDlugosci and no division; coincident ends get exactly zero force. k,
+/// kL = k L and c are scalars or arrays of lanes, each on its own.
 template <typename A, std::size_t D, typename K, typename KL, typename C>
 EIGEN_ALWAYS_INLINE A MnoznikSilySprezyny(const A (&d)[D], const A (&dv)[D], const K& k,
                                           const KL& kL, const C& c) {
-  using T = typename A::Scalar;
   A kwadrat = d[0].square();
   A rzut = dv[0] * d[0];
   for (std::size_t w = 1; w < D; ++w) {
     kwadrat += d[w].square();
     rzut += dv[w] * d[w];
   }
-#ifdef POINTMASS_DETERMINISTIC
-  // 1/|d| as IEEE rounds sqrt and division, the same bits on every instruction set (Eigen's
-  // packet rsqrt is an approximation refined by Newton on some: detail/exact_sqrt.hpp).
-  A dlugosc = kwadrat.max(std::numeric_limits<T>::min());
-  detail::PierwiastkiDokladne<std::size_t(A::SizeAtCompileTime)>(dlugosc.data());
-  const A odwrotnosc = dlugosc.inverse();
-#else
-  const A odwrotnosc = kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
-#endif
+  const A odwrotnosc = OdwrotnoscDlugosci(kwadrat);
   return k - kL * odwrotnosc + c * rzut * odwrotnosc.square();
+}
+
+/// Spring s's block of w_K K_s + w_C C_s (TSprezyny) on packets of springs, as
+/// MnoznikSilySprezyny takes them: a I + b u u^T on x_a - x_b with u = d/|d|,
+/// a = w_K max(0, k - k L/|d|), b = w_K k + w_C c - a (TSprezyny::Blok, the plain form the tests
+/// hold it to). Coincident ends get u = 0: the block w_K k I when L = 0 (exact: F = k d), else 0.
+template <typename A, std::size_t D, typename K, typename KL, typename C>
+EIGEN_ALWAYS_INLINE void BlokiPakietu(const A (&d)[D], const K& k, const KL& kL, const C& c,
+                                      typename A::Scalar wK, typename A::Scalar wC, A (&os)[D],
+                                      A& a, A& b) {
+  A kwadrat = d[0].square();
+  for (std::size_t w = 1; w < D; ++w) kwadrat += d[w].square();
+  const A odwrotnosc = OdwrotnoscDlugosci(kwadrat);
+  for (std::size_t w = 0; w < D; ++w) os[w] = d[w] * odwrotnosc;
+  a = wK * (k - kL * odwrotnosc).max(typename A::Scalar(0));
+  b = wK * k + wC * c - a;
 }
 
 /// Elastic energy of a spring stretched to length |d|: U = k (|d| - L)^2 / 2 [J].

@@ -1,0 +1,227 @@
+#pragma once
+/// \file
+/// TBlokiPasmowe: the springs' part of implicit Euler's matrix, w_K K + w_C C, in the layout of
+/// the force sweep (TPasmaSprezyn, spring_layout.hpp), for the conjugate gradients' products
+/// (implicit_solver.hpp). A band's blocks are kept as packets, kTory lanes of its lower ends at a
+/// time, and multiplied straight from the rows of x and y (no index, no gather); the listed
+/// springs' blocks a spring at a time, in the list's order. Its plain twin, which the tests hold
+/// it to, is TSprezyny::Bloki with DodajIloczynBlokow (a block a spring, in the order added).
+///
+/// A block a I + b u u^T (BlokiPakietu; b >= 0) is kept as a and w = sqrt(b) u, a I + w w^T:
+/// (D + 1) kTory values for each packet of a band and D + 1 for each listed spring; sized by
+/// Przygotuj, which allocates only when the layout grew.
+
+#ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
+#error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
+#endif
+
+#include <Eigen/Core>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "../forces/spring.hpp"
+#include "../types.hpp"
+#include "exact_sqrt.hpp"
+#include "spring_layout.hpp"
+#include "spring_sweep.hpp"
+
+namespace pointmass::detail {
+
+template <typename T, int D>
+class TBlokiPasmowe {
+ public:
+  /// Every spring's block of w_K K + w_C C at positions r (BlokiPakietu), laid out by `uklad`
+  /// (which must outlive the products), with the materials of `tabela`.
+  void Przygotuj(const TPasmaSprezyn<T>& uklad, const TMaterialSprezyny<T>* tabela,
+                 const TMacierz<T, D>& r, T wK, T wC) {
+    uklad_ = &uklad;
+    const std::size_t pakiety = std::size_t(uklad.Pasma(uklad.LiczbaBlokow()) - uklad.Pasma(0)) *
+                                (kPunktyBloku / std::size_t(kTory));
+    pasma_.resize(pakiety * kWspolczynniki * std::size_t(kTory));
+    lista_.resize(kWspolczynniki, Eigen::Index(uklad.Pierwsza()[uklad.LiczbaPunktow()]));
+    const std::array<const T*, D> rw = Wiersze<const T*, D>(r);
+    DlaPakietow(
+        [&](const TPasmo& e, std::size_t a, std::size_t b, std::uint64_t bity, std::size_t pakiet) {
+          T* w = pasma_.data() + Poczatek(pakiet);
+          Pakiet d[D], os[D], izotropowy, osiowy;
+          for (std::size_t k = 0; k < std::size_t(D); ++k)
+            d[k] = StalaMapa(rw[k] + b) - StalaMapa(rw[k] + a);
+          const TMaterialSprezyny<T>& m = tabela[e.material];
+          if (e.tory == TPasmaSprezyn<T>::kJednolite) {
+            BlokiPakietu(d, m.sztywnosc, T(m.sztywnosc * m.dlugoscSwobodna), m.tlumienie, wK, wC,
+                         os, izotropowy, osiowy);
+          } else {
+            BlokiPakietu(d, m.sztywnosc, StalaMapa(uklad.KLTorow() + e.tory + (a % kPunktyBloku)),
+                         m.tlumienie, wK, wC, os, izotropowy, osiowy);
+          }
+          // A lane without a spring gets a zero block (by assignment: a non-finite point's NaN
+          // stays off it).
+          for (int j = 0; j < kTory; ++j) {
+            if ((bity >> j) & 1u) continue;
+            izotropowy(j) = osiowy(j) = T(0);
+            for (Pakiet& o : os) o(j) = T(0);
+          }
+          const Pakiet pierwiastek = Pierwiastki(osiowy);
+          for (std::size_t k = 0; k < std::size_t(D); ++k)
+            Mapa(w + k * std::size_t(kTory)) = pierwiastek * os[k];
+          Mapa(w + std::size_t(D) * std::size_t(kTory)) = izotropowy;
+        });
+    if (uklad.Waskie()) {
+      PrzygotujListe(uklad.MaterialyWaskie(), tabela, rw, wK, wC);
+    } else {
+      PrzygotujListe(uklad.MaterialySzerokie(), tabela, rw, wK, wC);
+    }
+  }
+
+  /// y += (w_K K + w_C C) x over the springs: f = a dx + b u (u . dx), dx = x_a - x_b, onto a
+  /// and -f onto b; the bands packet by packet, then the listed springs, in one fixed order.
+  void Dodaj(const TMacierz<T, D>& x, TMacierz<T, D>& y) const {
+    const std::array<const T*, D> xw = Wiersze<const T*, D>(x);
+    const std::array<T*, D> yw = Wiersze<T*, D>(y);
+    Pakiet sumaDolnych[D];
+    std::size_t dolny = kBrak;
+    const auto oddaj = [&] {
+      if (dolny == kBrak) return;
+      for (std::size_t k = 0; k < std::size_t(D); ++k) Mapa(yw[k] + dolny) += sumaDolnych[k];
+      dolny = kBrak;
+    };
+    DlaPakietow(
+        [&](const TPasmo&, std::size_t a, std::size_t b, std::uint64_t, std::size_t pakiet) {
+          const T* w = pasma_.data() + Poczatek(pakiet);
+          if (a != dolny) {
+            oddaj();
+            for (Pakiet& s : sumaDolnych) s.setZero();
+            dolny = a;
+          }
+          Pakiet dx[D];
+          for (std::size_t k = 0; k < std::size_t(D); ++k)
+            dx[k] = StalaMapa(xw[k] + a) - StalaMapa(xw[k] + b);
+          Pakiet rzut = StalaMapa(w) * dx[0];
+          for (std::size_t k = 1; k < std::size_t(D); ++k)
+            rzut += StalaMapa(w + k * std::size_t(kTory)) * dx[k];
+          const StalaMapa izotropowy(w + std::size_t(D) * std::size_t(kTory));
+          for (std::size_t k = 0; k < std::size_t(D); ++k) {
+            const Pakiet f = izotropowy * dx[k] + rzut * StalaMapa(w + k * std::size_t(kTory));
+            sumaDolnych[k] += f;
+            Mapa(yw[k] + b) -= f;
+          }
+        });
+    oddaj();
+    const std::uint32_t* pierwsza = uklad_->Pierwsza();
+    const std::uint32_t* drugi = uklad_->DrugiKoniec();
+    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const Eigen::Index i = Eigen::Index(a), j = Eigen::Index(drugi[s]);
+        const auto w = lista_.col(Eigen::Index(s));
+        const TWektor<T, D> os = w.template head<D>();
+        const TWektor<T, D> dx = x.col(i) - x.col(j);
+        const TWektor<T, D> f = w(D) * dx + os.dot(dx) * os;
+        y.col(i) += f;
+        y.col(j) -= f;
+      }
+  }
+
+  /// f(a, b, w, w_a) for every spring's block w_a I + w w^T between points a and b.
+  template <typename F>
+  void DlaKazdego(F&& f) const {
+    DlaPakietow(
+        [&](const TPasmo&, std::size_t a, std::size_t b, std::uint64_t bity, std::size_t pakiet) {
+          const T* w = pasma_.data() + Poczatek(pakiet);
+          for (int j = 0; j < kTory; ++j) {
+            if (!((bity >> j) & 1u)) continue;
+            TWektor<T, D> os;
+            for (int k = 0; k < D; ++k) os(k) = w[std::size_t(k * kTory + j)];
+            f(a + std::size_t(j), b + std::size_t(j), os, w[std::size_t(D * kTory + j)]);
+          }
+        });
+    const std::uint32_t* pierwsza = uklad_->Pierwsza();
+    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const auto w = lista_.col(Eigen::Index(s));
+        f(a, std::size_t(uklad_->DrugiKoniec()[s]), TWektor<T, D>(w.template head<D>()), w(D));
+      }
+  }
+
+ private:
+  using Pakiet = TPakiet<T>;
+  using Mapa = Eigen::Map<Pakiet>;
+  using StalaMapa = Eigen::Map<const Pakiet>;
+  using TPasmo = typename TPasmaSprezyn<T>::TPasmo;
+  static constexpr std::size_t kWspolczynniki = std::size_t(D) + 1;  ///< w, a.
+  static constexpr std::size_t kBrak = ~std::size_t(0);
+
+  /// f(band, a, b, bits, its index) for each packet of kTory lower ends a.. of a band
+  /// that holds a spring (the others are never read, as in the sweep: their reads could pass the
+  /// last point), block by block, packet by packet, band by band.
+  template <typename F>
+  void DlaPakietow(F&& f) const {
+    constexpr std::uint64_t kBityPakietu =
+        kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
+    const TPasmo* zero = uklad_->Pasma(0);
+    for (std::size_t blok = 0; blok < uklad_->LiczbaBlokow(); ++blok) {
+      const TPasmo* pierwsze = uklad_->Pasma(blok);
+      const TPasmo* ostatnie = uklad_->Pasma(blok + 1);
+      for (std::size_t c = 0; c < kPunktyBloku; c += std::size_t(kTory)) {
+        const std::size_t a = blok * kPunktyBloku + c;
+        for (const TPasmo* e = pierwsze; e != ostatnie; ++e) {
+          const std::uint64_t bity = (e->maska >> c) & kBityPakietu;
+          if (!bity) continue;
+          const std::size_t pakiet =
+              std::size_t(e - zero) * (kPunktyBloku / std::size_t(kTory)) + c / std::size_t(kTory);
+          f(*e, a, a + e->przesuniecie, bity, pakiet);
+        }
+      }
+    }
+  }
+  /// Where packet `pakiet`'s coefficients start in pasma_.
+  static std::size_t Poczatek(std::size_t pakiet) {
+    return pakiet * kWspolczynniki * std::size_t(kTory);
+  }
+
+  /// The listed springs' blocks, kZebrane at a time through BlokiPakietu (materials of type M).
+  template <typename M>
+  void PrzygotujListe(const M* material, const TMaterialSprezyny<T>* tabela,
+                      const std::array<const T*, D>& rw, T wK, T wC) {
+    using Zebrane = TZebraneSprezyny<T, D>;
+    using Tablica = typename Zebrane::Tablica;
+    constexpr int kZebrane = Zebrane::kZebrane;
+    Tablica d[D], os[D], k, kL, c, izotropowy, osiowy;
+    std::uint32_t pierwszy = 0;
+    int liczba = 0;
+    const auto oblicz = [&] {
+      for (int j = liczba; j < kZebrane; ++j) {
+        for (int w = 0; w < D; ++w) d[w](j) = T(w == 0);
+        k(j) = kL(j) = c(j) = T(0);
+      }
+      BlokiPakietu(d, k, kL, c, wK, wC, os, izotropowy, osiowy);
+      for (int j = 0; j < liczba; ++j) {
+        auto w = lista_.col(Eigen::Index(pierwszy) + j);
+        const T pierwiastek = std::sqrt(osiowy(j));
+        for (int r = 0; r < D; ++r) w(r) = pierwiastek * os[r](j);
+        w(D) = izotropowy(j);
+      }
+      pierwszy += std::uint32_t(liczba);
+      liczba = 0;
+    };
+    const std::uint32_t* pierwsza = uklad_->Pierwsza();
+    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const std::uint32_t b = uklad_->DrugiKoniec()[s];
+        for (std::size_t w = 0; w < std::size_t(D); ++w) d[w](liczba) = rw[w][b] - rw[w][a];
+        const TMaterialSprezyny<T>& m = tabela[material[s]];
+        k(liczba) = m.sztywnosc;
+        kL(liczba) = m.sztywnosc * m.dlugoscSwobodna;
+        c(liczba) = m.tlumienie;
+        if (++liczba == kZebrane) oblicz();
+      }
+    if (liczba > 0) oblicz();
+  }
+
+  const TPasmaSprezyn<T>* uklad_ = nullptr;
+  std::vector<T> pasma_;                          ///< Per packet of a band: w (D rows of kTory), a.
+  Eigen::Array<T, D + 1, Eigen::Dynamic> lista_;  ///< Per listed spring: w, a.
+};
+
+}  // namespace pointmass::detail
