@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <new>
 #include <system_error>
 #include <vector>
@@ -81,6 +82,33 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
     EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
     EXPECT_TRUE(set.Diagnoza().stanSkonczony);
   }
+}
+
+TYPED_TEST(AllocationTest, ImplicitStepsWithTheMultigridAllocateOnlyInTheFirst) {
+  // At a frame step the springs dominate the cube's system, so the V-cycle has coarse levels
+  // (it takes fewer iterations than block Jacobi alone: it runs); its levels are built in the
+  // first step, and later steps, contacts, grab and pin included, allocate nothing.
+  using T = TypeParam;
+  const T dt = T(1) / T(60);
+  std::size_t iterations[2] = {0, 0};
+  for (bool multigrid : {true, false}) {
+    Set<T> set = BusyCube<T>(6);
+    pointmass::TUstawieniaNiejawnegoEulera<T> settings;
+    settings.iteracjeNajwyzej = 1000;
+    settings.wielosiatkaOd = multigrid ? 0 : std::numeric_limits<std::size_t>::max();
+    set.UstawNiejawnyEuler(settings);
+    set.Krok(dt, Algorytm::NiejawnyEuler);
+    const long before = pointmass_test::AllocationCount().load();
+    for (int s = 0; s < 20; ++s) {
+      set.DodajSileZewnetrzna(3, Vector<T>(T(0.01), T(0), T(0)));
+      set.PrzesunCelChwytu(set.Polozenie(2) + Vector<T>(T(0), T(0.05), T(0)));
+      set.Krok(dt, Algorytm::NiejawnyEuler);
+      iterations[multigrid ? 0 : 1] += set.Status().iteracjeNiejawne;
+    }
+    EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0) << multigrid;
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  }
+  EXPECT_LT(iterations[0], iterations[1]);
 }
 
 TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
