@@ -22,7 +22,11 @@
 ///       F . v for an outside agent), split into dissipated and supplied (the ledger).
 ///   void DodajSztywnoscPunktow(TWiersz<T>& k, TWiersz<T>& c) const
 ///       Per point, the Gershgorin row sums of its stiffness K = -dF/dr [N/m] and damping
-///       C = -dF/dv [N s/m] (the cheap stability bound).
+///       C = -dF/dv [N s/m] (the cheap stability bound). Every force but the springs acts point
+///       by point and isotropically (K = k I, C = c I on each point), so these sums are its K and
+///       C exactly: implicit Euler's solve multiplies by them as a diagonal
+///       (detail/implicit_solver.hpp). A force that couples points or directions must go through
+///       the solve's products as the springs do.
 ///   void DodajIloczynSztywnosci(const TChwila<T, D>&, const TMacierz<T, D>& x,
 ///                               TMacierz<T, D>& y) const
 ///   void DodajIloczynTlumienia(const TChwila<T, D>&, const TMacierz<T, D>& x,
