@@ -160,6 +160,44 @@ void ExpectSameSet(Set<T> a, Set<T> b) {
   EXPECT_EQ(a.Predkosci(), b.Predkosci());
 }
 
+TYPED_TEST(AllocationTest, AddingPointsOneByOneAllocatesLogarithmicallyAndAfterRezerwujNothing) {
+  // The oracle of amortised O(1): storage that grows geometrically allocates O(log N) times for N
+  // points (a copy of everything each time would be N allocations, and O(N^2) bytes). Springs
+  // of one material likewise. After Rezerwuj, adding allocates nothing until the points are
+  // merged into the set's columns, which then allocates once per column matrix.
+  using T = TypeParam;
+  constexpr std::size_t kPoints = 1 << 14;
+  Set<T> grown;
+  long before = pointmass_test::AllocationCount().load();
+  for (std::size_t i = 0; i < kPoints; ++i) {
+    grown.DodajPunkt(T(1), Vector<T>(T(i), T(0), T(0)));
+    if (i > 0) grown.DodajSprezyne(i - 1, i, T(10), T(0), T(1));
+  }
+  const long growing = pointmass_test::AllocationCount().load() - before;
+  EXPECT_LE(growing, 15 * 14) << "about 15 growing arrays, each doubling 14 times at most";
+  Set<T> reserved;
+  reserved.Rezerwuj(kPoints, kPoints);
+  // The first springs allocate their material and the room the material tables keep for one
+  // more: what does not grow with the points.
+  for (std::size_t i = 0; i < 3; ++i) {
+    reserved.DodajPunkt(T(1), Vector<T>(T(i), T(0), T(0)));
+    if (i > 0) reserved.DodajSprezyne(i - 1, i, T(10), T(0), T(1));
+  }
+  before = pointmass_test::AllocationCount().load();
+  for (std::size_t i = 3; i < kPoints; ++i) {
+    reserved.DodajPunkt(T(1), Vector<T>(T(i), T(0), T(0)));
+    reserved.DodajSprezyne(i - 1, i, T(10), T(0), T(1));
+  }
+  EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
+  before = pointmass_test::AllocationCount().load();
+  reserved.UlozSprezyny();
+  EXPECT_GT(pointmass_test::AllocationCount().load() - before, 0);
+  EXPECT_TRUE(reserved.Polozenia() == grown.Polozenia());
+  before = pointmass_test::AllocationCount().load();
+  reserved.Krok(T(1e-3), Algorytm::VelocityVerlet);
+  EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
+}
+
 #if POINTMASS_HAS_EXCEPTIONS
 TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
   // Every allocation that DodajPunkty, DodajPunkt, DodajSprezyne, PrzywrocStan and an edit of a
@@ -182,6 +220,7 @@ TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
       [&](Set<T>& s) { s.DodajPunkt(T(0.1), Vector<T>(T(0), T(3), T(0))); },
       [&](Set<T>& s) { s.DodajSprezyne(0, 26, T(10), T(0.1), T(4)); },
       [&](Set<T>& s) { s.PrzywrocStan(snapshot); },
+      [&](Set<T>& s) { s.Rezerwuj(100, 1000); },
       [&](Set<T>& s) { s.UstawPolozenie(13, Vector<T>(T(0.1), T(0.2), T(0.3))); }};
   for (const auto& call : calls) {
     long failed = 0;

@@ -384,20 +384,40 @@ TYPED_TEST(ConcurrencyTest, ConstQueriesFromSeveralThreadsGiveTheSingleThreadedB
   constexpr int D = TypeParam::kDim;
   constexpr std::size_t kThreads = 4, kRounds = 3;
   const auto queries = ConstQueries<T, D>();
-  for (bool stepped : {false, true}) {
-    SCOPED_TRACE(stepped ? "a stepped set" : "a fresh set");
-    const Set<T, D> set = stepped ? SteppedBusySet<T, D>() : BusySet<T, D>();
-    // The oracle: every query once on one thread, on a copy, so that the threads below make the
-    // first calls on `set` itself (a fresh set's layout is then still unbuilt).
-    const Set<T, D> copy = set;
+  for (int kind = 0; kind < 3; ++kind) {
+    const bool stepped = kind > 0;
+    SCOPED_TRACE(kind == 0 ? "a fresh set" : kind == 1 ? "a stepped set" : "points added to it");
+    const auto make = [kind] {
+      if (kind == 0) return BusySet<T, D>();
+      Set<T, D> s = SteppedBusySet<T, D>();
+      // Points added after a step wait aside until a read merges them (detail/set_points.hpp):
+      // here the threads' first queries (and a copy) race to merge them.
+      for (int p = 0; kind == 2 && p < 3; ++p) {
+        const std::size_t i =
+            s.DodajPunkt(T(0.02), Vec<T, D>(0.05 * p, 0.9, 0), Vec<T, D>(0, 0.1 * p, 0));
+        s.DodajSprezyne(i - 1, i, T(40), T(0.05));
+      }
+      return s;
+    };
+    const Set<T, D> set = make();
+    // The oracle: every query once on one thread, on a set built alike, so that the threads
+    // below make the first calls on `set` itself (a fresh set's layout is then still unbuilt;
+    // a copy would merge the points aside).
+    const Set<T, D> copy = make();
     std::vector<std::string> expected;
     for (const auto& query : queries) expected.push_back(query.run(copy));
     if (stepped) {
       ASSERT_NE(set.Status().krokPonadGranica, 0u) << "the set was meant to be fast";
       ASSERT_GT(set.LiczbaKontaktow(), 0u) << "the set was meant to touch its plane";
     }
-    std::vector<std::vector<std::string>> wrong(kThreads);
+    std::vector<std::vector<std::string>> wrong(kThreads + 1);
     std::vector<std::function<void()>> jobs;
+    // One thread copies the set while the others query it.
+    jobs.push_back([&] {
+      const Set<T, D> copied = set;
+      for (std::size_t i = 0; i < queries.size(); ++i)
+        if (queries[i].run(copied) != expected[i]) wrong[kThreads].push_back(queries[i].name);
+    });
     for (std::size_t t = 0; t < kThreads; ++t)
       jobs.push_back([&, t] {
         // Each thread in its own order, so that different queries overlap.
@@ -408,10 +428,11 @@ TYPED_TEST(ConcurrencyTest, ConstQueriesFromSeveralThreadsGiveTheSingleThreadedB
           }
       });
     RunTogether(jobs);
-    for (std::size_t t = 0; t < kThreads; ++t) {
+    for (std::size_t t = 0; t <= kThreads; ++t) {
       std::ostringstream names;
       for (const std::string& name : wrong[t]) names << name << "; ";
-      EXPECT_TRUE(wrong[t].empty()) << "thread " << t << " differs in: " << names.str();
+      EXPECT_TRUE(wrong[t].empty()) << (t == kThreads ? "the copy" : "thread " + std::to_string(t))
+                                    << " differs in: " << names.str();
     }
   }
 }

@@ -360,4 +360,153 @@ TEST(Edits, BulkSettersCheckTheirSizeAndValues) {
   EXPECT_EQ(set.Polozenie(17).y(), 0.25);
 }
 
+// ---- Building one point at a time ----------------------------------------------------------
+
+/// An n^3 lattice of spacing h as a loader builds it: each point, then the springs to the points
+/// before it (rest lengths from the coordinates), one call at a time; `readEvery` > 0 reads the
+/// whole set every that many points (each read merges the points added so far).
+TZbiorPunktowMaterialnych<double, 3> LatticePointByPoint(int n, int readEvery, double* readSum) {
+  const double h = 0.1;
+  TZbiorPunktowMaterialnych<double, 3> set;
+  for (int p = 0; p < n * n * n; ++p) {
+    const int i = p % n, j = p / n % n, k = p / (n * n);
+    const std::size_t q = set.DodajPunkt(0.01 * (1 + p % 3), Eigen::Vector3d(h * i, h * j, h * k),
+                                         Eigen::Vector3d(0.2 * j, -0.1 * i, 0.05 * k));
+    EXPECT_EQ(q, std::size_t(p));
+    if (i > 0) set.DodajSprezyne(q - 1, q, 80, 0.05);
+    if (j > 0) set.DodajSprezyne(q - std::size_t(n), q, 80, 0.05);
+    if (k > 0) set.DodajSprezyne(q - std::size_t(n * n), q, 80, 0.05);
+    if (readEvery > 0 && p % readEvery == 0) *readSum += set.Polozenia().sum();
+  }
+  return set;
+}
+
+TEST(Building, PointsAddedOneByOneAreTheOnesGivenAndStepLikeTheSameSetBuiltAtOnce) {
+  // The oracle of the state is what the loader passed; of the steps, the same points added in
+  // one call (DodajPunkty) and the same springs, whatever reads came between the calls.
+  constexpr int n = 6;
+  double readSum = 0;
+  TZbiorPunktowMaterialnych<double, 3> plain = LatticePointByPoint(n, 0, &readSum),
+                                       read = LatticePointByPoint(n, 7, &readSum);
+  TWiersz<double> masses(n * n * n);
+  TMacierz<double, 3> r(3, n * n * n), v(3, n * n * n);
+  for (int p = 0; p < n * n * n; ++p) {
+    const int i = p % n, j = p / n % n, k = p / (n * n);
+    masses(p) = 0.01 * (1 + p % 3);
+    r.col(p) = Eigen::Vector3d(0.1 * i, 0.1 * j, 0.1 * k);
+    v.col(p) = Eigen::Vector3d(0.2 * j, -0.1 * i, 0.05 * k);
+  }
+  TZbiorPunktowMaterialnych<double, 3> bulk;
+  bulk.DodajPunkty(masses, r, v);
+  for (std::size_t s = 0; s < plain.LiczbaSprezyn(); ++s) {
+    const TOpisSprezyny<double> spring = plain.Sprezyna(s);
+    bulk.DodajSprezyne(spring.a, spring.b, 80, 0.05);
+  }
+  // Before any whole-set read the points are aside: each one read alone is the one given.
+  ASSERT_EQ(plain.LiczbaPunktow(), std::size_t(n * n * n));
+  for (int p = 0; p < n * n * n; p += 17) {
+    EXPECT_EQ(plain.Polozenie(std::size_t(p)), Eigen::Vector3d(r.col(p)));
+    EXPECT_EQ(plain.Predkosc(std::size_t(p)), Eigen::Vector3d(v.col(p)));
+    EXPECT_EQ(plain.Masa(std::size_t(p)), masses(p));
+  }
+  EXPECT_EQ(plain.DlugoscSprezyny(5), 0.1);
+  for (const TZbiorPunktowMaterialnych<double, 3>* set : {&plain, &read}) {
+    EXPECT_EQ(set->Polozenia(), r);
+    EXPECT_EQ(set->Predkosci(), v);
+    EXPECT_TRUE((set->Masy() == masses).all());
+    EXPECT_EQ(set->LiczbaSprezyn(), bulk.LiczbaSprezyn());
+  }
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(NazwaAlgorytmu(algorithm));
+    TZbiorPunktowMaterialnych<double, 3> a = plain, b = read, c = bulk;
+    for (int step = 0; step < 10; ++step)
+      for (TZbiorPunktowMaterialnych<double, 3>* set : {&a, &b, &c}) set->Krok(1e-3, algorithm);
+    EXPECT_EQ(a.SkrotStanu(), c.SkrotStanu());
+    EXPECT_EQ(b.SkrotStanu(), c.SkrotStanu());
+  }
+}
+
+TEST(Building, PointsAddedAfterStepsJoinWithoutDisturbingTheOthers) {
+  // A set that has stepped (Verlet's history, the kept force, a one-step force set) gains
+  // points: the old ones keep their state bit for bit, the new ones are as given, and the next
+  // step is the one of a set that was given them by DodajPunkty.
+  double unused = 0;
+  TZbiorPunktowMaterialnych<double, 3> set = LatticePointByPoint(4, 0, &unused);
+  set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+  for (int s = 0; s < 3; ++s) set.Krok(1e-3, Algorytm::VelocityVerlet);
+  set.DodajSileZewnetrzna(2, Eigen::Vector3d(0.5, 0, 0));
+  const TMacierz<double, 3> before = set.Polozenia();
+  TZbiorPunktowMaterialnych<double, 3> bulk = set;
+  for (int p = 0; p < 5; ++p) {
+    const std::size_t q = set.DodajPunkt(0.02, Eigen::Vector3d(0.1 * p, 1, 0));
+    set.DodajSprezyne(q - 1, q, 60, 0.01);
+  }
+  EXPECT_EQ(set.Polozenia().leftCols(64), before);
+  EXPECT_EQ(set.Polozenie(66), Eigen::Vector3d(0.2, 1, 0));
+  TMacierz<double, 3> r(3, 5);
+  for (int p = 0; p < 5; ++p) r.col(p) = Eigen::Vector3d(0.1 * p, 1, 0);
+  bulk.DodajPunkty(TWiersz<double>::Constant(5, 0.02), r, TMacierz<double, 3>::Zero(3, 5));
+  for (std::size_t q = 64; q < 69; ++q) bulk.DodajSprezyne(q - 1, q, 60, 0.01);
+  set.Krok(1e-3, Algorytm::VelocityVerlet);
+  bulk.Krok(1e-3, Algorytm::VelocityVerlet);
+  EXPECT_EQ(set.Polozenia(), bulk.Polozenia());
+  EXPECT_EQ(set.Predkosci(), bulk.Predkosci());
+  EXPECT_GT(set.Polozenie(2).x() - before(0, 2), 0) << "the one-step force acted";
+}
+
+TEST(Building, PinsAndEditsOfPointsAsideAreThoseOfTheSameCallsAfterTheyWereMerged) {
+  // A loader that pins a cloth's top row and sets velocities as it adds each point (points
+  // aside are edited there, without a merge) against the same calls made once all were merged.
+  constexpr int n = 8;
+  const auto build = [](bool editWhileAdding) {
+    TZbiorPunktowMaterialnych<double, 3> set;
+    set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
+    const auto edit = [&set](std::size_t q) {
+      if (q / n == n - 1) set.PrzypnijPunkt(q);
+      if (q % 3 == 0) set.UstawPredkosc(q, Eigen::Vector3d(0.1, 0, 0.01 * double(q)));
+      if (q == 5) set.UstawPolozenie(q, Eigen::Vector3d(0.5, 0.02, 0.01));
+      if (q == n * n - 2) set.OdepnijPunkt(q);
+    };
+    for (std::size_t q = 0; q < n * n; ++q) {
+      // The pinned points light: were they free, they would set the stability bound.
+      set.DodajPunkt(q / n == n - 1 && q != n * n - 2 ? 0.001 : 0.01,
+                     Eigen::Vector3d(0.1 * double(q % n), 0.1 * double(q / n), 0));
+      // Rest lengths given: they do not depend on when a point is moved.
+      if (q % n > 0) set.DodajSprezyne(q - 1, q, 50, 0.02, 0.1);
+      if (q >= n) set.DodajSprezyne(q - n, q, 50, 0.02, 0.1);
+      if (editWhileAdding) edit(q);
+    }
+    if (!editWhileAdding)
+      for (std::size_t q = 0; q < n * n; ++q) edit(q);
+    return set;
+  };
+  TZbiorPunktowMaterialnych<double, 3> aside = build(true), merged = build(false);
+  EXPECT_EQ(aside.PunktyPrzypiete(), merged.PunktyPrzypiete());
+  EXPECT_EQ(aside.PunktyPrzypiete().size(), std::size_t(n - 1));
+  // An inner point (mass 0.01, four springs of 50) sets it.
+  EXPECT_EQ(aside.MaksymalnyStabilnyKrokBezTlumienia(),
+            merged.MaksymalnyStabilnyKrokBezTlumienia());
+  EXPECT_NEAR(aside.MaksymalnyStabilnyKrokBezTlumienia(), 2 / std::sqrt(2 * 200 / 0.01), 1e-12);
+  for (int step = 0; step < 20; ++step)
+    for (auto* set : {&aside, &merged})
+      set->Krok(1e-3, step % 2 ? Algorytm::VelocityVerlet : Algorytm::NiejawnyEuler);
+  EXPECT_EQ(aside.SkrotStanu(), merged.SkrotStanu());
+  EXPECT_EQ(aside.Polozenie(n * n - 1), Eigen::Vector3d(0.1 * (n - 1), 0.1 * (n - 1), 0))
+      << "a pinned point does not move";
+  EXPECT_LT(aside.Polozenie(n * n - 2).y(), 0.1 * (n - 1)) << "the unpinned one falls";
+}
+
+TEST(Building, ACopyOrAMoveTakesThePointsAddedAside) {
+  double unused = 0;
+  TZbiorPunktowMaterialnych<double, 3> set = LatticePointByPoint(3, 0, &unused);
+  set.DodajPunkt(0.5, Eigen::Vector3d(7, 8, 9));
+  const TZbiorPunktowMaterialnych<double, 3> copy = set;
+  const TZbiorPunktowMaterialnych<double, 3> moved = std::move(set);
+  for (const auto* s : {&copy, &moved}) {
+    ASSERT_EQ(s->LiczbaPunktow(), 28u);
+    EXPECT_EQ(Eigen::Vector3d(s->Polozenia().col(27)), Eigen::Vector3d(7, 8, 9));
+    EXPECT_EQ(s->Masy()(27), 0.5);
+  }
+}
+
 }  // namespace point_set_test

@@ -125,6 +125,10 @@ TYPED_TEST(ValidationTest, ExtremeButFiniteValuesAreCaughtOrWorked) {
   EXPECT_REJECTED(empty.Masa(3), "indeks = 3");
   EXPECT_REJECTED(empty.DlugoscSprezyny(0), "DlugoscSprezyny", "s = 0");
   EXPECT_EQ(empty.SrodekMasy(), V::Zero());
+  // Room beyond what 32-bit indices address is refused by name, before anything is allocated.
+  S reserving;
+  EXPECT_REJECTED(reserving.Rezerwuj(std::size_t(1) << 33, 10), "Rezerwuj", "punkty = 8589934592");
+  EXPECT_REJECTED(reserving.Rezerwuj(10, ~std::size_t(0)), "Rezerwuj", "sprezyny");
 }
 
 TYPED_TEST(ValidationTest, StepsNeedPositiveFiniteTimeStepAndAKnownAlgorithm) {

@@ -291,7 +291,7 @@ double PointsOneByOne(std::size_t count) {
   const auto start = std::chrono::steady_clock::now();
   Set set;
   for (std::size_t i = 0; i < count; ++i) set.DodajPunkt(1.0, Vec(double(i), 0, 0));
-  benchmark::DoNotOptimize(set.LiczbaPunktow());
+  benchmark::DoNotOptimize(set.Polozenia().data());  // the first read merges them: timed too
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -357,8 +357,8 @@ int main(int argc, char** argv) {
   speed::Capture reporter(g_seconds);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   std::vector<std::pair<std::size_t, double>> building;
-  for (std::size_t count :
-       smoke ? std::vector<std::size_t>{1000} : std::vector<std::size_t>{1000, 4000, 16000})
+  for (std::size_t count : smoke ? std::vector<std::size_t>{1000}
+                                 : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
     building.push_back({count, PointsOneByOne(count)});
 
   // 3. The table: ns per spring a step, and the ratios the issue sets targets on.
@@ -399,7 +399,7 @@ int main(int argc, char** argv) {
   }
   std::string build = "| points added one by one | seconds |\n|---|---|\n";
   for (const auto& [count, seconds] : building)
-    build += "| " + std::to_string(count) + " | " + Fixed(seconds, 3) + " |\n";
+    build += "| " + std::to_string(count) + " | " + Fixed(seconds, 4) + " |\n";
   std::printf("\nEuler-Cromer, double, median of the repetitions:\n%s\n%s\n%s\n", table.c_str(),
               edits.c_str(), build.c_str());
   if (!markdownPath.empty()) std::ofstream(markdownPath) << table << "\n" << edits << "\n" << build;

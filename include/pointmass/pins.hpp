@@ -28,6 +28,7 @@ class TPrzypiecia {
 
   /// Room for n points (the new ones free).
   void ZmienLiczbePunktow(std::size_t n) { przypiety_.resize(n, 0); }
+  void Rezerwuj(std::size_t n) { przypiety_.reserve(n); }
 
   bool CzyPrzypiety(std::size_t i) const { return przypiety_[i] != 0; }
   bool Puste() const { return lista_.empty(); }

@@ -42,7 +42,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::nieskonczonyPrzygotowany_, Stan::ponadGranicaPrzygotowany_, Stan::granicaPredkosci_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
   using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
-  using Stan::p_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::plaszczyzny_;
+  using Stan::P, Stan::punkty_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_,
+      Stan::plaszczyzny_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::przyrostAktualny_, Stan::ustawieniaNiejawne_, Stan::niejawny_;
@@ -56,13 +57,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Returned by DodajPunkt and DodajSprezyne when the call was rejected (only possible when a
   /// -fno-exceptions handler returns).
   static constexpr std::size_t NiepoprawnyIndeks = std::numeric_limits<std::size_t>::max();
+  /// The most points, and springs, a set holds: the spring layout indexes both in 32 bits.
+  static constexpr std::size_t NajwiecejElementow = std::numeric_limits<std::uint32_t>::max();
 
   // ---- Building: each call is checked, and a rejected one changes nothing ---------------------
 
   /// Adds a point of masa [kg] > 0 at polozenie [m] moving at predkosc [m/s]; returns its index.
+  /// O(1) amortised: the point waits aside until a read of the whole set (Polozenia(), a step,
+  /// UlozSprezyny, ...) merges every point waiting, in O(N) once; reading or editing one point,
+  /// pinning it and joining it by springs do not merge (detail/set_points.hpp).
   std::size_t DodajPunkt(T masa, const Wektor& polozenie, const Wektor& predkosc = Wektor::Zero()) {
     return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkt", TWiersz<T>::Constant(1, masa),
-                        Macierz(polozenie), Macierz(predkosc));
+                        polozenie, predkosc);
   }
   /// Adds many points: masy [kg] > 0, one column of polozenia [m] and of predkosci [m/s] each.
   /// All or none are added, also when memory runs out; returns the index of the first.
@@ -75,7 +81,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie) {
     if (!SprawdzKonce("TZbiorPunktowMaterialnych::DodajSprezyne", a, b)) return NiepoprawnyIndeks;
     return DodajSprezyne(a, b, sztywnosc, tlumienie,
-                         Dlugosc(p_.polozenie.col(b) - p_.polozenie.col(a)));
+                         Dlugosc(Wektor(punkty_.Polozenie(b) - punkty_.Polozenie(a))));
   }
 
   /// Joins a and b with a damped spring: sztywnosc k [N/m] >= 0, tlumienie c [N s/m] >= 0,
@@ -84,7 +90,9 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
                             T dlugoscSwobodna) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
     const TMaterialSprezyny<T> material{sztywnosc, tlumienie, dlugoscSwobodna};
-    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) || !material.Sprawdz(gdzie))
+    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) || !material.Sprawdz(gdzie) ||
+        !detail::WymagajPrzedzialu(gdzie, "LiczbaSprezyn() + 1", double(LiczbaSprezyn() + 1), 0.0,
+                                   double(NajwiecejElementow)))
       return NiepoprawnyIndeks;
     przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
     const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(a, b, material);
@@ -145,6 +153,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, "sila", sila))
       return;
+    P();  // merges points added aside, and with them the one-step forces
     zewnetrzna_.Dodaj(indeks, sila);
     przygotowany_ = false;
   }
@@ -165,8 +174,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
         !detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OdepnijPunkt", "indeks", indeks,
                                 LiczbaPunktow()))
       return;
+    // A point aside gets 1/m from its merge, which reads the pins; else the merge of the others
+    // comes first, as it may fail.
+    Punkty* p = punkty_.NaBoku(indeks) ? nullptr : &P();
     przypiecia_.Odepnij(indeks);
-    p_.odwrotnaMasa(Eigen::Index(indeks)) = T(1) / p_.masa(Eigen::Index(indeks));
+    if (p) p->odwrotnaMasa(Eigen::Index(indeks)) = T(1) / p->masa(Eigen::Index(indeks));
     Zmieniono();
   }
   /// Adds a contact plane (see plane_contact.hpp); its normal is normalised here.
@@ -182,21 +194,22 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// point's own forces and springs, so the next step still evaluates the forces once.
   void UstawPolozenie(std::size_t indeks, const Wektor& polozenie) {
     Edytuj("TZbiorPunktowMaterialnych::UstawPolozenie", "polozenie", indeks, polozenie,
-           p_.polozenie);
+           &Punkty::polozenie);
   }
   /// Sets the velocity [m/s] of point indeks at the current instant (the kept force as above).
   void UstawPredkosc(std::size_t indeks, const Wektor& predkosc) {
-    Edytuj("TZbiorPunktowMaterialnych::UstawPredkosc", "predkosc", indeks, predkosc, p_.predkosc);
+    Edytuj("TZbiorPunktowMaterialnych::UstawPredkosc", "predkosc", indeks, predkosc,
+           &Punkty::predkosc);
   }
   /// Sets every position [m] at once, a column a point (the next step evaluates F afresh).
   void UstawPolozenia(const Macierz& polozenia) {
     UstawWszystkie("TZbiorPunktowMaterialnych::UstawPolozenia", "polozenia", polozenia,
-                   p_.polozenie);
+                   P().polozenie);
   }
   /// Sets every velocity [m/s] at once, a column a point.
   void UstawPredkosci(const Macierz& predkosci) {
     UstawWszystkie("TZbiorPunktowMaterialnych::UstawPredkosci", "predkosci", predkosci,
-                   p_.predkosc);
+                   P().predkosc);
   }
 
   // ---- Stepping ------------------------------------------------------------------------------
@@ -213,6 +226,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     // From here the prepared state is being overwritten: an exception (a user force or a path
     // throwing) leaves nothing prepared, and the set locked against changes until the end.
     przygotowany_ = false;
+    P();  // merges points added aside (and sizes the one-step forces) before the threads run
     nieskonczonyPrzygotowany_.punkt = 0;
     ponadGranicaPrzygotowany_.punkt = 0;
     przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
@@ -241,25 +255,25 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
     pracaZewnetrznaKroku_ =
         zewnetrzna_.Aktywna()
-            ? zewnetrzna_.Praca(p_.polozenie, p_.nastepnePolozenie, przypiecia_.Przypiete())
+            ? zewnetrzna_.Praca(P().polozenie, P().nastepnePolozenie, przypiecia_.Przypiete())
             : T(0);
-    p_.poprzedniePolozenie.swap(p_.polozenie);
-    p_.polozenie.swap(p_.nastepnePolozenie);
-    p_.predkosc.swap(p_.nastepnaPredkosc);
+    P().poprzedniePolozenie.swap(P().polozenie);
+    P().polozenie.swap(P().nastepnePolozenie);
+    P().predkosc.swap(P().nastepnaPredkosc);
     const bool drugiegoRzedu = CzyDrugiegoRzedu(przygotowanyAlgorytm_);
-    if (drugiegoRzedu) p_.sila.swap(p_.nastepnaSila);
+    if (drugiegoRzedu) P().sila.swap(P().nastepnaSila);
     const bool niejawny = przygotowanyAlgorytm_ == Algorytm::NiejawnyEuler;
     if (niejawny) {
-      p_.przyrostPredkosci.swap(niejawny_.Przyrost());
+      P().przyrostPredkosci.swap(niejawny_.Przyrost());
       przyrostAktualny_ = true;
     }
     silaAktualna_ = drugiegoRzedu;
     historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
                        kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
     if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
-      kroki::OdnowHistorieVerleta(p_.polozenie, p_.predkosc, p_.sila, p_.odwrotnaMasa,
-                                  przygotowanyKrok_, p_.poprzedniePolozenie, [&](Eigen::Index i) {
-                                    return p_.kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
+      kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
+                                  przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {
+                                    return P().kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
                                   });
     zewnetrzna_.Wyczysc();
     krokPoprzedni_ = przygotowanyKrok_;
@@ -324,11 +338,30 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (PrzygotujRuch(krokCzasowy, algorytm)) WykonajRuch();
   }
 
-  /// Builds the sweep's spring layout now (otherwise the first step after springs or points were
-  /// added does): a game can pay for it while loading a level rather than in its first frame.
+  /// Builds the sweep's spring layout and merges the points added one by one into the set's
+  /// columns now (otherwise the first step or read after springs or points were added does): a
+  /// game can pay for it while loading a level rather than in its first frame.
   void UlozSprezyny() {
-    if (Wolny("TZbiorPunktowMaterialnych::UlozSprezyny"))
-      przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+    if (!Wolny("TZbiorPunktowMaterialnych::UlozSprezyny")) return;
+    P();
+    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+  }
+  /// Room for `punkty` points and `sprezyny` springs in all: adding up to that many allocates
+  /// nothing until the points are merged (UlozSprezyny, the first step or read). Building is
+  /// linear without it too (the room grows geometrically); this saves the regrowth.
+  void Rezerwuj(std::size_t punkty, std::size_t sprezyny) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::Rezerwuj";
+    if (!Wolny(gdzie) ||
+        !detail::WymagajPrzedzialu(gdzie, "punkty", double(punkty), 0.0,
+                                   double(NajwiecejElementow)) ||
+        !detail::WymagajPrzedzialu(gdzie, "sprezyny", double(sprezyny), 0.0,
+                                   double(NajwiecejElementow)))
+      return;
+    punkty_.Rezerwuj(punkty);
+    przypiecia_.Rezerwuj(punkty);
+    sily_.template Pobierz<TSprezyny<T, D>>().Rezerwuj(sprezyny);
+    przemiatanie_.Rezerwuj(std::max(sprezyny, LiczbaSprezyn()), std::max(punkty, LiczbaPunktow()),
+                           Sprezyny().Materialy().size());
   }
 
   /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;
@@ -357,6 +390,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     ~Odblokuj() { wKroku = false; }
   };
   using Migawka = detail::TMigawka<TZbiorPunktowMaterialnych>;
+  using Punkty = detail::TPunktyZbioru<T, D>;
   friend Migawka;
 
   template <typename S>
@@ -367,8 +401,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     Zmieniono();
   }
 
-  std::size_t DodajPunktyZ(const char* gdzie, const TWiersz<T>& masy, const Macierz& polozenia,
-                           const Macierz& predkosci) {
+  /// Appends points (masy: k entries, polozenia and predkosci: D x k expressions). All or
+  /// nothing; O(k) amortised: the columns merge them at their next read (set_points.hpp).
+  template <typename Masy, typename R, typename V>
+  std::size_t DodajPunktyZ(const char* gdzie, const Masy& masy, const R& polozenia,
+                           const V& predkosci) {
     if (!Wolny(gdzie)) return NiepoprawnyIndeks;
     if (polozenia.cols() != masy.size() || predkosci.cols() != masy.size()) {
       detail::Odrzucono(gdzie, "polozenia.cols(), predkosci.cols()",
@@ -381,16 +418,15 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
         !detail::WymagajSkonczonej(gdzie, "predkosc", predkosci))
       return NiepoprawnyIndeks;
     const std::size_t n = LiczbaPunktow(), k = std::size_t(masy.size());
-    // All or nothing: everything that allocates is built aside first.
+    if (!detail::WymagajPrzedzialu(gdzie, "LiczbaPunktow() + masy.size()", double(n + k), 0.0,
+                                   double(NajwiecejElementow)))
+      return NiepoprawnyIndeks;
+    // All or nothing: what allocates first, each with the strong guarantee. The one-step forces
+    // grow with the columns, when they merge (P()).
     przemiatanie_.Rezerwuj(LiczbaSprezyn(), n + k, Sprezyny().Materialy().size());
-    detail::TPunktyZbioru<T, D> nowe = p_.Powiekszone(masy, polozenia, predkosci);
-    TSilaZewnetrzna<T, D> zewnetrzna = zewnetrzna_;
-    zewnetrzna.ZmienLiczbePunktow(Eigen::Index(n + k));
-    TPrzypiecia<T, D> przypiecia = przypiecia_;
-    przypiecia.ZmienLiczbePunktow(n + k);
-    p_ = std::move(nowe);
-    zewnetrzna_ = std::move(zewnetrzna);
-    przypiecia_ = std::move(przypiecia);
+    punkty_.Rezerwuj(n + k);
+    przypiecia_.ZmienLiczbePunktow(n + k);
+    punkty_.Dodaj(masy, polozenia, predkosci);
     przemiatanie_.Zmieniono();
     Zmieniono();
     return n;
@@ -400,30 +436,30 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   struct UkladKroku {
     TZbiorPunktowMaterialnych& z;
     kroki::TStanKroku<Macierz> Stan() {
-      return {z.p_.polozenie,         z.p_.predkosc,         z.p_.poprzedniePolozenie,
-              z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc, z.p_.predkoscPrzewidywana};
+      return {z.P().polozenie,         z.P().predkosc,         z.P().poprzedniePolozenie,
+              z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().predkoscPrzewidywana};
     }
     T KrokPoprzedni() const { return z.krokPoprzedni_; }
     bool HistoriaVerleta() const { return z.historiaVerleta_; }
     template <typename Dalej>
     void PrzyspieszeniaTeraz(Dalej&& dalej) {
       // Into nastepnaSila: a discarded first-order step leaves the Verlets' F(t) untouched.
-      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
+      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
-                               z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                               z.PrzyspieszenieBloku(z.P().nastepnaSila, q0, n, dalej);
                              });
     }
     void PrzygotujPrzyspieszenieTeraz() {
       if (!z.silaAktualna_) {
-        z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.sila, [](Eigen::Index, Eigen::Index) {});
+        z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().sila, [](Eigen::Index, Eigen::Index) {});
         z.silaAktualna_ = true;
       }
-      if (z.zewnetrzna_.Aktywna()) z.p_.silaKroku = z.p_.sila + z.zewnetrzna_.Sily();
+      if (z.zewnetrzna_.Aktywna()) z.P().silaKroku = z.P().sila + z.zewnetrzna_.Sily();
     }
     auto PrzyspieszenieTeraz() const {
-      return z.Przyspieszenie(z.zewnetrzna_.Aktywna() ? z.p_.silaKroku : z.p_.sila);
+      return z.Przyspieszenie(z.zewnetrzna_.Aktywna() ? z.P().silaKroku : z.P().sila);
     }
-    auto PrzyspieszenieStanuTeraz() const { return z.Przyspieszenie(z.p_.sila); }
+    auto PrzyspieszenieStanuTeraz() const { return z.Przyspieszenie(z.P().sila); }
     void DodajDryfZewnetrzny(Macierz& r, Macierz& v, T dt) const {
       if (!z.zewnetrzna_.Aktywna()) return;
       r += z.Przyspieszenie(z.zewnetrzna_.Sily()) * (dt * dt / T(2));
@@ -431,29 +467,30 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
     template <typename Dalej>
     void PrzyspieszeniaPotem(const Macierz& r, const Macierz& v, T dt, Dalej&& dalej) {
-      const TChwila<T, D> potem{r, v, z.czas_ + dt, z.p_.masa};
-      z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
+      const TChwila<T, D> potem{r, v, z.czas_ + dt, z.P().masa};
+      z.przemiatanie_.Oblicz(z.sily_, potem, z.P().nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
-                               z.PrzyspieszenieBloku(z.p_.nastepnaSila, q0, n, dalej);
+                               z.PrzyspieszenieBloku(z.P().nastepnaSila, q0, n, dalej);
                                z.SprawdzBlok(q0, n);
                              });
     }
     void Kinematyka(T dt) {
       const Eigen::Index zly = z.przypiecia_.UstawNastepne(
-          z.czas_ + dt, dt, z.p_.polozenie, z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc);
+          z.czas_ + dt, dt, z.P().polozenie, z.P().nastepnePolozenie, z.P().nastepnaPredkosc);
       if (zly >= 0) z.nieskonczonyPrzygotowany_.punkt = std::size_t(zly) + 1;
     }
     void KrokNiejawny(T dt) {
-      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.p_.nastepnaSila,
+      z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().nastepnaSila,
                              [](Eigen::Index, Eigen::Index) {});
-      z.raportPrzygotowany_ = z.niejawny_.Rozwiaz(
-          z.sily_, z.przemiatanie_.UkladIloczynow(), z.Teraz(), z.p_.odwrotnaMasa, SilaKroku(),
-          z.p_.nastepnaPredkosc, z.p_.przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
+      z.raportPrzygotowany_ =
+          z.niejawny_.Rozwiaz(z.sily_, z.przemiatanie_.UkladIloczynow(), z.Teraz(),
+                              z.P().odwrotnaMasa, SilaKroku(), z.P().nastepnaPredkosc,
+                              z.P().przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
       Przesun(dt);
       for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
-        const TChwila<T, D> potem{z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc, z.czas_ + dt,
-                                  z.p_.masa};
-        z.przemiatanie_.Oblicz(z.sily_, potem, z.p_.nastepnaSila,
+        const TChwila<T, D> potem{z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.czas_ + dt,
+                                  z.P().masa};
+        z.przemiatanie_.Oblicz(z.sily_, potem, z.P().nastepnaSila,
                                [](Eigen::Index, Eigen::Index) {});
         const TRaportNiejawny raport =
             z.niejawny_.Popraw(z.sily_, z.przemiatanie_.UkladIloczynow(), potem, SilaKroku(), dt,
@@ -467,45 +504,45 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
     /// nastepnaSila plus this step's one-step forces.
     const Macierz& SilaKroku() {
-      if (!z.zewnetrzna_.Aktywna()) return z.p_.nastepnaSila;
-      z.p_.silaKroku = z.p_.nastepnaSila + z.zewnetrzna_.Sily();
-      return z.p_.silaKroku;
+      if (!z.zewnetrzna_.Aktywna()) return z.P().nastepnaSila;
+      z.P().silaKroku = z.P().nastepnaSila + z.zewnetrzna_.Sily();
+      return z.P().silaKroku;
     }
     /// The free points' r(t + dt) and v(t + dt) from the solved dv.
     void Przesun(T dt) {
       const Macierz& dv = z.niejawny_.Przyrost();
       for (Eigen::Index i = 0; i < dv.cols(); ++i) {
-        if (!(z.p_.odwrotnaMasa(i) > T(0))) continue;
-        auto rN = z.p_.nastepnePolozenie.col(i);
-        auto vN = z.p_.nastepnaPredkosc.col(i);
-        calkowanie::NiejawnyEuler(z.p_.polozenie.col(i), z.p_.predkosc.col(i), dv.col(i), dt, rN,
+        if (!(z.P().odwrotnaMasa(i) > T(0))) continue;
+        auto rN = z.P().nastepnePolozenie.col(i);
+        auto vN = z.P().nastepnaPredkosc.col(i);
+        calkowanie::NiejawnyEuler(z.P().polozenie.col(i), z.P().predkosc.col(i), dv.col(i), dt, rN,
                                   vN);
       }
     }
     void Kontakty() {
       z.liczbaKontaktow_ = RozwiazKontakty(
-          z.plaszczyzny_, z.przypiecia_.Maska(), z.p_.nastepnePolozenie, z.p_.nastepnaPredkosc,
-          z.p_.kontakt, z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
+          z.plaszczyzny_, z.przypiecia_.Maska(), z.P().nastepnePolozenie, z.P().nastepnaPredkosc,
+          z.P().kontakt, z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
       if (z.niejawnyKontakt_) {
         z.niejawnyKontakt_ = false;
         z.liczbaKontaktow_ +=
-            z.niejawny_.Kontakty(z.plaszczyzny_, z.p_.masa, z.p_.nastepnaPredkosc, z.p_.kontakt);
+            z.niejawny_.Kontakty(z.plaszczyzny_, z.P().masa, z.P().nastepnaPredkosc, z.P().kontakt);
       }
     }
   };
 
   /// a = F / m as an unevaluated expression, fused into the formula's loop.
   auto Przyspieszenie(const Macierz& sila) const {
-    return (sila.array().rowwise() * p_.odwrotnaMasa).matrix();
+    return (sila.array().rowwise() * P().odwrotnaMasa).matrix();
   }
   /// a = (F + this step's external forces) / m on block [q0, q0 + n), handed to dalej(q0, n, a).
   template <typename Dalej>
   void PrzyspieszenieBloku(const Macierz& sila, Eigen::Index q0, Eigen::Index n, Dalej& dalej) {
-    const auto w = p_.odwrotnaMasa.segment(q0, n);
+    const auto w = P().odwrotnaMasa.segment(q0, n);
     if (zewnetrzna_.Aktywna()) {
-      p_.silaKroku.middleCols(q0, n) =
+      P().silaKroku.middleCols(q0, n) =
           sila.middleCols(q0, n) + zewnetrzna_.Sily().middleCols(q0, n);
-      dalej(q0, n, (p_.silaKroku.middleCols(q0, n).array().rowwise() * w).matrix());
+      dalej(q0, n, (P().silaKroku.middleCols(q0, n).array().rowwise() * w).matrix());
     } else {
       dalej(q0, n, (sila.middleCols(q0, n).array().rowwise() * w).matrix());
     }
@@ -514,14 +551,14 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// The fused check of a finished block of the prepared state (from several threads at once):
   /// non-finite coefficients and the speed bound, noted for WykonajRuch.
   void SprawdzBlok(Eigen::Index q0, Eigen::Index n) {
-    Eigen::Index zly = detail::PierwszaNieskonczona(p_.nastepnePolozenie, q0, n);
-    if (zly < 0) zly = detail::PierwszaNieskonczona(p_.nastepnaPredkosc, q0, n);
+    Eigen::Index zly = detail::PierwszaNieskonczona(P().nastepnePolozenie, q0, n);
+    if (zly < 0) zly = detail::PierwszaNieskonczona(P().nastepnaPredkosc, q0, n);
     if (zly >= 0)
       nieskonczonyPrzygotowany_.punkt.store(std::size_t(zly) + 1, std::memory_order_relaxed);
     if (granicaPredkosci_ == std::numeric_limits<T>::infinity()) return;
     const T v2 = granicaPredkosci_ * granicaPredkosci_;
     for (Eigen::Index i = q0; i < q0 + n; ++i)
-      if (p_.nastepnaPredkosc.col(i).squaredNorm() > v2) {
+      if (P().nastepnaPredkosc.col(i).squaredNorm() > v2) {
         ponadGranicaPrzygotowany_.punkt.store(std::size_t(i) + 1, std::memory_order_relaxed);
         return;
       }
@@ -545,11 +582,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// F(t) changes on the point by its own forces' change, and on each of its springs' ends by
   /// that spring's: F_i += P_i(new) - P_i(old), F_a += f_s(new) - f_s(old), F_b -= the same.
   /// A user force that throws leaves everything as it was.
+  /// A point added aside (not yet merged: no force is kept then) is set there, at O(1).
   void Edytuj(const char* gdzie, const char* nazwa, std::size_t indeks, const Wektor& wartosc,
-              Macierz& cel) {
+              Macierz Punkty::*pole) {
     if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
         !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
       return;
+    if (punkty_.NaBoku(indeks)) {
+      punkty_.Ustaw(indeks, pole, wartosc);
+      Zmieniono();
+      return;
+    }
+    Macierz& cel = P().*pole;
     const Eigen::Index i = Eigen::Index(indeks);
     if (!silaAktualna_) {
       cel.col(i) = wartosc;
@@ -559,7 +603,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
     const std::uint32_t* sasiedzi = przemiatanie_.Sasiedzi();
     const std::uint32_t od = przemiatanie_.Pierwszy()[i], doS = przemiatanie_.Pierwszy()[i + 1];
-    const Wektor stara = cel.col(i), sila = p_.sila.col(i);
+    const Wektor stara = cel.col(i), sila = P().sila.col(i);
     Wektor punktStare, punktNowe;
     {
       wKroku_.tak = true;  // the user's forces may read the set, not change it
@@ -575,29 +619,29 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
           cel.col(i) = stara;
           sila.col(i) = staraSila;
         }
-      } przywroc{cel, p_.sila, i, stara, sila};
+      } przywroc{cel, P().sila, i, stara, sila};
       punktStare = SilyPunktu(i);
       cel.col(i) = wartosc;
       punktNowe = SilyPunktu(i);
       przywroc.gotowe = true;
     }
     // Nothing below calls the user or fails.
-    p_.sila.col(i) = sila + (punktNowe - punktStare);
+    P().sila.col(i) = sila + (punktNowe - punktStare);
     const TSprezyny<T, D>& sprezyny = Sprezyny();
     // A spring's force with point i's column of cel read as `zamiast`.
     const auto silaSprezyny = [&](const auto& e, const Wektor& zamiast) {
       const auto kolumna = [&](const Macierz& x, std::uint32_t j) {
         return j == std::uint32_t(indeks) && &x == &cel ? zamiast : Wektor(x.col(j));
       };
-      return SilaSprezyny(Wektor(kolumna(p_.polozenie, e.b) - kolumna(p_.polozenie, e.a)),
-                          Wektor(kolumna(p_.predkosc, e.b) - kolumna(p_.predkosc, e.a)),
+      return SilaSprezyny(Wektor(kolumna(P().polozenie, e.b) - kolumna(P().polozenie, e.a)),
+                          Wektor(kolumna(P().predkosc, e.b) - kolumna(P().predkosc, e.a)),
                           sprezyny.Materialy()[e.material]);
     };
     for (std::uint32_t k = od; k < doS; ++k) {
       const auto& e = sprezyny.Lista()[sasiedzi[k]];
       const Wektor zmiana = silaSprezyny(e, wartosc) - silaSprezyny(e, stara);
-      p_.sila.col(e.a) += zmiana;
-      p_.sila.col(e.b) -= zmiana;
+      P().sila.col(e.a) += zmiana;
+      P().sila.col(e.b) -= zmiana;
     }
     Zmieniono();
     silaAktualna_ = true;
@@ -615,25 +659,34 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
   /// The forces of point i but its springs', at the current state, in F's column i.
   Wektor SilyPunktu(Eigen::Index i) {
-    p_.sila.col(i).setZero();
+    P().sila.col(i).setZero();
     const TChwila<T, D> teraz = Teraz();
     const auto dodaj = [&](const auto& s) {
-      if (s.Aktywna()) s.DodajSily(teraz, i, 1, p_.sila);
+      if (s.Aktywna()) s.DodajSily(teraz, i, 1, P().sila);
     };
     sily_.template DlaPrzed<TSprezyny<T, D>>(dodaj);
     sily_.template DlaPo<TSprezyny<T, D>>(dodaj);
-    return p_.sila.col(i);
+    return P().sila.col(i);
   }
   void Przypnij(std::size_t indeks, Sciezka sciezka) {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";
     if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
-    const Eigen::Index i = Eigen::Index(indeks);
-    const Wektor start = sciezka ? Wektor(sciezka(czas_)) : Wektor(p_.polozenie.col(i));
+    // A point aside is pinned there (its merge reads the pins); else the merge of the others
+    // comes first, as it may fail.
+    const bool naBoku = punkty_.NaBoku(indeks);
+    Punkty* p = naBoku ? nullptr : &P();
+    const Wektor start = sciezka ? Wektor(sciezka(czas_)) : punkty_.Polozenie(indeks);
     if (!detail::WymagajSkonczonej(gdzie, "sciezka(Czas())", start)) return;
     przypiecia_.Przypnij(indeks, std::move(sciezka), start);
-    p_.polozenie.col(i) = start;
-    p_.predkosc.col(i).setZero();
-    p_.odwrotnaMasa(i) = T(0);
+    if (naBoku) {
+      punkty_.Ustaw(indeks, &Punkty::polozenie, start);
+      punkty_.Ustaw(indeks, &Punkty::predkosc, Wektor::Zero());
+    } else {
+      const Eigen::Index i = Eigen::Index(indeks);
+      p->polozenie.col(i) = start;
+      p->predkosc.col(i).setZero();
+      p->odwrotnaMasa(i) = T(0);
+    }
     Zmieniono();
   }
 

@@ -153,7 +153,7 @@ TZbiorPunktowMaterialnych<T, 3> Kostka(const TUstawieniaKostki<T>& u) {
   const T odstep = u.bok / T(n - 1);
   const T masa = u.masaCalkowita / T(n * n * n);
   const Wektor naroznik = u.srodek - Wektor::Constant(u.bok / T(2));
-  // All points in one call (DodajPunkt one by one would copy O(n^6) bytes for large cubes).
+  // All points in one call: one copy of the coordinates instead of n^3 calls.
   const Eigen::Index liczba = Eigen::Index(n * n * n);
   TMacierz<T, 3> polozenia(3, liczba);
   for (std::size_t k = 0; k < n; ++k)

@@ -53,7 +53,9 @@ struct TStatus {
 /// The state of a set of point masses in D dimensions, and its queries (the article's
 /// TZbiorPunktowMaterialnych<T> is this plus building and stepping).
 template <typename T, int D = 3>
-class TStanZbioru {
+class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
+  friend detail::TScalPrzedKopia<TStanZbioru>;
+
   static_assert(D == 2 || D == 3, "pointmass supports 2-D and 3-D");
 
  public:
@@ -65,21 +67,21 @@ class TStanZbioru {
 
   // ---- State --------------------------------------------------------------------------------
 
-  std::size_t LiczbaPunktow() const { return std::size_t(p_.polozenie.cols()); }
+  std::size_t LiczbaPunktow() const { return punkty_.Liczba(); }
   std::size_t LiczbaSprezyn() const { return Sprezyny().Liczba(); }
   /// Of point i [m], [m/s], [kg]. A bad i is rejected; under -fno-exceptions with a handler that
   /// returns, the result is then NaN.
   Wektor Polozenie(std::size_t i) const {
-    return Poprawny(i) ? Wektor(p_.polozenie.col(Eigen::Index(i))) : Wektor::Constant(Nan());
+    return Poprawny(i) ? punkty_.Polozenie(i) : Wektor::Constant(Nan());
   }
   Wektor Predkosc(std::size_t i) const {
-    return Poprawny(i) ? Wektor(p_.predkosc.col(Eigen::Index(i))) : Wektor::Constant(Nan());
+    return Poprawny(i) ? punkty_.Predkosc(i) : Wektor::Constant(Nan());
   }
-  T Masa(std::size_t i) const { return Poprawny(i) ? p_.masa(Eigen::Index(i)) : Nan(); }
-  const Macierz& Polozenia() const { return p_.polozenie; }  ///< All positions, a column each [m].
-  const Macierz& Predkosci() const { return p_.predkosc; }   ///< All velocities [m/s].
-  const TWiersz<T>& Masy() const { return p_.masa; }         ///< All masses [kg].
-  T Czas() const { return czas_; }                           ///< Sum of committed steps [s].
+  T Masa(std::size_t i) const { return Poprawny(i) ? punkty_.Masa(i) : Nan(); }
+  const Macierz& Polozenia() const { return P().polozenie; }  ///< All positions, a column each [m].
+  const Macierz& Predkosci() const { return P().predkosc; }   ///< All velocities [m/s].
+  const TWiersz<T>& Masy() const { return P().masa; }         ///< All masses [kg].
+  T Czas() const { return czas_; }                            ///< Sum of committed steps [s].
   /// The algorithm of the last committed step (Euler-Cromer before the first).
   Algorytm OstatniAlgorytm() const { return ostatniAlgorytm_; }
   std::size_t NumerKroku() const { return numerKroku_; }
@@ -96,19 +98,20 @@ class TStanZbioru {
   std::uint64_t SkrotStanu() const {
     detail::TSkrot skrot;
     skrot.DodajCalkowita(LiczbaPunktow());
-    skrot.DodajMacierz(p_.polozenie);
-    skrot.DodajMacierz(p_.predkosc);
+    const auto& p = P();
+    skrot.DodajMacierz(p.polozenie);
+    skrot.DodajMacierz(p.predkosc);
     skrot.DodajLiczbe(czas_);
     skrot.DodajCalkowita(numerKroku_);
     skrot.DodajLiczbe(krokHistorii_);
     skrot.DodajCalkowita(historiaVerleta_);
     if (historiaVerleta_) {
-      skrot.DodajMacierz(p_.poprzedniePolozenie);
+      skrot.DodajMacierz(p.poprzedniePolozenie);
       skrot.DodajLiczbe(krokPoprzedni_);
     }
     skrot.DodajCalkowita(silaAktualna_);
-    if (silaAktualna_) skrot.DodajMacierz(p_.sila);
-    if (przyrostAktualny_) skrot.DodajMacierz(p_.przyrostPredkosci);
+    if (silaAktualna_) skrot.DodajMacierz(p.sila);
+    if (przyrostAktualny_) skrot.DodajMacierz(p.przyrostPredkosci);
     return skrot.Wartosc();
   }
   const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
@@ -148,7 +151,7 @@ class TStanZbioru {
                                 LiczbaSprezyn()))
       return Nan();
     const TOpisSprezyny<T> opis = Sprezyny().Opis(s);
-    return Dlugosc(p_.polozenie.col(Eigen::Index(opis.b)) - p_.polozenie.col(Eigen::Index(opis.a)));
+    return Dlugosc(Wektor(punkty_.Polozenie(opis.b) - punkty_.Polozenie(opis.a)));
   }
   /// The sweep's spring layout: of the last step, or what the next step will build.
   TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), LiczbaPunktow()); }
@@ -157,7 +160,8 @@ class TStanZbioru {
 
   /// K = sum m v^2 / 2 [J].
   T EnergiaKinetyczna() const {
-    return (p_.predkosc.colwise().squaredNorm().array() * p_.masa).sum() / T(2);
+    const auto& p = P();
+    return (p.predkosc.colwise().squaredNorm().array() * p.masa).sum() / T(2);
   }
   T EnergiaPotencjalnaSprezyn() const {
     return Energia<TSprezyny>();
@@ -173,18 +177,23 @@ class TStanZbioru {
   }
   T EnergiaCalkowita() const { return EnergiaKinetyczna() + EnergiaPotencjalna(); }  ///< [J]
   /// Momentum p = sum m v [kg m/s].
-  Wektor Ped() const { return p_.predkosc * p_.masa.matrix().transpose(); }
+  Wektor Ped() const {
+    const auto& p = P();
+    return p.predkosc * p.masa.matrix().transpose();
+  }
   /// Angular momentum about the origin, L = sum m r x v [kg m^2/s] (z only in 2-D).
   TMomentPedu<T, D> MomentPedu() const {
     TMomentPedu<T, D> suma = TMomentPedu<T, D>::Zero();
-    for (Eigen::Index i = 0; i < p_.polozenie.cols(); ++i)
-      suma += p_.masa(i) * Iloczyn<T, D>(p_.polozenie.col(i), p_.predkosc.col(i));
+    const auto& p = P();
+    for (Eigen::Index i = 0; i < p.polozenie.cols(); ++i)
+      suma += p.masa(i) * Iloczyn<T, D>(p.polozenie.col(i), p.predkosc.col(i));
     return suma;
   }
   /// Centre of mass [m]; the origin for an empty set.
   Wektor SrodekMasy() const {
-    if (p_.masa.size() == 0) return Wektor::Zero();
-    return p_.polozenie * p_.masa.matrix().transpose() / p_.masa.sum();
+    const auto& p = P();
+    if (p.masa.size() == 0) return Wektor::Zero();
+    return p.polozenie * p.masa.matrix().transpose() / p.masa.sum();
   }
 
   /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded when
@@ -193,13 +202,13 @@ class TStanZbioru {
   /// (exact for one spring or one anchor); damping lowers the Verlets' limit below it, which
   /// GranicaStabilnosci takes into account. Infinite for a set without stiffness.
   T MaksymalnyStabilnyKrokBezTlumienia() const {
-    return detail::KrokBezTlumienia(sily_, p_.odwrotnaMasa);
+    return detail::KrokBezTlumienia(sily_, P().odwrotnaMasa);
   }
   /// The sharp stability limit of `algorytm` at the current state, with damping (stability.hpp).
   TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const {
     if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm))
       return {};
-    return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), p_.odwrotnaMasa);
+    return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), P().odwrotnaMasa);
   }
   /// GranicaStabilnosci(algorytm).krok [s].
   T MaksymalnyStabilnyKrok(Algorytm algorytm) const { return GranicaStabilnosci(algorytm).krok; }
@@ -217,7 +226,7 @@ class TStanZbioru {
   TDiagnoza Diagnoza() const {
     TDiagnoza d;
     d.stanSkonczony =
-        detail::WszystkieSkonczone(p_.polozenie) && detail::WszystkieSkonczone(p_.predkosc);
+        detail::WszystkieSkonczone(P().polozenie) && detail::WszystkieSkonczone(P().predkosc);
     d.krokWGranicyStabilnosci =
         numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
     return d;
@@ -234,7 +243,7 @@ class TStanZbioru {
       return;
     }
     sila.resize(D, r.cols());
-    przemiatanie_.ObliczNaMiejscu(sily_, TChwila<T, D>{r, v, t, p_.masa}, sila);
+    przemiatanie_.ObliczNaMiejscu(sily_, TChwila<T, D>{r, v, t, P().masa}, sila);
   }
   /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
   template <template <typename, int> class S>
@@ -254,7 +263,10 @@ class TStanZbioru {
 
  protected:
   const TSprezyny<T, D>& Sprezyny() const { return Sila<TSprezyny>(); }
-  TChwila<T, D> Teraz() const { return {p_.polozenie, p_.predkosc, czas_, p_.masa}; }
+  TChwila<T, D> Teraz() const {
+    const auto& p = P();
+    return {p.polozenie, p.predkosc, czas_, p.masa};
+  }
   template <template <typename, int> class S>
   T Energia() const {
     return Sila<S>().template EnergiaPotencjalna<T>(Teraz(), {});
@@ -275,9 +287,21 @@ class TStanZbioru {
   }
   static T Nan() { return std::numeric_limits<T>::quiet_NaN(); }
 
-  detail::TPunktyZbioru<T, D> p_;
+  /// The points' columns: the first read after points were added merges them (set_points.hpp),
+  /// and grows the one-step forces with them.
+  const detail::TPunktyZbioru<T, D>& P() const {
+    return punkty_.Kolumny(przypiecia_.Maska(),
+                           [this](Eigen::Index n) { zewnetrzna_.ZmienLiczbePunktow(n); });
+  }
+  detail::TPunktyZbioru<T, D>& P() {
+    return punkty_.Kolumny(przypiecia_.Maska(),
+                           [this](Eigen::Index n) { zewnetrzna_.ZmienLiczbePunktow(n); });
+  }
+
+  detail::TPunktyRosnace<T, D> punkty_;
   TSilyZbioru<T, D> sily_;
-  TSilaZewnetrzna<T, D> zewnetrzna_;
+  /// Sized with the points' columns, by their merge, which a const read may do (under its lock).
+  mutable TSilaZewnetrzna<T, D> zewnetrzna_;
   TPrzypiecia<T, D> przypiecia_;
   std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
@@ -286,7 +310,7 @@ class TStanZbioru {
   std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
-  bool przyrostAktualny_ = false;  ///< p_.przyrostPredkosci holds an implicit step's dv.
+  bool przyrostAktualny_ = false;  ///< P().przyrostPredkosci holds an implicit step's dv.
   TUstawieniaNiejawnegoEulera<T> ustawieniaNiejawne_;
   detail::TNiejawnyEuler<T, D> niejawny_;  ///< Implicit Euler's storage; scratch between steps.
   TRaportNiejawny raportPrzygotowany_;     ///< Of the prepared implicit step.

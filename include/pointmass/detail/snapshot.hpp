@@ -345,8 +345,10 @@ struct TMigawka {
     s.silaAktualna = z.silaAktualna_;
     s.przyrostAktualny = z.przyrostAktualny_;
     const auto przypiecia = z.przypiecia_.Zapis();
+    const auto& p = z.P();  // merges points added aside, and sizes the one-step forces
+    const auto& zewnetrzna = z.zewnetrzna_;
     TPisarzStanu a;
-    Pola(a, s, z.p_, z.sily_, z.zewnetrzna_, przypiecia, z.plaszczyzny_);
+    Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.plaszczyzny_);
     return a.template Zamknij<T, D>();
   }
 
@@ -355,7 +357,7 @@ struct TMigawka {
     constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzywrocStan";
     TCzytelnikStanu a(dane, rozmiar, TTypStanu<T, D>{});
     TSkalary s;
-    decltype(z.p_) p;
+    std::decay_t<decltype(z.P())> p;
     auto sily = z.sily_;  // keeps the user's functions and the wind's field
     decltype(z.zewnetrzna_) zewnetrzna;
     decltype(z.przypiecia_.Zapis()) zapisPrzypiec;
@@ -385,7 +387,7 @@ struct TMigawka {
     const auto& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
     z.przemiatanie_.Rezerwuj(sprezyny.Liczba(), n, sprezyny.Materialy().size());
     // Nothing below allocates or fails.
-    z.p_ = std::move(p);
+    z.punkty_.Zastap(std::move(p));
     z.sily_ = std::move(sily);
     z.zewnetrzna_ = std::move(zewnetrzna);
     z.przypiecia_ = std::move(przypiecia);

@@ -231,6 +231,8 @@ class TSprezyny {
     }
   }
 
+  /// Room for n springs in all.
+  void Rezerwuj(std::size_t n) { sprezyny_.reserve(n); }
   /// Adds a spring between points a != b (checked by the caller); returns its index.
   std::size_t Dodaj(std::size_t a, std::size_t b, const TMaterialSprezyny<T>& m) {
     // Room first, so that nothing below can fail half way.
