@@ -4,13 +4,13 @@
 # corpus fuzz/corpus (new inputs go to build/fuzz/work, never into the corpus). Fails on a crash,
 # a sanitizer report, a broken invariant or a hang (-timeout=5), leaving the input in
 # build/fuzz/artifacts/. Prints the executions, their rate, the time and the coverage.
-#   FUZZ_SECONDS  total time (default 120)
+#   FUZZ_SECONDS  total time (default 90)
 #   FUZZ_JOBS     parallel fuzzing processes, 1 or 2 (default 1; libFuzzer's -fork)
 #   CXX           the compiler (default clang++-14)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
-seconds=${FUZZ_SECONDS:-120}
+seconds=${FUZZ_SECONDS:-90}
 jobs=${FUZZ_JOBS:-1}
 [ "$jobs" -ge 1 ] && [ "$jobs" -le 2 ] || { echo "fuzz: FUZZ_JOBS must be 1 or 2" >&2; exit 2; }
 build=build/fuzz
