@@ -175,7 +175,7 @@ class TPunktyRosnace {
  private:
   using Aside = Eigen::Map<const Eigen::Matrix<T, D, Eigen::Dynamic>>;
 
-  /// Points already in the columns (read under the lock when some are aside).
+  /// Points already in the columns. For non-const callers, or under the lock.
   Eigen::Index Scalone() const {
     return oczekuja_.load(std::memory_order_relaxed) ? Eigen::Index(liczba_ - masy_.size())
                                                      : kolumny_.Liczba();
