@@ -24,6 +24,20 @@ if(POINTMASS_DETERMINISTIC)
     $<$<OR:$<CXX_COMPILER_ID:GNU>,$<CXX_COMPILER_ID:Clang>,$<CXX_COMPILER_ID:AppleClang>>:-ffp-contract=off>)
 endif()
 
+# pointmass::instances (docs/compile_time.md): the four (float, double) x (2-D, 3-D) set
+# configurations compiled once, one TU each, with this build's flags; whoever links it gets
+# POINTMASS_EXTERN_TEMPLATES and compiles none of the step's code itself. Built only when linked.
+foreach(config IN ITEMS float_2 float_3 double_2 double_3)
+  string(REPLACE "_" ", " arguments ${config})
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/instances/${config}.cpp
+       CONTENT "#include <pointmass/pointmass.hpp>\nPOINTMASS_INSTANTIATE(${arguments});\n")
+  list(APPEND instance_sources ${CMAKE_CURRENT_BINARY_DIR}/instances/${config}.cpp)
+endforeach()
+add_library(pointmass_instances STATIC EXCLUDE_FROM_ALL ${instance_sources})
+add_library(pointmass::instances ALIAS pointmass_instances)
+target_link_libraries(pointmass_instances PUBLIC pointmass::pointmass)
+target_compile_definitions(pointmass_instances PUBLIC POINTMASS_EXTERN_TEMPLATES)
+
 option(POINTMASS_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(POINTMASS_BUILD_EXAMPLES "Build the examples (the jelly cube needs OSMesa and libpng)" ${PROJECT_IS_TOP_LEVEL})
 option(POINTMASS_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})

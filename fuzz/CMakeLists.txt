@@ -9,7 +9,7 @@
 
 if(POINTMASS_BUILD_TESTS)
   add_executable(set_fuzzer_replay set_fuzzer.cpp replay_main.cpp)
-  target_link_libraries(set_fuzzer_replay PRIVATE pointmass::pointmass)
+  target_link_libraries(set_fuzzer_replay PRIVATE pointmass::instances)
   pointmass_strict_warnings(set_fuzzer_replay)
   add_test(NAME fuzz_replay_corpus
            COMMAND set_fuzzer_replay ${CMAKE_CURRENT_SOURCE_DIR}/corpus)

@@ -1066,12 +1066,16 @@ class Run {
         break;
       }
       case 1: {
-        pointmass::TGranicaStabilnosci<T> g;
-        const bool ok = Accepted([&] { g = set_.GranicaStabilnosci(alg); });
+        T krok = T(0), omegaMax = T(0);
+        const bool ok = Accepted([&] {
+          const pointmass::TGranicaStabilnosci<T> g = set_.GranicaStabilnosci(alg);
+          krok = g.krok;
+          omegaMax = g.omegaMax;
+        });
         if (ok != validAlg)
           Fail(op_, "GranicaStabilnosci: a bad algorithm accepted or a good one not");
-        FUZZ_TRACE("  krok %a omegaMax %a", double(g.krok), double(g.omegaMax));
-        if (ok && Finite() && (std::isnan(g.krok) || g.krok < T(0)))
+        FUZZ_TRACE("  krok %a omegaMax %a", double(krok), double(omegaMax));
+        if (ok && Finite() && (std::isnan(krok) || krok < T(0)))
           Fail(op_, "GranicaStabilnosci().krok is NaN or negative on a finite state");
         break;
       }

@@ -1,13 +1,15 @@
 # Unit tests: one source a header (or concept), in the order of the layers of
-# docs/architecture.md. They build into one executable in two unity batches: each batch
-# instantiates the set's four (float, double) x (2-D, 3-D) configurations once, where one
-# executable a file instantiated them once a file (the test command's time is mostly that).
+# docs/architecture.md, built into one executable in two unity batches. The tests link
+# pointmass::instances (docs/compile_time.md): the set's step is compiled once for all of them,
+# where each TU that stepped a set compiled it again (the test command's time was mostly that).
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+add_library(pointmass_test_headers INTERFACE)
+target_include_directories(pointmass_test_headers INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pointmass_test_headers INTERFACE pointmass::pointmass GTest::gtest GTest::gtest_main)
 add_library(pointmass_test_support INTERFACE)
-target_include_directories(pointmass_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pointmass_test_support INTERFACE pointmass::pointmass GTest::gtest GTest::gtest_main)
+target_link_libraries(pointmass_test_support INTERFACE pointmass_test_headers pointmass::instances)
 
 add_executable(pointmass_tests
   integrators_test.cpp forces_test.cpp point_mass_test.cpp point_set_test.cpp pins_test.cpp
@@ -37,9 +39,10 @@ gtest_discover_tests(glossary_test)
 
 add_subdirectory(package)
 
-# The checks of non-finite values under -ffast-math, as an engine may build.
+# The checks of non-finite values under -ffast-math, as an engine may build: header-only, so that
+# the library's code is compiled with the flag.
 add_executable(fast_math_test fast_math_test.cpp)
-target_link_libraries(fast_math_test PRIVATE pointmass_test_support)
+target_link_libraries(fast_math_test PRIVATE pointmass_test_headers)
 target_compile_options(fast_math_test PRIVATE -ffast-math)
 pointmass_strict_warnings(fast_math_test)
 gtest_discover_tests(fast_math_test)

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <stdexcept>
 
+POINTMASS_INSTANTIATE(double, 3);
+
 namespace jelly {
 namespace {
 

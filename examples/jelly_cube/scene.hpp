@@ -10,6 +10,10 @@
 #include <string_view>
 #include <vector>
 
+// The program's one configuration of the set, compiled once, in scene.cpp: the other TUs and the
+// tests only call it (docs/compile_time.md).
+POINTMASS_EXTERN(double, 3);
+
 namespace jelly {
 
 using Set = pointmass::TZbiorPunktowMaterialnych<double, 3>;

@@ -217,79 +217,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Computes the next state of every point from one consistent current state (all forces first),
   /// over krokCzasowy [s] > 0. The current state is unchanged until WykonajRuch(). Returns
   /// whether a motion was prepared (false only when a -fno-exceptions handler returns).
-  bool PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzygotujRuch";
-    if (!Wolny(gdzie) || !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
-        !detail::WymagajAlgorytmu(gdzie, algorytm) ||
-        !detail::WymagajSkonczonej(gdzie, "Czas() + krokCzasowy", czas_ + krokCzasowy))
-      return false;
-    // From here the prepared state is being overwritten: an exception (a user force or a path
-    // throwing) leaves nothing prepared, and the set locked against changes until the end.
-    przygotowany_ = false;
-    P();  // merges points added aside (and sizes the one-step forces) before the threads run
-    nieskonczonyPrzygotowany_.punkt = 0;
-    ponadGranicaPrzygotowany_.punkt = 0;
-    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
-    wKroku_.tak = true;
-    const Odblokuj odblokuj{wKroku_.tak};
-    UkladKroku u{*this};
-    kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
-    // A first-order or implicit step's pins and contacts come after its forces: its state is
-    // checked whole.
-    if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
-    przygotowany_ = true;
-    przygotowanyKrok_ = krokCzasowy;
-    przygotowanyAlgorytm_ = algorytm;
-    return true;
-  }
+  bool PrzygotujRuch(T krokCzasowy, Algorytm algorytm);
 
   /// Commits the prepared state of every point. Rejected when nothing is prepared, or when the
   /// set was changed after PrzygotujRuch.
-  void WykonajRuch() {
-    if (!Wolny("TZbiorPunktowMaterialnych::WykonajRuch")) return;
-    if (!przygotowany_) {
-      detail::Odrzuc(
-          "pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call "
-          "PrzygotujRuch after the last change)");
-      return;
-    }
-    pracaZewnetrznaKroku_ =
-        zewnetrzna_.Aktywna()
-            ? zewnetrzna_.Praca(P().polozenie, P().nastepnePolozenie, przypiecia_.Przypiete())
-            : T(0);
-    P().poprzedniePolozenie.swap(P().polozenie);
-    P().polozenie.swap(P().nastepnePolozenie);
-    P().predkosc.swap(P().nastepnaPredkosc);
-    const bool drugiegoRzedu = CzyDrugiegoRzedu(przygotowanyAlgorytm_);
-    if (drugiegoRzedu) P().sila.swap(P().nastepnaSila);
-    const bool niejawny = przygotowanyAlgorytm_ == Algorytm::NiejawnyEuler;
-    if (niejawny) {
-      P().przyrostPredkosci.swap(niejawny_.Przyrost());
-      przyrostAktualny_ = true;
-    }
-    silaAktualna_ = drugiegoRzedu;
-    historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
-                       kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
-    if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
-      kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
-                                  przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {
-                                    return P().kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
-                                  });
-    zewnetrzna_.Wyczysc();
-    krokPoprzedni_ = przygotowanyKrok_;
-    ostatniAlgorytm_ = przygotowanyAlgorytm_;
-    czas_ += przygotowanyKrok_;
-    ++numerKroku_;
-    przygotowany_ = false;
-    Zanotuj(nieskonczonyPrzygotowany_, status_.krokNieskonczony, status_.punktNieskonczony);
-    Zanotuj(ponadGranicaPrzygotowany_, status_.krokPonadGranica, status_.punktPonadGranica);
-    if (niejawny) {
-      status_.iteracjeNiejawne = raportPrzygotowany_.iteracje;
-      status_.residuumNiejawne = raportPrzygotowany_.residuum;
-      if (!raportPrzygotowany_.zbiezny && status_.krokNiezbiezny == 0)
-        status_.krokNiezbiezny = numerKroku_;
-    }
-  }
+  void WykonajRuch();
 
   /// The settings of implicit Euler's linear solve (implicit_euler.hpp); rejected ones change
   /// nothing.
@@ -697,5 +629,79 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     przygotowany_ = false;
   }
 };
+
+template <typename T, int D>
+bool TZbiorPunktowMaterialnych<T, D>::PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzygotujRuch";
+  if (!Wolny(gdzie) || !detail::WymagajDodatniej(gdzie, "krokCzasowy", krokCzasowy) ||
+      !detail::WymagajAlgorytmu(gdzie, algorytm) ||
+      !detail::WymagajSkonczonej(gdzie, "Czas() + krokCzasowy", czas_ + krokCzasowy))
+    return false;
+  // From here the prepared state is being overwritten: an exception (a user force or a path
+  // throwing) leaves nothing prepared, and the set locked against changes until the end.
+  przygotowany_ = false;
+  P();  // merges points added aside (and sizes the one-step forces) before the threads run
+  nieskonczonyPrzygotowany_.punkt = 0;
+  ponadGranicaPrzygotowany_.punkt = 0;
+  przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+  wKroku_.tak = true;
+  const Odblokuj odblokuj{wKroku_.tak};
+  UkladKroku u{*this};
+  kroki::PrzygotujKrok(u, algorytm, krokCzasowy);
+  // A first-order or implicit step's pins and contacts come after its forces: its state is
+  // checked whole.
+  if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
+  przygotowany_ = true;
+  przygotowanyKrok_ = krokCzasowy;
+  przygotowanyAlgorytm_ = algorytm;
+  return true;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
+  if (!Wolny("TZbiorPunktowMaterialnych::WykonajRuch")) return;
+  if (!przygotowany_) {
+    detail::Odrzuc(
+        "pointmass: TZbiorPunktowMaterialnych::WykonajRuch: no prepared motion (call "
+        "PrzygotujRuch after the last change)");
+    return;
+  }
+  pracaZewnetrznaKroku_ =
+      zewnetrzna_.Aktywna()
+          ? zewnetrzna_.Praca(P().polozenie, P().nastepnePolozenie, przypiecia_.Przypiete())
+          : T(0);
+  P().poprzedniePolozenie.swap(P().polozenie);
+  P().polozenie.swap(P().nastepnePolozenie);
+  P().predkosc.swap(P().nastepnaPredkosc);
+  const bool drugiegoRzedu = CzyDrugiegoRzedu(przygotowanyAlgorytm_);
+  if (drugiegoRzedu) P().sila.swap(P().nastepnaSila);
+  const bool niejawny = przygotowanyAlgorytm_ == Algorytm::NiejawnyEuler;
+  if (niejawny) {
+    P().przyrostPredkosci.swap(niejawny_.Przyrost());
+    przyrostAktualny_ = true;
+  }
+  silaAktualna_ = drugiegoRzedu;
+  historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
+                     kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
+  if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
+    kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
+                                przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {
+                                  return P().kontakt[std::size_t(i)] || zewnetrzna_.NaPunkcie(i);
+                                });
+  zewnetrzna_.Wyczysc();
+  krokPoprzedni_ = przygotowanyKrok_;
+  ostatniAlgorytm_ = przygotowanyAlgorytm_;
+  czas_ += przygotowanyKrok_;
+  ++numerKroku_;
+  przygotowany_ = false;
+  Zanotuj(nieskonczonyPrzygotowany_, status_.krokNieskonczony, status_.punktNieskonczony);
+  Zanotuj(ponadGranicaPrzygotowany_, status_.krokPonadGranica, status_.punktPonadGranica);
+  if (niejawny) {
+    status_.iteracjeNiejawne = raportPrzygotowany_.iteracje;
+    status_.residuumNiejawne = raportPrzygotowany_.residuum;
+    if (!raportPrzygotowany_.zbiezny && status_.krokNiezbiezny == 0)
+      status_.krokNiezbiezny = numerKroku_;
+  }
+}
 
 }  // namespace pointmass

@@ -9,6 +9,7 @@
 #include "error.hpp"                 // rejected calls: exceptions or a handler
 #include "forces/forces.hpp"         // the forces, one type each, and their registry
 #include "implicit_euler.hpp"        // NiejawnyEuler's settings and report
+#include "instances.hpp"             // opt-in: each set configuration compiled once
 #include "integrators.hpp"           // the stepping formulas, once
 #include "pins.hpp"                  // kinematic points
 #include "plane_contact.hpp"         // floors and walls

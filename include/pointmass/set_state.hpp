@@ -201,15 +201,9 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// forces' stiffness row sums (2 sum_springs k + anchors + grab). Conservative without damping
   /// (exact for one spring or one anchor); damping lowers the Verlets' limit below it, which
   /// GranicaStabilnosci takes into account. Infinite for a set without stiffness.
-  T MaksymalnyStabilnyKrokBezTlumienia() const {
-    return detail::KrokBezTlumienia(sily_, P().odwrotnaMasa);
-  }
+  T MaksymalnyStabilnyKrokBezTlumienia() const;
   /// The sharp stability limit of `algorytm` at the current state, with damping (stability.hpp).
-  TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const {
-    if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm))
-      return {};
-    return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), P().odwrotnaMasa);
-  }
+  TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm) const;
   /// GranicaStabilnosci(algorytm).krok [s].
   T MaksymalnyStabilnyKrok(Algorytm algorytm) const { return GranicaStabilnosci(algorytm).krok; }
 
@@ -235,16 +229,7 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// Every registered force [N] on every point at state (r, v, t), without the one-step external
   /// forces: the forces a step evaluates (with the layout of the last step, or the reference loop
   /// before the first step after building).
-  void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::ObliczSily";
-    if (std::size_t(r.cols()) != LiczbaPunktow() || v.cols() != r.cols()) {
-      detail::Odrzucono(gdzie, "r.cols(), v.cols()", r.cols() + v.cols(),
-                        "must both equal LiczbaPunktow()");
-      return;
-    }
-    sila.resize(D, r.cols());
-    przemiatanie_.ObliczNaMiejscu(sily_, TChwila<T, D>{r, v, t, P().masa}, sila);
-  }
+  void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const;
   /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
   template <template <typename, int> class S>
   const S<T, D>& Sila() const {
@@ -340,5 +325,29 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   bool zapisKontaktow_ = false;
   std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
 };
+
+template <typename T, int D>
+TGranicaStabilnosci<T> TStanZbioru<T, D>::GranicaStabilnosci(Algorytm algorytm) const {
+  if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm))
+    return {};
+  return detail::GranicaStabilnosci(algorytm, sily_, Teraz(), P().odwrotnaMasa);
+}
+
+template <typename T, int D>
+void TStanZbioru<T, D>::ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::ObliczSily";
+  if (std::size_t(r.cols()) != LiczbaPunktow() || v.cols() != r.cols()) {
+    detail::Odrzucono(gdzie, "r.cols(), v.cols()", r.cols() + v.cols(),
+                      "must both equal LiczbaPunktow()");
+    return;
+  }
+  sila.resize(D, r.cols());
+  przemiatanie_.ObliczNaMiejscu(sily_, TChwila<T, D>{r, v, t, P().masa}, sila);
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::MaksymalnyStabilnyKrokBezTlumienia() const {
+  return detail::KrokBezTlumienia(sily_, P().odwrotnaMasa);
+}
 
 }  // namespace pointmass

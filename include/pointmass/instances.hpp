@@ -1,0 +1,31 @@
+#pragma once
+/// \file
+/// Explicit instantiation, an opt-in for compile time: the set's step, its stability estimate and
+/// its force sweep are defined outside the class bodies (point_set.hpp, set_state.hpp), so that a
+/// TU which sees a configuration declared extern compiles none of them. One TU a configuration
+/// instantiates them with the same flags (POINTMASS_INSTANTIATE); the CMake target
+/// pointmass::instances does it for the four configurations and defines
+/// POINTMASS_EXTERN_TEMPLATES for whoever links it (docs/compile_time.md).
+///
+///   POINTMASS_EXTERN_TEMPLATES   defined: every TU declares the four (float, double) x (2-D,
+///                                3-D) configurations extern.
+///   POINTMASS_EXTERN(T, D);      declares one configuration extern (for a project that names
+///                                its own).
+///   POINTMASS_INSTANTIATE(T, D); instantiates one, in exactly one TU of the program.
+///
+/// Without any of them the library stays header-only, as before.
+
+#include "point_set.hpp"
+#include "set_state.hpp"
+
+// clang-format off
+#define POINTMASS_EXTERN(T, D) extern template class ::pointmass::TStanZbioru<T, D>; extern template class ::pointmass::TZbiorPunktowMaterialnych<T, D>  // NOLINT(bugprone-macro-parentheses)
+#define POINTMASS_INSTANTIATE(T, D) template class ::pointmass::TStanZbioru<T, D>; template class ::pointmass::TZbiorPunktowMaterialnych<T, D>  // NOLINT(bugprone-macro-parentheses)
+// clang-format on
+
+#ifdef POINTMASS_EXTERN_TEMPLATES
+POINTMASS_EXTERN(float, 2);
+POINTMASS_EXTERN(float, 3);
+POINTMASS_EXTERN(double, 2);
+POINTMASS_EXTERN(double, 3);
+#endif
