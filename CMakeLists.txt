@@ -6,6 +6,7 @@ include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)  # the set's opt-in thread pool (std::thread)
 
 add_library(pointmass INTERFACE)
 add_library(pointmass::pointmass ALIAS pointmass)
@@ -13,7 +14,7 @@ target_compile_features(pointmass INTERFACE cxx_std_17)
 target_include_directories(pointmass INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pointmass INTERFACE Eigen3::Eigen)
+target_link_libraries(pointmass INTERFACE Eigen3::Eigen Threads::Threads)
 
 # The determinism mode (docs/determinism.md): the same bits from every build of a scene. Given to
 # every consumer of the target: the macro, and no contraction of a * b + c into an FMA.

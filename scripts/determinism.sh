@@ -4,9 +4,10 @@
 # and -O3 -march=native (and, when clang++ is installed, with clang at -O2 and -O3 -march=native);
 # every build must print the same state hashes (1000 steps of each algorithm, implicit Euler 100,
 # double and float, one and two threads). Exits non-zero on any difference. The same three GCC builds without the
-# mode are shown beside them: they differ, which is why the mode exists (informational only).
+# mode are shown beside them: they differ, which is why the mode exists (informational only, so
+# CI leaves them out: DETERMINISM_INFORMATIONAL=0).
 #
-#   bash scripts/determinism.sh [build folder, default build/determinism]
+#   [DETERMINISM_INFORMATIONAL=0] bash scripts/determinism.sh [build folder, default build/determinism]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=$(realpath -m "${1:-$root/build/determinism}")
@@ -22,7 +23,8 @@ else
 fi
 builds+=("gcc-O3-native|g++|-O3 -march=native")
 compared=("${builds[@]/%/|ON}")
-informational=("${builds[@]/%/|OFF}")
+informational=()
+[ "${DETERMINISM_INFORMATIONAL:-1}" = 0 ] || informational=("${builds[@]/%/|OFF}")
 if command -v clang++ >/dev/null; then
   compared+=("clang-O2|clang++|-O2|ON" "clang-O3-native|clang++|-O3 -march=native|ON")
 fi
@@ -61,17 +63,23 @@ table() {
   } END { exit diff > 255 ? 255 : diff }'
 }
 
-echo "== determinism: without the mode (informational: these are expected to differ)"
 set +e
-table "${informational[@]}"
-off=$?
+off=0
+if [ ${#informational[@]} -gt 0 ]; then
+  echo "== determinism: without the mode (informational: these are expected to differ)"
+  table "${informational[@]}"
+  off=$?
+fi
 echo "== determinism: POINTMASS_DETERMINISTIC=ON (must be equal)"
 table "${compared[@]}"
 on=$?
 set -e
 lines=$(grep -vc '^#' "$out/gcc-O2-ON.txt")
-echo "determinism: without the mode $off of $lines hashes differ between the builds;" \
-  "with it $on of $lines differ across ${#compared[@]} builds ($((SECONDS - start)) s)"
+if [ ${#informational[@]} -gt 0 ]; then
+  echo "determinism: without the mode $off of $lines hashes differ between the builds"
+fi
+echo "determinism: with the mode $on of $lines differ across ${#compared[@]} builds" \
+  "($((SECONDS - start)) s)"
 if [ "$on" -ne 0 ]; then
   echo "determinism: FAILED: the mode's builds disagree"
   exit 1

@@ -39,6 +39,13 @@ gtest_discover_tests(glossary_test)
 
 add_subdirectory(package)
 
+# The headers under <windows.h>'s min and max macros: its own executable, as the macros must not
+# reach the other tests.
+add_executable(minmax_macros_test minmax_macros_test.cpp)
+target_link_libraries(minmax_macros_test PRIVATE pointmass_test_support)
+pointmass_strict_warnings(minmax_macros_test)
+gtest_discover_tests(minmax_macros_test)
+
 # The checks of non-finite values under -ffast-math, as an engine may build: header-only, so that
 # the library's code is compiled with the flag.
 add_executable(fast_math_test fast_math_test.cpp)
@@ -50,9 +57,8 @@ gtest_discover_tests(fast_math_test)
 # Concurrency (docs/thread_safety.md): const queries from several threads, sets stepped on several
 # threads, user callbacks under the pool. Its own executable, so that the tsan preset builds only
 # it and threaded_tests (below) and runs them under ThreadSanitizer.
-find_package(Threads REQUIRED)
 add_executable(concurrency_test concurrency_test.cpp)
-target_link_libraries(concurrency_test PRIVATE pointmass_test_support Threads::Threads)
+target_link_libraries(concurrency_test PRIVATE pointmass_test_support)
 target_compile_definitions(concurrency_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pointmass_strict_warnings(concurrency_test)
 gtest_discover_tests(concurrency_test DISCOVERY_TIMEOUT 60)

@@ -66,7 +66,7 @@ bool RozwiazKontakt(const TPlaszczyzna<T, D>& plaszczyzna, TWektor<T, D>& r, TWe
   const T impuls = -(T(1) + plaszczyzna.restytucja) * vn;
   const T vtDlugosc = vt.norm();
   const T zostaje =
-      vtDlugosc > T(0) ? std::max(T(0), T(1) - plaszczyzna.tarcie * impuls / vtDlugosc) : T(0);
+      vtDlugosc > T(0) ? (std::max)(T(0), T(1) - plaszczyzna.tarcie * impuls / vtDlugosc) : T(0);
   v = vt * zostaje - plaszczyzna.restytucja * vn * plaszczyzna.normalna;
   return true;
 }

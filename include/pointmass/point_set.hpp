@@ -56,9 +56,9 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::LiczbaPunktow, Stan::LiczbaSprezyn, Stan::Sila, Stan::OpisChwytu;
   /// Returned by DodajPunkt and DodajSprezyne when the call was rejected (only possible when a
   /// -fno-exceptions handler returns).
-  static constexpr std::size_t NiepoprawnyIndeks = std::numeric_limits<std::size_t>::max();
+  static constexpr std::size_t NiepoprawnyIndeks = (std::numeric_limits<std::size_t>::max)();
   /// The most points, and springs, a set holds: the spring layout indexes both in 32 bits.
-  static constexpr std::size_t NajwiecejElementow = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::size_t NajwiecejElementow = (std::numeric_limits<std::uint32_t>::max)();
 
   // ---- Building: each call is checked, and a rejected one changes nothing ---------------------
 
@@ -292,8 +292,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     punkty_.Rezerwuj(punkty);
     przypiecia_.Rezerwuj(punkty);
     sily_.template Pobierz<TSprezyny<T, D>>().Rezerwuj(sprezyny);
-    przemiatanie_.Rezerwuj(std::max(sprezyny, LiczbaSprezyn()), std::max(punkty, LiczbaPunktow()),
-                           Sprezyny().Materialy().size());
+    przemiatanie_.Rezerwuj((std::max)(sprezyny, LiczbaSprezyn()),
+                           (std::max)(punkty, LiczbaPunktow()), Sprezyny().Materialy().size());
   }
 
   /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;

@@ -21,7 +21,7 @@ namespace pointmass::detail {
 /// The most points a scene builder makes: room for a cube's 13 springs a point, every index an
 /// Eigen::Index.
 inline constexpr std::size_t kNajwiecejPunktowSceny =
-    std::size_t(std::numeric_limits<Eigen::Index>::max()) / 16;
+    std::size_t((std::numeric_limits<Eigen::Index>::max)()) / 16;
 
 /// masaCalkowita [kg]: finite and > 0, and shared by liczbaPunktow points a mass with a finite 1/m.
 template <typename T>
@@ -318,7 +318,7 @@ struct TUstawieniaTkaniny {
       return detail::Odrzucono(gdzie, "szerokosc", szerokosc,
                                "and glebokosc give a cell diagonal that is not finite");
     const T masa = masaCalkowita / T(nx * nz), mRed = MasaZredukowana(masa, masa);
-    const T zginanie = std::max(nx > 2 ? T(2) * dx : T(0), nz > 2 ? T(2) * dz : T(0));
+    const T zginanie = (std::max)(nx > 2 ? T(2) * dx : T(0), nz > 2 ? T(2) * dz : T(0));
     return detail::WymagajMaterialuSceny(gdzie, "sztywnosc", sztywnosc, przekatna, mRed, zeta) &&
            detail::WymagajMaterialuSceny(gdzie, "sztywnoscZginania", sztywnoscZginania, zginanie,
                                          mRed, zeta);

@@ -119,7 +119,7 @@ T KrokStabilnyOscylatora(Algorytm algorytm, T w2, T gamma) {
     return std::numeric_limits<T>::infinity();
   if (algorytm == Algorytm::Euler && !(gamma > T(0))) return T(0);
   if (!detail::Skonczona(double(w2)) || !detail::Skonczona(double(gamma))) return T(0);
-  const double skala = std::max(std::sqrt(double(w2)), double(gamma));
+  const double skala = (std::max)(std::sqrt(double(w2)), double(gamma));
   const double w2b = double(w2) / (skala * skala), gammab = double(gamma) / skala;
   // Undamped, the symplectic maps have |lambda| = 1 exactly inside their interval: allow rounding.
   const auto stabilny = [&](double h) {
@@ -171,7 +171,7 @@ struct TNajwyzszyMod {
 template <typename T, int D, typename IloczynK>
 TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   constexpr int kIteracje = 400;
-  const double kZbieznosc = std::max(1e-9, 64 * double(std::numeric_limits<T>::epsilon()));
+  const double kZbieznosc = (std::max)(1e-9, 64 * double(std::numeric_limits<T>::epsilon()));
   const Eigen::Index n = w.size();
   const int krokiNajwyzej = int(std::min<Eigen::Index>(kIteracje, D * (w > T(0)).count() + 8));
   const TWiersz<T> pierwiastek = w.sqrt();
@@ -216,7 +216,7 @@ TNajwyzszyMod<T, D> NajwyzszyMod(const TWiersz<T>& w, IloczynK&& iloczynK) {
   mod.iteracje = kroki;
   const double wartosc = NajwiekszaWartoscRitza(alfa, beta, kroki, &wektorRitza);
   mod.omega2 =
-      detail::Skonczona(wartosc) ? T(std::max(0.0, wartosc)) : std::numeric_limits<T>::infinity();
+      detail::Skonczona(wartosc) ? T((std::max)(0.0, wartosc)) : std::numeric_limits<T>::infinity();
   if (detail::Skonczona(wartosc)) przebieg(kroki, true);
   return mod;
 }
@@ -254,7 +254,7 @@ TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm, const Sily& sily,
       NajwyzszyMod<T, D>(w, [&](const TMacierz<T, D>& x, TMacierz<T, D>& y) {
         sily.DlaKazdej([&](const auto& s) { s.DodajIloczynSztywnosci(teraz, x, y); });
       });
-  const T omega2 = std::min(mod.omega2, Gershgorin(sztywnosc, w));
+  const T omega2 = (std::min)(mod.omega2, Gershgorin(sztywnosc, w));
   g.omegaMax = std::sqrt(omega2);
   if (omega2 > T(0)) {
     // The top mode's damping rate x^T C x / x^T M x, with u = W^1/2 x its displacement.
@@ -262,15 +262,15 @@ TGranicaStabilnosci<T> GranicaStabilnosci(Algorytm algorytm, const Sily& sily,
     TMacierz<T, D> cu = TMacierz<T, D>::Zero(D, u.cols());
     sily.DlaKazdej([&](const auto& s) { s.DodajIloczynTlumienia(teraz, u, cu); });
     g.tlumienieNajwyzszej =
-        std::max(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
+        (std::max)(T(0), (u.array() * cu.array()).sum() / mod.ksztalt.squaredNorm());
   } else {
     g.tlumienieNajwyzszej = Gershgorin(tlumienie, w);
   }
   g.krok = KrokStabilnyOscylatora(algorytm, omega2, g.tlumienieNajwyzszej);
   for (Eigen::Index i = 0; i < sztywnosc.size(); ++i)
     if (sztywnosc(i) > T(0) && w(i) > T(0))
-      g.stosunekTlumienia = std::min(g.stosunekTlumienia, tlumienie(i) / sztywnosc(i));
-  if (algorytm == Algorytm::Euler) g.krok = std::min(g.krok, g.stosunekTlumienia);
+      g.stosunekTlumienia = (std::min)(g.stosunekTlumienia, tlumienie(i) / sztywnosc(i));
+  if (algorytm == Algorytm::Euler) g.krok = (std::min)(g.krok, g.stosunekTlumienia);
   return g;
 }
 

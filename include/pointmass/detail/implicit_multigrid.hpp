@@ -240,7 +240,7 @@ class TWielosiatka {
         if (!wolnyNizszy[a] || !wolnyNizszy[b]) continue;
         const Eigen::Index i = poziom.agregat[a], j = poziom.agregat[b];
         if (i != j)
-          miedzy.emplace_back(std::uint32_t(std::min(i, j)), std::uint32_t(std::max(i, j)), k);
+          miedzy.emplace_back(std::uint32_t((std::min)(i, j)), std::uint32_t((std::max)(i, j)), k);
       }
       std::sort(miedzy.begin(), miedzy.end());
       poziom.cel.assign(krawedzieNizsze.size(), -1);
@@ -395,7 +395,7 @@ class TWielosiatka {
     for (Eigen::Index j = 0; j < m; ++j) {
       T d = l(j, j);
       for (Eigen::Index k = 0; k < j; ++k) d -= l(j, k) * l(j, k);
-      l(j, j) = std::sqrt(std::max(d, std::numeric_limits<T>::min()));
+      l(j, j) = std::sqrt((std::max)(d, (std::numeric_limits<T>::min)()));
       for (Eigen::Index i = j + 1; i < m; ++i) {
         T s = l(i, j);
         for (Eigen::Index k = 0; k < j; ++k) s -= l(i, k) * l(j, k);

@@ -17,8 +17,10 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include "../forces/spring.hpp"
@@ -32,6 +34,24 @@ namespace pointmass::detail {
 template <typename T, int D>
 class TBlokiPasmowe {
  public:
+  TBlokiPasmowe() = default;
+  /// A copy or a move keeps the coefficients but not the layout, which belongs to the source's
+  /// set: the copy's next Przygotuj gives it its own (no pointer into another set survives).
+  TBlokiPasmowe(const TBlokiPasmowe& inne) : pasma_(inne.pasma_), lista_(inne.lista_) {}
+  TBlokiPasmowe(TBlokiPasmowe&& inne) noexcept
+      : pasma_(std::move(inne.pasma_)), lista_(std::move(inne.lista_)) {}
+  TBlokiPasmowe& operator=(const TBlokiPasmowe& inne) {
+    if (this != &inne) *this = TBlokiPasmowe(inne);
+    return *this;
+  }
+  TBlokiPasmowe& operator=(TBlokiPasmowe&& inne) noexcept {
+    pasma_ = std::move(inne.pasma_);
+    lista_ = std::move(inne.lista_);
+    uklad_ = nullptr;
+    return *this;
+  }
+  ~TBlokiPasmowe() = default;
+
   /// Every spring's block of w_K K + w_C C at positions r (BlokiPakietu), laid out by `uklad`
   /// (which must outlive the products), with the materials of `tabela`.
   void Przygotuj(const TPasmaSprezyn<T>& uklad, const TMaterialSprezyny<T>* tabela,
@@ -159,6 +179,7 @@ class TBlokiPasmowe {
   void DlaPakietow(F&& f) const {
     constexpr std::uint64_t kBityPakietu =
         kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
+    assert(uklad_ != nullptr && "TBlokiPasmowe: Przygotuj before the products");
     const TPasmo* zero = uklad_->Pasma(0);
     for (std::size_t blok = 0; blok < uklad_->LiczbaBlokow(); ++blok) {
       const TPasmo* pierwsze = uklad_->Pasma(blok);

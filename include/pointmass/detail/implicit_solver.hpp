@@ -105,7 +105,7 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
   warunek(w.r, w.z);
   w.p = w.z;
   double delta = Skalarny(w.r, w.z);
-  const double prog = double(tolerancja) * double(tolerancja) * std::max(delta0, odniesienie);
+  const double prog = double(tolerancja) * double(tolerancja) * (std::max)(delta0, odniesienie);
   while (delta > prog && raport.iteracje < iteracjeNajwyzej) {
     uklad(w.p, w.q);
     const double krzywizna = Skalarny(w.p, w.q);
@@ -119,7 +119,7 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
     delta = nowa;
     ++raport.iteracje;
   }
-  raport.residuum = std::sqrt(delta / std::max(delta0, odniesienie));
+  raport.residuum = std::sqrt(delta / (std::max)(delta0, odniesienie));
   raport.zbiezny = delta <= prog;
   return raport;
 }
@@ -260,11 +260,11 @@ class TNiejawnyEuler {
       const TWektor<T, D> vN = vNastepne.col(i);
       const T vn = vN.dot(p.normalna);
       const TWektor<T, D> vt = vN - vn * p.normalna;
-      const T impuls = std::max(T(0), impuls_(i)) / masa(i) + std::max(T(0), -vn);
+      const T impuls = (std::max)(T(0), impuls_(i)) / masa(i) + (std::max)(T(0), -vn);
       const T vtDlugosc = vt.norm();
       const T zostaje =
-          vtDlugosc > T(0) ? std::max(T(0), T(1) - p.tarcie * impuls / vtDlugosc) : T(0);
-      vNastepne.col(i) = vt * zostaje + std::max(T(0), vn) * p.normalna;
+          vtDlugosc > T(0) ? (std::max)(T(0), T(1) - p.tarcie * impuls / vtDlugosc) : T(0);
+      vNastepne.col(i) = vt * zostaje + (std::max)(T(0), vn) * p.normalna;
       if (!kontakt[std::size_t(i)]) ++liczba;
       kontakt[std::size_t(i)] = 1;
     }

@@ -36,7 +36,7 @@ std::size_t GranicaCzesci(const Uklad& uklad, std::size_t liczbaSprezyn, std::si
       doB = srodek;
     }
   }
-  return std::min(n, od * Uklad::kPunktyBloku);
+  return (std::min)(n, od * Uklad::kPunktyBloku);
 }
 
 /// Runs praca(p0, p1) on every part of the points: on the pool's threads when there is a pool,

@@ -135,7 +135,7 @@ class TPunktyRosnace {
     const std::size_t aside = punkty - std::size_t(Scalone());
     std::vector<T> masy, r, v;
     if (masy_.capacity() < aside) {
-      masy.reserve(std::max(aside, 2 * masy_.capacity()));
+      masy.reserve((std::max)(aside, 2 * masy_.capacity()));
       r.reserve(D * masy.capacity());
       v.reserve(D * masy.capacity());
       masy.assign(masy_.begin(), masy_.end());

@@ -38,7 +38,7 @@ namespace detail {
 /// Grows v's capacity to at least n, geometrically (so that repeated calls cost O(1) amortised).
 template <typename W>
 void Rezerwuj(W& v, std::size_t n) {
-  if (v.capacity() < n) v.reserve(std::max(n, 2 * v.capacity()));
+  if (v.capacity() < n) v.reserve((std::max)(n, 2 * v.capacity()));
 }
 
 template <typename T>
@@ -49,7 +49,7 @@ class TPasmaSprezyn {
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
   static constexpr int kKandydaci = 32;  ///< Distinct (offset, k and c) a block may band.
 
-  static constexpr std::uint32_t kJednolite = std::numeric_limits<std::uint32_t>::max();
+  static constexpr std::uint32_t kJednolite = (std::numeric_limits<std::uint32_t>::max)();
 
   /// The springs of one block that share offset, k and c: bit j of maska is lower end q0 + j.
   struct TPasmo {
@@ -76,8 +76,8 @@ class TPasmaSprezyn {
   /// Room for the layout of this many springs, points and materials: Zbuduj then allocates
   /// nothing (the set reserves while building, so that no step allocates).
   void Rezerwuj(std::size_t sprezyny, std::size_t punkty, std::size_t materialy) {
-    rezerwa_ = {std::max(rezerwa_[0], sprezyny), std::max(rezerwa_[1], punkty),
-                std::max(rezerwa_[2], materialy)};
+    rezerwa_ = {(std::max)(rezerwa_[0], sprezyny), (std::max)(rezerwa_[1], punkty),
+                (std::max)(rezerwa_[2], materialy)};
     const std::size_t bloki = (punkty + kPunktyBloku - 1) / kPunktyBloku;
     detail::Rezerwuj(pierwsza_, punkty + 1);
     detail::Rezerwuj(drugiKoniec_, sprezyny);
@@ -119,7 +119,7 @@ class TPasmaSprezyn {
     pasmoBloku_.resize(LiczbaBlokow() + 1);
     sprezynyPrzedBlokiem_.resize(LiczbaBlokow() + 1);
     std::uint32_t* pierwsza = pierwsza_.data();
-    for (const Sprezyna& s : sprezyny) ++pierwsza[std::min(s.a, s.b)];
+    for (const Sprezyna& s : sprezyny) ++pierwsza[(std::min)(s.a, s.b)];
     std::uint32_t suma = 0;
     for (std::size_t p = 0; p < n_; ++p) {
       suma += pierwsza[p];
@@ -129,7 +129,7 @@ class TPasmaSprezyn {
     zasieg_ = 0;
     for (std::size_t i = sprezyny.size(); i-- > 0;) {
       const Sprezyna& s = sprezyny[i];
-      const std::uint32_t dolny = std::min(s.a, s.b), gorny = std::max(s.a, s.b);
+      const std::uint32_t dolny = (std::min)(s.a, s.b), gorny = (std::max)(s.a, s.b);
       const std::uint32_t pozycja = --pierwsza[dolny];
       drugiKoniec_[pozycja] = gorny;
       UstawMaterial(pozycja, s.material);
@@ -138,7 +138,7 @@ class TPasmaSprezyn {
     std::size_t liczbaPasm = 0, zapis = 0;
     for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
       pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
-      sprezynyPrzedBlokiem_[blok] = pierwsza[std::min(n_, blok * kPunktyBloku)];
+      sprezynyPrzedBlokiem_[blok] = pierwsza[(std::min)(n_, blok * kPunktyBloku)];
       if (blok < bloki) UlozBlok(blok, materialy.data(), liczbaPasm, zapis);
     }
     pierwsza[n_] = std::uint32_t(zapis);
@@ -224,7 +224,7 @@ class TPasmaSprezyn {
         kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
     std::array<Kandydat, kKandydaci> kandydaci;
     int liczba = 0;
-    const std::size_t q0 = blok * kPunktyBloku, q1 = std::min(n_, q0 + kPunktyBloku);
+    const std::size_t q0 = blok * kPunktyBloku, q1 = (std::min)(n_, q0 + kPunktyBloku);
     std::uint32_t* pierwsza = pierwsza_.data();
     const auto znajdz = [&](std::uint32_t przesuniecie, std::uint32_t klasa) -> Kandydat* {
       for (int i = 0; i < liczba; ++i) {

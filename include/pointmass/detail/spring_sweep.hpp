@@ -225,15 +225,15 @@ void PrzemiatajZ(const M* material, const TPasmaSprezyn<T>& uklad, const Sily& s
 
   // Blocks of lower ends below p0 whose springs reach into this part.
   const std::size_t poczatek = p0 > zasieg ? p0 - zasieg : 0;
-  zacznij(std::min(p1, p0 + zasieg));
+  zacznij((std::min)(p1, p0 + zasieg));
   for (std::size_t q0 = poczatek / kPunktyBloku * kPunktyBloku; q0 < p0; q0 += kPunktyBloku) {
     PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, false);
-    zbierz(std::max(q0, poczatek), q0 + kPunktyBloku, true);
+    zbierz((std::max)(q0, poczatek), q0 + kPunktyBloku, true);
     dodaj(true);
   }
   for (std::size_t q0 = p0; q0 < p1; q0 += kPunktyBloku) {
-    const std::size_t q1 = std::min(p1, q0 + kPunktyBloku);
-    zacznij(std::min(p1, q1 + zasieg));
+    const std::size_t q1 = (std::min)(p1, q0 + kPunktyBloku);
+    zacznij((std::min)(p1, q1 + zasieg));
     PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, true);
     // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
     const bool sprawdzaj = p1 < n && q1 + zasieg > p1;

@@ -21,17 +21,25 @@
 #include <mutex>
 #include <thread>
 #include <vector>
+#if defined(__x86_64__) || defined(__i386__) || defined(_M_X64) || defined(_M_IX86)
+#include <immintrin.h>  // _mm_pause
+#elif defined(_MSC_VER) && (defined(_M_ARM64) || defined(_M_ARM))
+#include <intrin.h>  // __yield
+#endif
 
 #include "../error.hpp"  // POINTMASS_HAS_EXCEPTIONS
 
 namespace pointmass::detail {
 
-/// Busy-wait hint for spin loops.
+/// Busy-wait hint for spin loops: x86's pause, ARM's yield, for GCC, Clang and MSVC (none
+/// elsewhere: the loop then spins plainly).
 inline void Odpocznij() noexcept {
-#if defined(__x86_64__) || defined(__i386__)
-  __builtin_ia32_pause();
-#elif defined(__aarch64__)
-  asm volatile("yield");
+#if defined(__x86_64__) || defined(__i386__) || defined(_M_X64) || defined(_M_IX86)
+  _mm_pause();
+#elif defined(_MSC_VER) && (defined(_M_ARM64) || defined(_M_ARM))
+  __yield();
+#elif defined(__aarch64__) || defined(__arm__)
+  __asm__ __volatile__("yield");
 #endif
 }
 

@@ -25,7 +25,7 @@ class TSilaZewnetrzna {
   /// leaves it as it was.
   void ZmienLiczbePunktow(Eigen::Index n) {
     TMacierz<T, D> nowa = TMacierz<T, D>::Zero(D, n);
-    const Eigen::Index stare = std::min(n, sila_.cols());
+    const Eigen::Index stare = (std::min)(n, sila_.cols());
     nowa.leftCols(stare) = sila_.leftCols(stare);
     sila_.swap(nowa);
   }

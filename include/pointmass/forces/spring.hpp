@@ -61,7 +61,7 @@ template <typename Dd>
 typename Dd::Scalar Dlugosc(const Eigen::MatrixBase<Dd>& d) {
   using T = typename Dd::Scalar;
   const T kwadrat = d.squaredNorm();
-  if (kwadrat >= std::numeric_limits<T>::min() && kwadrat <= std::numeric_limits<T>::max())
+  if (kwadrat >= (std::numeric_limits<T>::min)() && kwadrat <= (std::numeric_limits<T>::max)())
     return std::sqrt(kwadrat);
   return d.stableNorm();
 }
@@ -91,11 +91,11 @@ template <typename A>
 EIGEN_ALWAYS_INLINE A OdwrotnoscDlugosci(const A& kwadrat) {
   using T = typename A::Scalar;
 #ifdef POINTMASS_DETERMINISTIC
-  A dlugosc = kwadrat.max(std::numeric_limits<T>::min());
+  A dlugosc = (kwadrat.max)((std::numeric_limits<T>::min)());
   detail::PierwiastkiDokladne<std::size_t(A::SizeAtCompileTime)>(dlugosc.data());
   return dlugosc.inverse();
 #else
-  return kwadrat.max(std::numeric_limits<T>::min()).rsqrt();
+  return (kwadrat.max)((std::numeric_limits<T>::min)()).rsqrt();
 #endif
 }
 
@@ -129,7 +129,7 @@ EIGEN_ALWAYS_INLINE void BlokiPakietu(const A (&d)[D], const K& k, const KL& kL,
   for (std::size_t w = 1; w < D; ++w) kwadrat += d[w].square();
   const A odwrotnosc = OdwrotnoscDlugosci(kwadrat);
   for (std::size_t w = 0; w < D; ++w) os[w] = d[w] * odwrotnosc;
-  a = wK * (k - kL * odwrotnosc).max(typename A::Scalar(0));
+  a = wK * ((k - kL * odwrotnosc).max)(typename A::Scalar(0));
   b = wK * k + wC * c - a;
 }
 
@@ -384,7 +384,7 @@ class TSprezyny {
 
   /// The transverse factor of K_s: 1 - L/|d| while stretched, 0 while compressed.
   static T Poprzeczna(const TMaterialSprezyny<T>& m, T dlugosc) {
-    return std::max(T(0), T(1) - m.dlugoscSwobodna / dlugosc);
+    return (std::max)(T(0), T(1) - m.dlugoscSwobodna / dlugosc);
   }
 
   std::vector<TSprezyna> sprezyny_;
