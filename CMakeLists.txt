@@ -11,7 +11,15 @@ find_package(Threads REQUIRED)  # the set's opt-in thread pool (std::thread)
 add_library(pointmass INTERFACE)
 add_library(pointmass::pointmass ALIAS pointmass)
 target_compile_features(pointmass INTERFACE cxx_std_17)
-target_include_directories(pointmass INTERFACE
+# A game that adds pointmass as a subproject (add_subdirectory, FetchContent) sees its headers as
+# system headers, as an installed consumer does, so that the game's own warning flags stay off
+# them; pointmass's own build does not, so that its -Werror builds check the headers.
+if(PROJECT_IS_TOP_LEVEL)
+  set(pointmass_system "")
+else()
+  set(pointmass_system SYSTEM)
+endif()
+target_include_directories(pointmass ${pointmass_system} INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(pointmass INTERFACE Eigen3::Eigen Threads::Threads)

@@ -9,4 +9,6 @@ else()
 endif()
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE pointmass::pointmass)
-target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Werror)
+# -Wsign-conversion, which the headers do not meet yet (issue 14), checks that they reach the
+# consumer as system headers both ways (installed, and as a subproject).
+target_compile_options(consumer PRIVATE -Wall -Wextra -Wpedantic -Wsign-conversion -Werror)
