@@ -630,6 +630,9 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   }
 };
 
+// Defined out of the class body, so that a configuration declared extern (instances.hpp)
+// compiles none of these.
+
 template <typename T, int D>
 bool TZbiorPunktowMaterialnych<T, D>::PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {
   constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzygotujRuch";

@@ -326,6 +326,9 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
 };
 
+// Defined out of the class body, so that a configuration declared extern (instances.hpp)
+// compiles none of these.
+
 template <typename T, int D>
 TGranicaStabilnosci<T> TStanZbioru<T, D>::GranicaStabilnosci(Algorytm algorytm) const {
   if (!detail::WymagajAlgorytmu("TZbiorPunktowMaterialnych::GranicaStabilnosci", algorytm))
