@@ -144,6 +144,26 @@ TYPED_TEST(AllocationTest, TwoThreadStepsNeverAllocateAndGiveTheSameBits) {
   }
 }
 
+TYPED_TEST(AllocationTest, ARenumberedSetAllocatesInItsFirstStepOnly) {
+  // The points of a cube in a random order: the sweep numbers them its own way, and sizes the
+  // gathered state for it when it builds the layout (detail/point_numbering.hpp).
+  using T = TypeParam;
+  for (std::size_t threads : {1u, 2u}) {
+    SCOPED_TRACE(threads);
+    Set<T> set = pointmass_test::ShuffledCopy(BusyCube<T>(16), 2).set;
+    set.UstawLiczbeWatkow(threads);
+    const T dt = SafeStep(set);
+    set.Krok(dt, Algorytm::EulerCromer);
+    ASSERT_TRUE(set.UkladSprezyn().przenumerowany);
+    const long before = pointmass_test::AllocationCount().load();
+    for (Algorytm algorithm :
+         {Algorytm::Euler, Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
+      for (int s = 0; s < 5; ++s) set.Krok(dt, algorithm);
+    EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  }
+}
+
 /// Everything observable of a set's state, and the same of the next step: equal for a set that a
 /// failed call left alone and for an untouched copy.
 template <typename T>
@@ -241,6 +261,34 @@ TYPED_TEST(AllocationTest, BuildingIsAllOrNothingWhenMemoryRunsOut) {
     }
     EXPECT_GE(failed, 1);  // the call does allocate: the loop tried something
   }
+}
+
+TYPED_TEST(AllocationTest, ARenumberingThatRunsOutOfMemoryLeavesTheSetAsItWas) {
+  // Every allocation of the first step of a shuffled cube (the layout in the user's numbering
+  // is reserved; the grid's numbering, its layout and the gathered state are not) fails in turn:
+  // the step throws std::bad_alloc, and the set steps afterwards as an untouched copy does.
+  using T = TypeParam;
+  if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns malloc";
+  const Set<T> start = pointmass_test::ShuffledCopy(BusyCube<T>(4), 3).set;
+  long failed = 0;
+  for (long n = 1;; ++n) {
+    Set<T> set = start;
+    pointmass_test::FailNthAllocation(n);
+    bool threw = false;
+    try {
+      set.Krok(SafeStep(set), Algorytm::EulerCromer);
+    } catch (const std::bad_alloc&) {
+      threw = true;
+    }
+    pointmass_test::FailNthAllocation(0);
+    if (!threw) {
+      EXPECT_TRUE(set.UkladSprezyn().przenumerowany);
+      break;
+    }
+    ++failed;
+    ExpectSameSet(set, start);
+  }
+  EXPECT_GE(failed, 4);  // the numbering, its springs, its layout, the gathered state
 }
 
 TEST(ThreadStart, AThreadThatCannotStartLeavesTheOldThreadsAndDoesNotHang) {

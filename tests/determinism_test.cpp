@@ -77,23 +77,9 @@ TEST(Determinism, RerunsAreBitIdentical) {
                            sizeof(double) * std::size_t(a.Predkosci().size())));
 }
 
-TYPED_TEST(ThreadTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCount) {
-  using T = TypeParam;
-  // A cube (bands, cut by the part boundaries) with an irregular network's springs on top
-  // (gathered): above the size where the set starts using its threads.
-  sceny::TUstawieniaKostki<T> settings;
-  settings.liczbaNaKrawedz = 14;
-  Set<T> one = sceny::Kostka(settings);
-  one.UstawGrawitacje(Vec<T, 3>(0, -9.81, 0));
-  std::mt19937 random(3);
-  std::uniform_int_distribution<std::size_t> pick(0, one.LiczbaPunktow() - 1);
-  for (int s = 0; s < 5000; ++s) {
-    const std::size_t a = pick(random), b = pick(random);
-    if (a != b) one.DodajSprezyne(a, b, T(5), T(0.01));
-  }
-  for (std::size_t i = 0; i < one.LiczbaPunktow(); ++i)
-    one.UstawPredkosc(i, Vector<T>(one.Polozenie(i).y(), T(0), -one.Polozenie(i).x()));
-  ASSERT_GT(one.UkladSprezyn().sprezynyPozostale, 4000u);
+/// Every algorithm, 20 steps on 1, 2 and 3 threads from `one`: the same bits.
+template <typename T>
+void ExpectTheSameBitsOnAnyThreadCount(const Set<T>& one) {
   for (Algorytm algorithm : WszystkieAlgorytmy) {
     SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
     Set<T> single = one, two = one, three = one;
@@ -109,6 +95,41 @@ TYPED_TEST(ThreadTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCount) {
     }
     EXPECT_TRUE(single.Diagnoza().stanSkonczony);
   }
+}
+
+/// A cube of n^3 points above the size where the set starts using its threads, spinning.
+template <typename T>
+Set<T> SpinningCube(std::size_t n) {
+  sceny::TUstawieniaKostki<T> settings;
+  settings.liczbaNaKrawedz = n;
+  Set<T> cube = sceny::Kostka(settings);
+  cube.UstawGrawitacje(Vec<T, 3>(0, -9.81, 0));
+  for (std::size_t i = 0; i < cube.LiczbaPunktow(); ++i)
+    cube.UstawPredkosc(i, Vector<T>(cube.Polozenie(i).y(), T(0), -cube.Polozenie(i).x()));
+  return cube;
+}
+
+TYPED_TEST(ThreadTest, BandsAndGatheredSpringsGiveTheSameBitsOnAnyThreadCount) {
+  using T = TypeParam;
+  // A cube (bands, cut by the part boundaries) with an irregular network's springs on top
+  // (gathered).
+  Set<T> one = SpinningCube<T>(14);
+  std::mt19937 random(3);
+  std::uniform_int_distribution<std::size_t> pick(0, one.LiczbaPunktow() - 1);
+  for (int s = 0; s < 5000; ++s) {
+    const std::size_t a = pick(random), b = pick(random);
+    if (a != b) one.DodajSprezyne(a, b, T(5), T(0.01));
+  }
+  ASSERT_GT(one.UkladSprezyn().sprezynyPozostale, 4000u);
+  EXPECT_FALSE(one.UkladSprezyn().przenumerowany);
+  ExpectTheSameBitsOnAnyThreadCount(one);
+}
+
+TYPED_TEST(ThreadTest, AShuffledLatticeGivesTheSameBitsOnAnyThreadCount) {
+  // Numbered by the sweep its own way: three passes on the threads (gather, springs, the rest).
+  const Set<TypeParam> one = pointmass_test::ShuffledCopy(SpinningCube<TypeParam>(14), 9).set;
+  ASSERT_TRUE(one.UkladSprezyn().przenumerowany);
+  ExpectTheSameBitsOnAnyThreadCount(one);
 }
 
 /// Scenes for the sweeps' comparison, each with every force it can hold.
@@ -130,6 +151,24 @@ std::vector<std::pair<std::string, Set<double, 3>>> Scenes() {
       [](std::size_t i, const Eigen::Vector3d& r, const Eigen::Vector3d&, double) {
         return Eigen::Vector3d(0.01 * double(i % 3), 0, -0.2 * r.x());
       });
+  // The same cube's points and springs in a random order, which the sweep numbers its own way:
+  // every point force indexes points the user's way.
+  const pointmass_test::Shuffled<double, 3> shuffled =
+      pointmass_test::ShuffledCopy(sceny::Kostka(floor.kostka), 4);
+  Set<double, 3> mixed = shuffled.set;
+  mixed.UstawOporLiniowy(0.01);
+  mixed.DodajPlaszczyzne(*floor.podloga);
+  const std::size_t corner = shuffled.order[sceny::NaroznikGornyKostki(6)];
+  mixed.ChwycPunkt(corner, mixed.Polozenie(corner), 300, 3);
+  mixed.DodajKotwice(shuffled.order[3], 50, Eigen::Vector3d(0, 0.2, 0));
+  mixed.PrzypnijPunkt(shuffled.order[10],
+                      [](double t) { return Eigen::Vector3d(0.1 * std::sin(4 * t), 0.5, 0); });
+  mixed.UstawSileUzytkownika(
+      [](std::size_t i, const Eigen::Vector3d& r, const Eigen::Vector3d&, double) {
+        return Eigen::Vector3d(0.01 * double(i % 3), 0, -0.2 * r.x());
+      });
+  if (!mixed.UkladSprezyn().przenumerowany) ADD_FAILURE() << "the shuffled cube is not renumbered";
+  scenes.emplace_back("shuffled cube with every force", mixed);
   scenes.emplace_back("rope", sceny::Lina(sceny::TUstawieniaLiny<double, 3>{}));
   scenes.back().second.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
   scenes.emplace_back("cloth", sceny::Tkanina(sceny::TUstawieniaTkaniny<double>{}));

@@ -7,6 +7,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <complex>
+#include <tuple>
 #include <vector>
 
 #include "test_support.hpp"
@@ -187,9 +188,9 @@ TEST(ImplicitEulerSolve, MatchesADirectSolveWithTheMatrixFromFiniteDifferencesOf
 
 /// The jelly cube stretched by 2 % and spinning (every spring's transverse term and dashpot
 /// act), rebuilt as a mesh loader would when `loader`: rest lengths from the coordinates, the
-/// points in a shuffled order when `shuffled`; resting on a floor, one point pinned, one
-/// anchored.
-Set<double> TwinCube(bool loader, bool shuffled) {
+/// points in a shuffled order when `shuffled`, with a random network's springs on top (left out of
+/// the bands) when `network`; resting on a floor, one point pinned, one anchored.
+Set<double> TwinCube(bool loader, bool shuffled, bool network = false) {
   pointmass::sceny::TUstawieniaKostki<double> u;
   u.liczbaNaKrawedz = 6;
   u.sztywnosc = 1e5;
@@ -222,6 +223,11 @@ Set<double> TwinCube(bool loader, bool shuffled) {
                         d.material.dlugoscSwobodna);
     }
   }
+  for (std::size_t s = 0; network && s < lattice.LiczbaSprezyn() / 2; ++s) {
+    seed = seed * 1664525u + 1013904223u;
+    const std::size_t a = (seed >> 8) % n, b = (a + 1 + (seed >> 20) % (n - 1)) % n;
+    set.DodajSprezyne(a, b, 0.01 * u.sztywnosc, 0.0);
+  }
   set.UstawGrawitacje(Vector<double>(0, -9.81, 0));
   set.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{
       Vector<double>(0, r.row(1).minCoeff() + 0.01, 0), Vector<double>(0, 1, 0)});
@@ -237,12 +243,19 @@ TEST(ImplicitEulerSolve, TheLaidOutProductsMatchTheirPlainTwinOnEveryNumbering) 
   pointmass::TUstawieniaNiejawnegoEulera<double> settings;
   settings.tolerancja = 1e-12;
   settings.iteracjeNajwyzej = 5000;
-  for (const auto& [loader, shuffled] : {std::pair{false, false}, {true, false}, {true, true}}) {
-    SCOPED_TRACE(testing::Message() << "loader " << loader << ", shuffled " << shuffled);
-    Set<double> fast = TwinCube(loader, shuffled);
+  for (const auto& [loader, shuffled, network] : {std::tuple{false, false, false},
+                                                  {true, false, false},
+                                                  {true, true, false},
+                                                  {true, false, true}}) {
+    SCOPED_TRACE(testing::Message()
+                 << "loader " << loader << ", shuffled " << shuffled << ", network " << network);
+    Set<double> fast = TwinCube(loader, shuffled, network);
     const pointmass::TUkladSprezyn layout = fast.UkladSprezyn();
-    if (shuffled) {
-      EXPECT_GT(layout.sprezynyPozostale, fast.LiczbaSprezyn() / 2);
+    if (shuffled) {  // the sweep numbers it row by row; the products keep the user's numbering
+      EXPECT_TRUE(layout.przenumerowany);
+    } else if (network) {  // the products' listed springs
+      EXPECT_FALSE(layout.przenumerowany);
+      EXPECT_GT(layout.sprezynyPozostale, fast.LiczbaSprezyn() / 4);
     } else {
       EXPECT_GT(layout.sprezynyWPasmach, fast.LiczbaSprezyn() / 2);
     }

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "test_support.hpp"
 
@@ -119,7 +120,46 @@ TYPED_TEST(SpringLayoutTest, AnIrregularNetworkIsGatheredAndAgrees) {
   const pointmass::TUkladSprezyn layout = network.UkladSprezyn();
   EXPECT_EQ(layout.sprezynyWPasmach + layout.sprezynyPozostale, network.LiczbaSprezyn());
   EXPECT_GT(layout.sprezynyPozostale, network.LiczbaSprezyn() / 2);
+  EXPECT_FALSE(layout.przenumerowany);  // a grid brings no bands, and it is small
   ExpectPlainForces(network);
+}
+
+TYPED_TEST(SpringLayoutTest, AShuffledLatticeIsNumberedRowByRowAndMovesAsTheLattice) {
+  using T = TypeParam;
+  Set<T> lattice = Cube<T>(10);
+  for (std::size_t i = 0; i < lattice.LiczbaPunktow(); ++i) {
+    const Vector<T> p = lattice.Polozenie(i);
+    lattice.UstawPredkosc(i, Vector<T>(p.y() - T(2), T(0.5) * p.z(), T(1) - p.x()));
+  }
+  const pointmass_test::Shuffled<T, 3> shuffled = pointmass_test::ShuffledCopy(lattice, 5);
+  const pointmass::TUkladSprezyn layout = shuffled.set.UkladSprezyn();
+  EXPECT_FALSE(lattice.UkladSprezyn().przenumerowany);
+  EXPECT_TRUE(layout.przenumerowany);
+  EXPECT_GE(double(layout.sprezynyWPasmach), 0.9 * double(shuffled.set.LiczbaSprezyn()));
+  EXPECT_LE(layout.pasma, 13 * ((lattice.LiczbaPunktow() + 63) / 64));
+  ExpectPlainForces(shuffled.set);
+  // The user's numbering stays: point order[i] moves as the lattice's point i, to the rounding
+  // of the springs' sums taken in another order.
+  const T dt = lattice.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
+  for (pointmass::Algorytm algorithm :
+       {pointmass::Algorytm::EulerCromer, pointmass::Algorytm::Verlet,
+        pointmass::Algorytm::VelocityVerlet}) {
+    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
+    Set<T> plain = lattice, renumbered = shuffled.set;
+    for (int s = 0; s < 30; ++s) {
+      plain.Krok(dt, algorithm);
+      renumbered.Krok(dt, algorithm);
+    }
+    EXPECT_TRUE(renumbered.UkladSprezyn().przenumerowany);
+    T worst = T(0);
+    for (std::size_t i = 0; i < lattice.LiczbaPunktow(); ++i)
+      worst = std::max(
+          worst,
+          (renumbered.Polozenie(shuffled.order[i]) - plain.Polozenie(i)).cwiseAbs().maxCoeff());
+    const T moved = (plain.Polozenia() - lattice.Polozenia()).cwiseAbs().maxCoeff();
+    EXPECT_GT(moved, T(0.001));
+    EXPECT_LE(worst, T(30 * 26 * 16) * std::numeric_limits<T>::epsilon() * moved);
+  }
 }
 
 TYPED_TEST(SpringLayoutTest, DuplicatesAndManyMaterialsAgree) {

@@ -4,11 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <pointmass/pointmass.hpp>
+#include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/theory.hpp"  // closed forms and fits, shared with the energy-drift benchmark
 
@@ -123,5 +127,41 @@ class SetTest : public ::testing::Test {
     return Rounding<Scalar>(operations) * (scale.norm() + Scalar(1));
   }
 };
+
+/// A set's points and springs (each with its k, c and L) in a random order, as a loader that
+/// numbers a mesh its own way adds them, with its gravity; order[i] is the new index of point i.
+template <typename T, int D>
+struct Shuffled {
+  Set<T, D> set;
+  std::vector<std::size_t> order;
+};
+template <typename T, int D>
+Shuffled<T, D> ShuffledCopy(const Set<T, D>& original, unsigned seed) {
+  Shuffled<T, D> out;
+  const std::size_t n = original.LiczbaPunktow();
+  std::mt19937 random(seed);
+  out.order.resize(n);
+  for (std::size_t i = 0; i < n; ++i) out.order[i] = i;
+  std::shuffle(out.order.begin(), out.order.end(), random);
+  pointmass::TWiersz<T> m(1, Eigen::Index(n));
+  Matrix<T, D> r(D, Eigen::Index(n)), v(D, Eigen::Index(n));
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Index j = Eigen::Index(out.order[i]);
+    m(j) = original.Masa(i);
+    r.col(j) = original.Polozenie(i);
+    v.col(j) = original.Predkosc(i);
+  }
+  out.set.DodajPunkty(m, r, v);
+  std::vector<std::size_t> springs(original.LiczbaSprezyn());
+  for (std::size_t s = 0; s < springs.size(); ++s) springs[s] = s;
+  std::shuffle(springs.begin(), springs.end(), random);
+  for (std::size_t s : springs) {
+    const pointmass::TOpisSprezyny<T> d = original.Sprezyna(s);
+    out.set.DodajSprezyne(out.order[d.a], out.order[d.b], d.material.sztywnosc,
+                          d.material.tlumienie, d.material.dlugoscSwobodna);
+  }
+  out.set.UstawGrawitacje(original.Grawitacja());
+  return out;
+}
 
 }  // namespace pointmass_test

@@ -276,7 +276,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   void UlozSprezyny() {
     if (!Wolny("TZbiorPunktowMaterialnych::UlozSprezyny")) return;
     P();
-    przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+    przemiatanie_.Przygotuj(Sprezyny(), P().polozenie);
   }
   /// Room for `punkty` points and `sprezyny` springs in all: adding up to that many allocates
   /// nothing until the points are merged (UlozSprezyny, the first step or read). Building is
@@ -414,19 +414,19 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     void KrokNiejawny(T dt) {
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().nastepnaSila,
                              [](Eigen::Index, Eigen::Index) {});
-      z.raportPrzygotowany_ =
-          z.niejawny_.Rozwiaz(z.sily_, z.przemiatanie_.UkladIloczynow(), z.Teraz(),
-                              z.P().odwrotnaMasa, SilaKroku(), z.P().nastepnaPredkosc,
-                              z.P().przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
+      z.raportPrzygotowany_ = z.niejawny_.Rozwiaz(
+          z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(),
+          z.Teraz(), z.P().odwrotnaMasa, SilaKroku(), z.P().nastepnaPredkosc,
+          z.P().przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
       Przesun(dt);
       for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
         const TChwila<T, D> potem{z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.czas_ + dt,
                                   z.P().masa};
         z.przemiatanie_.Oblicz(z.sily_, potem, z.P().nastepnaSila,
                                [](Eigen::Index, Eigen::Index) {});
-        const TRaportNiejawny raport =
-            z.niejawny_.Popraw(z.sily_, z.przemiatanie_.UkladIloczynow(), potem, SilaKroku(), dt,
-                               z.ustawieniaNiejawne_);
+        const TRaportNiejawny raport = z.niejawny_.Popraw(
+            z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(), potem,
+            SilaKroku(), dt, z.ustawieniaNiejawne_);
         z.raportPrzygotowany_.iteracje += raport.iteracje;
         z.raportPrzygotowany_.residuum = raport.residuum;
         z.raportPrzygotowany_.zbiezny = z.raportPrzygotowany_.zbiezny && raport.zbiezny;
@@ -646,7 +646,7 @@ bool TZbiorPunktowMaterialnych<T, D>::PrzygotujRuch(T krokCzasowy, Algorytm algo
   P();  // merges points added aside (and sizes the one-step forces) before the threads run
   nieskonczonyPrzygotowany_.punkt = 0;
   ponadGranicaPrzygotowany_.punkt = 0;
-  przemiatanie_.Przygotuj(Sprezyny(), LiczbaPunktow());
+  przemiatanie_.Przygotuj(Sprezyny(), P().polozenie);
   wKroku_.tak = true;
   const Odblokuj odblokuj{wKroku_.tak};
   UkladKroku u{*this};

@@ -154,7 +154,7 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
     return Dlugosc(Wektor(punkty_.Polozenie(opis.b) - punkty_.Polozenie(opis.a)));
   }
   /// The sweep's spring layout: of the last step, or what the next step will build.
-  TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), LiczbaPunktow()); }
+  TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), P().polozenie); }
 
   // ---- Diagnostics (all at the instant Czas(); const, safe to call from several threads) ----
 

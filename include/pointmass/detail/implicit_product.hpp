@@ -10,6 +10,9 @@
 /// A block a I + b u u^T (BlokiPakietu; b >= 0) is kept as a and w = sqrt(b) u, a I + w w^T:
 /// (D + 1) kTory values for each packet of a band and D + 1 for each listed spring; sized by
 /// Przygotuj, which allocates only when the layout grew.
+///
+/// A layout in a numbering of the sweep's own (point_numbering.hpp) works on x and r scattered
+/// into it, and y gathers its products back.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
@@ -26,6 +29,7 @@
 #include "../forces/spring.hpp"
 #include "../types.hpp"
 #include "exact_sqrt.hpp"
+#include "point_numbering.hpp"
 #include "spring_layout.hpp"
 #include "spring_sweep.hpp"
 
@@ -48,15 +52,20 @@ class TBlokiPasmowe {
     pasma_ = std::move(inne.pasma_);
     lista_ = std::move(inne.lista_);
     uklad_ = nullptr;
+    numeracja_ = nullptr;
     return *this;
   }
   ~TBlokiPasmowe() = default;
 
   /// Every spring's block of w_K K + w_C C at positions r (BlokiPakietu), laid out by `uklad`
-  /// (which must outlive the products), with the materials of `tabela`.
-  void Przygotuj(const TPasmaSprezyn<T>& uklad, const TMaterialSprezyny<T>* tabela,
-                 const TMacierz<T, D>& r, T wK, T wC) {
+  /// in `numeracja` (null: the user's numbering; both must outlive the products), with the
+  /// materials of `tabela`.
+  void Przygotuj(const TPasmaSprezyn<T>& uklad, const TNumeracja* numeracja,
+                 const TMaterialSprezyny<T>* tabela, const TMacierz<T, D>& rUzytkownika, T wK,
+                 T wC) {
     uklad_ = &uklad;
+    numeracja_ = numeracja;
+    const TMacierz<T, D>& r = WNumeracji(rUzytkownika, xN_);
     const std::size_t pakiety = std::size_t(uklad.Pasma(uklad.LiczbaBlokow()) - uklad.Pasma(0)) *
                                 (kPunktyBloku / std::size_t(kTory));
     pasma_.resize(pakiety * kWspolczynniki * std::size_t(kTory));
@@ -98,6 +107,41 @@ class TBlokiPasmowe {
   /// y += (w_K K + w_C C) x over the springs: f = a dx + b u (u . dx), dx = x_a - x_b, onto a
   /// and -f onto b; the bands packet by packet, then the listed springs, in one fixed order.
   void Dodaj(const TMacierz<T, D>& x, TMacierz<T, D>& y) const {
+    if (!numeracja_) {
+      DodajW(x, y);
+      return;
+    }
+    const std::size_t n = uklad_->LiczbaPunktow();
+    yN_.setZero(D, Eigen::Index(n));
+    DodajW(WNumeracji(x, xN_), yN_);
+    Zbierz<true>(numeracja_->nowy.data(), yN_, y, 0, n);
+  }
+
+  /// f(a, b, w, w_a) for every spring's block w_a I + w w^T between points a and b (the user's
+  /// indices).
+  template <typename F>
+  void DlaKazdego(F&& f) const {
+    if (!numeracja_) {
+      DlaKazdegoW(f);
+      return;
+    }
+    const std::uint32_t* stary = numeracja_->stary.data();
+    DlaKazdegoW([&](std::size_t a, std::size_t b, const TWektor<T, D>& os, T izotropowy) {
+      f(std::size_t(stary[a]), std::size_t(stary[b]), os, izotropowy);
+    });
+  }
+
+ private:
+  /// z in the layout's numbering: itself, or scattered into kopia.
+  const TMacierz<T, D>& WNumeracji(const TMacierz<T, D>& z, TMacierz<T, D>& kopia) const {
+    if (!numeracja_) return z;
+    kopia.resize(D, z.cols());
+    Rozrzuc(numeracja_->nowy.data(), z, kopia, 0, std::size_t(z.cols()));
+    return kopia;
+  }
+
+  /// Dodaj in the layout's numbering.
+  void DodajW(const TMacierz<T, D>& x, TMacierz<T, D>& y) const {
     const std::array<const T*, D> xw = Wiersze<const T*, D>(x);
     const std::array<T*, D> yw = Wiersze<T*, D>(y);
     Pakiet sumaDolnych[D];
@@ -143,9 +187,9 @@ class TBlokiPasmowe {
       }
   }
 
-  /// f(a, b, w, w_a) for every spring's block w_a I + w w^T between points a and b.
+  /// DlaKazdego in the layout's numbering.
   template <typename F>
-  void DlaKazdego(F&& f) const {
+  void DlaKazdegoW(F&& f) const {
     DlaPakietow(
         [&](const TPasmo&, std::size_t a, std::size_t b, std::uint64_t bity, std::size_t pakiet) {
           const T* w = pasma_.data() + Poczatek(pakiet);
@@ -164,7 +208,6 @@ class TBlokiPasmowe {
       }
   }
 
- private:
   using Pakiet = TPakiet<T>;
   using Mapa = Eigen::Map<Pakiet>;
   using StalaMapa = Eigen::Map<const Pakiet>;
@@ -241,6 +284,8 @@ class TBlokiPasmowe {
   }
 
   const TPasmaSprezyn<T>* uklad_ = nullptr;
+  const TNumeracja* numeracja_ = nullptr;
+  mutable TMacierz<T, D> xN_, yN_;                ///< x (or r) and y in numeracja_; sized once.
   std::vector<T> pasma_;                          ///< Per packet of a band: w (D rows of kTory), a.
   Eigen::Array<T, D + 1, Eigen::Dynamic> lista_;  ///< Per listed spring: w, a.
 };

@@ -142,10 +142,11 @@ class TNiejawnyEuler {
   /// likewise), unless the plane would have to pull it (a negative contact impulse): then it is
   /// released and the system solved again, at most kRozwiazan times in all.
   template <typename Sily>
-  TRaportNiejawny Rozwiaz(const Sily& sily, const TPasmaSprezyn<T>* uklad, const TChwila<T, D>& c,
-                          const TWiersz<T>& w, const Macierz& sila, const Macierz& vNastepne,
-                          const Macierz& start, const std::vector<TPlaszczyzna<T, D>>& plaszczyzny,
-                          T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+  TRaportNiejawny Rozwiaz(const Sily& sily, const TPasmaSprezyn<T>* uklad,
+                          const TNumeracja* numeracja, const TChwila<T, D>& c, const TWiersz<T>& w,
+                          const Macierz& sila, const Macierz& vNastepne, const Macierz& start,
+                          const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, T dt,
+                          const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const Eigen::Index n = w.size();
     for (Macierz* m :
          {&b_, &bPelne_, &dv_, &prace_.r, &prace_.z, &prace_.p, &prace_.q, &skalowane_, &normalne_})
@@ -156,7 +157,7 @@ class TNiejawnyEuler {
     plaszczyzna_.resize(std::size_t(n));
     impuls_.setZero(n);
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    PrzygotujSprezyny(sprezyny, uklad, c, dt);
+    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt);
     // The start: the kinematic points' dv from their paths, a contact's normal part its landing.
     for (Eigen::Index i = 0; i < n; ++i) {
       rodzaj_[std::size_t(i)] = w(i) > T(0) ? kWolny : kKinematyczny;
@@ -223,11 +224,11 @@ class TNiejawnyEuler {
   /// solves (M + dt C + dt^2 K) delta = dt F - M dv, K and C at c, on the free components (the
   /// constraints of Rozwiaz keep theirs), and adds delta to dv.
   template <typename Sily>
-  TRaportNiejawny Popraw(const Sily& sily, const TPasmaSprezyn<T>* uklad, const TChwila<T, D>& c,
-                         const Macierz& sila, T dt,
-                         const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+  TRaportNiejawny Popraw(const Sily& sily, const TPasmaSprezyn<T>* uklad,
+                         const TNumeracja* numeracja, const TChwila<T, D>& c, const Macierz& sila,
+                         T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    PrzygotujSprezyny(sprezyny, uklad, c, dt);
+    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt);
     ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
     bPelne_ = sila * dt - (dv_.array().rowwise() * c.masa).matrix();
     b_ = bPelne_;
@@ -328,10 +329,11 @@ class TNiejawnyEuler {
 
   /// The springs' blocks of dt^2 K + dt C at instant c: from the layout, or a spring at a time.
   void PrzygotujSprezyny(const TSprezyny<T, D>& sprezyny, const TPasmaSprezyn<T>* uklad,
-                         const TChwila<T, D>& c, T dt) {
+                         const TNumeracja* numeracja, const TChwila<T, D>& c, T dt) {
     pasmowe_ = uklad != nullptr;
     if (pasmowe_) {
-      blokiPasm_.Przygotuj(*uklad, sprezyny.Materialy().data(), c.polozenie, dt * dt, dt);
+      blokiPasm_.Przygotuj(*uklad, numeracja, sprezyny.Materialy().data(), c.polozenie, dt * dt,
+                           dt);
     } else {
       sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
     }

@@ -26,6 +26,7 @@
 
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
+#include "point_numbering.hpp"
 #include "spring_layout.hpp"
 
 namespace pointmass::detail {
@@ -244,6 +245,43 @@ void PrzemiatajZ(const M* material, const TPasmaSprezyn<T>& uklad, const Sily& s
       if (s.Aktywna()) s.DodajSily(chwila, Eigen::Index(q0), Eigen::Index(q1 - q0), sila);
     });
     koniec(Eigen::Index(q0), Eigen::Index(q1 - q0));
+  }
+}
+
+/// The springs of a force list without its point forces: what the sweep runs in a numbering of
+/// its own (sweep.hpp), where the point forces, which index points the user's way, cannot.
+template <typename Sily>
+struct TTylkoSprezyny {
+  const Sily& sily;
+  template <typename S>
+  const S& Pobierz() const {
+    return sily.template Pobierz<S>();
+  }
+  template <typename Granica, typename F>
+  void DlaPrzed(F&&) const {}
+  template <typename Granica, typename F>
+  void DlaPo(F&&) const {}
+};
+
+/// The forces of the user's points [p0, p1) once the springs were swept into silaSprezyn in a
+/// numbering of the sweep's own: each point's springs' sum (column nowy[i]) gathered, then block
+/// by block the point forces before the springs and after them added and koniec called. The
+/// gather is a pass of its own: interleaved with the integrator, block by block, a shuffled
+/// 10^5-point cube stepped 1.2x to 1.4x slower.
+template <typename T, int D, typename Sily, typename Koniec>
+void DokonczWNumeracji(const std::uint32_t* nowy, const TMacierz<T, D>& silaSprezyn,
+                       const Sily& sily, const TChwila<T, D>& chwila, TMacierz<T, D>& sila,
+                       std::size_t p0, std::size_t p1, Koniec& koniec) {
+  Zbierz(nowy, silaSprezyn, sila, p0, p1);
+  for (std::size_t q0 = p0; q0 < p1; q0 += kPunktyBloku) {
+    const Eigen::Index od = Eigen::Index(q0),
+                       liczba = Eigen::Index((std::min)(p1, q0 + kPunktyBloku) - q0);
+    const auto dodaj = [&](const auto& s) {
+      if (s.Aktywna()) s.DodajSily(chwila, od, liczba, sila);
+    };
+    sily.template DlaPrzed<TSprezyny<T, D>>(dodaj);
+    sily.template DlaPo<TSprezyny<T, D>>(dodaj);
+    koniec(od, liczba);
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
 /// TPrzemiatanie: how a set evaluates its forces. It owns the spring layout (TPasmaSprezyn), the
-/// threads and the choice between the fast sweep (spring_sweep.hpp) and its plain reference twin
+/// sweep's own numbering of the points when it needs one (point_numbering.hpp), the threads and
+/// the choice between the fast sweep (spring_sweep.hpp) and its plain reference twin
 /// (reference_sweep.hpp).
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
@@ -15,6 +16,7 @@
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
 #include "partition.hpp"
+#include "point_numbering.hpp"
 #include "reference_sweep.hpp"
 #include "spring_layout.hpp"
 #include "spring_sweep.hpp"
@@ -55,10 +57,17 @@ class TPrzemiatanie {
   }
   const std::uint32_t* Pierwszy() const { return pierwszy_.data(); }
   const std::uint32_t* Sasiedzi() const { return sasiedzi_.data(); }
-  /// Builds the layout if springs or points were added since it was built.
-  void Przygotuj(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) {
+  /// Builds the layout if springs or points were added since it was built; the points' present
+  /// positions choose its numbering. Allocates only for a numbering of its own (the gathered r,
+  /// v and spring forces: 3 D sizeof(T) bytes a point, and 8 for the numbering).
+  void Przygotuj(const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) {
     if (aktualny_) return;
-    Zbuduj(uklad_, sprezyny, liczbaPunktow);
+    Zbuduj(uklad_, numeracja_, sprezyny, polozenia);
+    if (numeracja_.Aktywna()) {
+      for (TMacierz<T, D>* m : {&polozenieW_, &predkoscW_, &silaW_}) m->resize(D, polozenia.cols());
+    } else {
+      for (TMacierz<T, D>* m : {&polozenieW_, &predkoscW_, &silaW_}) m->resize(D, 0);
+    }
     aktualny_ = true;
   }
 
@@ -73,6 +82,11 @@ class TPrzemiatanie {
       koniec(Eigen::Index(0), chwila.polozenie.cols());
       return;
     }
+    if (numeracja_.Aktywna()) {
+      PrzemiatajWNumeracji(pula_.Pula(), sily, chwila, sila, polozenieW_, predkoscW_, silaW_,
+                           koniec);
+      return;
+    }
     NaCzesciach(pula_.Pula(), uklad_, sily.template Pobierz<TSprezyny<T, D>>().Liczba(),
                 sily.TylkoJedenWatek(), [&](std::size_t p0, std::size_t p1) {
                   Przemiataj(uklad_, sily, chwila, sila, p0, p1, koniec);
@@ -82,9 +96,12 @@ class TPrzemiatanie {
   /// else with the reference loop.
   template <typename Sily>
   void ObliczNaMiejscu(const Sily& sily, const TChwila<T, D>& chwila, TMacierz<T, D>& sila) const {
-    if (aktualny_ && !referencyjne_) {
-      Przemiataj(uklad_, sily, chwila, sila, 0, std::size_t(chwila.polozenie.cols()),
-                 [](Eigen::Index, Eigen::Index) {});
+    const auto nic = [](Eigen::Index, Eigen::Index) {};
+    if (aktualny_ && !referencyjne_ && numeracja_.Aktywna()) {
+      TMacierz<T, D> r(D, sila.cols()), v(D, sila.cols()), f(D, sila.cols());
+      PrzemiatajWNumeracji(nullptr, sily, chwila, sila, r, v, f, nic);
+    } else if (aktualny_ && !referencyjne_) {
+      Przemiataj(uklad_, sily, chwila, sila, 0, std::size_t(chwila.polozenie.cols()), nic);
     } else {
       PrzemiatajReferencyjnie(sily, chwila, sila);
     }
@@ -95,13 +112,18 @@ class TPrzemiatanie {
   const TPasmaSprezyn<T>* UkladIloczynow() const {
     return aktualny_ && !referencyjne_ ? &uklad_ : nullptr;
   }
+  /// The numbering of that layout: null in the user's own.
+  const TNumeracja* NumeracjaIloczynow() const {
+    return numeracja_.Aktywna() ? &numeracja_ : nullptr;
+  }
 
-  /// The layout of the last step, or the one the next step will build.
-  TUkladSprezyn Opis(const TSprezyny<T, D>& sprezyny, std::size_t liczbaPunktow) const {
-    if (aktualny_) return uklad_.Opis();
+  /// The layout of the last step, or the one the next step will build from these positions.
+  TUkladSprezyn Opis(const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) const {
+    if (aktualny_) return Opis(uklad_, numeracja_);
     TPasmaSprezyn<T> uklad;
-    Zbuduj(uklad, sprezyny, liczbaPunktow);
-    return uklad.Opis();
+    TNumeracja numeracja;
+    Zbuduj(uklad, numeracja, sprezyny, polozenia);
+    return Opis(uklad, numeracja);
   }
 
   void UstawLiczbeWatkow(std::size_t liczba) { pula_.Ustaw(liczba); }
@@ -109,14 +131,74 @@ class TPrzemiatanie {
   void UstawReferencyjne(bool referencyjne) { referencyjne_ = referencyjne; }
 
  private:
-  static void Zbuduj(TPasmaSprezyn<T>& uklad, const TSprezyny<T, D>& sprezyny,
-                     std::size_t liczbaPunktow) {
-    uklad.Zbuduj(
-        sprezyny.Lista(), sprezyny.Materialy(),
-        [&](std::vector<std::uint32_t>& klasa) { sprezyny.Klasy(klasa); }, liczbaPunktow);
+  static TUkladSprezyn Opis(const TPasmaSprezyn<T>& uklad, const TNumeracja& numeracja) {
+    TUkladSprezyn opis = uklad.Opis();
+    opis.przenumerowany = numeracja.Aktywna();
+    if (opis.przenumerowany) opis.bajtySprezyn += 2 * sizeof(std::uint32_t) * uklad.LiczbaPunktow();
+    return opis;
+  }
+
+  /// The layout in the user's numbering; when that leaves at least a tenth of the springs (and
+  /// kTory) out of the bands, also in the grid's numbering (NumeracjaSiatki), which is kept if
+  /// it halves the springs left out, or, for sets beyond a core's cache (2^15 points, 3 MB of r,
+  /// v and F in double), quarters the index distance of the springs (Zasieg).
+  static void Zbuduj(TPasmaSprezyn<T>& uklad, TNumeracja& numeracja,
+                     const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) {
+    const std::size_t n = std::size_t(polozenia.cols());
+    const auto klasy = [&](std::vector<std::uint32_t>& klasa) { sprezyny.Klasy(klasa); };
+    numeracja.Wylacz();
+    uklad.Zbuduj(sprezyny.Lista(), sprezyny.Materialy(), klasy, n);
+    const std::size_t poza = uklad.Opis().sprezynyPozostale;
+    if (poza < std::size_t(TPasmaSprezyn<T>::kTory) || 10 * poza < sprezyny.Liczba()) return;
+    TNumeracja siatka = NumeracjaSiatki<T, D>(polozenia, sprezyny.Lista());
+    if (!siatka.Aktywna()) return;
+    TPasmaSprezyn<T> wSiatce;
+    wSiatce.Zbuduj(siatka.Przenumeruj(sprezyny.Lista()), sprezyny.Materialy(), klasy, n);
+    const bool pasma = 2 * wSiatce.Opis().sprezynyPozostale <= poza;
+    const bool blizej = n >= (std::size_t(1) << 15) && 4 * wSiatce.Zasieg() <= uklad.Zasieg();
+    if (!pasma && !blizej) return;
+    uklad = std::move(wSiatce);
+    numeracja = std::move(siatka);
+  }
+
+  /// Oblicz in the sweep's numbering: r and v scattered into it, the springs swept there into
+  /// f, then every point's force in the user's numbering from its column of f and the point
+  /// forces. Three passes, each on the threads (each needs the one before complete). r and v are
+  /// scattered, not gathered: a shuffled 10^5-point cube stepped 1.5x slower with them gathered
+  /// (a scatter's writes wait on nothing); the forces are gathered, as a scatter of them (inside
+  /// the sweep, block by block) measured 1.2x to 1.5x slower there.
+  template <typename Sily, typename Koniec>
+  void PrzemiatajWNumeracji(TPulaWatkow* pula, const Sily& sily, const TChwila<T, D>& chwila,
+                            TMacierz<T, D>& sila, TMacierz<T, D>& r, TMacierz<T, D>& v,
+                            TMacierz<T, D>& f, Koniec& koniec) const {
+    const std::size_t sprezyny = sily.template Pobierz<TSprezyny<T, D>>().Liczba();
+    const bool jeden = sily.TylkoJedenWatek();
+    const std::uint32_t* nowy = numeracja_.nowy.data();
+    // On one thread r and v are scattered; parts gather them, each into its own range (parts
+    // scattering write into each other's cache lines).
+    NaCzesciach(pula, uklad_, sprezyny, jeden, [&](std::size_t p0, std::size_t p1) {
+      if (p0 == 0 && p1 == uklad_.LiczbaPunktow()) {
+        Rozrzuc(nowy, chwila.polozenie, r, p0, p1);
+        Rozrzuc(nowy, chwila.predkosc, v, p0, p1);
+      } else {
+        Zbierz(numeracja_.stary.data(), chwila.polozenie, r, p0, p1);
+        Zbierz(numeracja_.stary.data(), chwila.predkosc, v, p0, p1);
+      }
+    });
+    const TChwila<T, D> wNumeracji{r, v, chwila.czas, chwila.masa};
+    const TTylkoSprezyny<Sily> tylkoSprezyny{sily};
+    const auto nic = [](Eigen::Index, Eigen::Index) {};
+    NaCzesciach(pula, uklad_, sprezyny, jeden, [&](std::size_t p0, std::size_t p1) {
+      Przemiataj(uklad_, tylkoSprezyny, wNumeracji, f, p0, p1, nic);
+    });
+    NaCzesciach(pula, uklad_, sprezyny, jeden, [&](std::size_t p0, std::size_t p1) {
+      DokonczWNumeracji(nowy, f, sily, chwila, sila, p0, p1, koniec);
+    });
   }
 
   TPasmaSprezyn<T> uklad_;
+  TNumeracja numeracja_;  ///< None while the user's numbering bands the springs.
+  TMacierz<T, D> polozenieW_, predkoscW_, silaW_;  ///< r, v and spring forces in numeracja_.
   TUchwytPuli pula_;  ///< Threads of UstawLiczbeWatkow (none by default).
   bool aktualny_ = true, sasiedztwoAktualne_ = false;
   std::vector<std::uint32_t> pierwszy_, sasiedzi_;
