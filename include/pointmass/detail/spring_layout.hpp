@@ -87,6 +87,7 @@ class TPasmaSprezyn {
     detail::Rezerwuj(klasa_, materialy);
     detail::Rezerwuj(pasmoBloku_, bloki + 1);
     detail::Rezerwuj(sprezynyPrzedBlokiem_, bloki + 1);
+    detail::Rezerwuj(sprezynyPrzezGranice_, bloki + 2);
     if (materialy <= kMaterialyWaskie) {
       detail::Rezerwuj(materialWaski_, sprezyny);
     } else {
@@ -118,6 +119,7 @@ class TPasmaSprezyn {
     pasma_.resize(sprezyny.size() / std::size_t(kTory) + 1);
     pasmoBloku_.resize(LiczbaBlokow() + 1);
     sprezynyPrzedBlokiem_.resize(LiczbaBlokow() + 1);
+    sprezynyPrzezGranice_.assign(LiczbaBlokow() + 2, 0);
     std::uint32_t* pierwsza = pierwsza_.data();
     for (const Sprezyna& s : sprezyny) ++pierwsza[(std::min)(s.a, s.b)];
     std::uint32_t suma = 0;
@@ -134,7 +136,12 @@ class TPasmaSprezyn {
       drugiKoniec_[pozycja] = gorny;
       UstawMaterial(pozycja, s.material);
       zasieg_ = std::max<std::size_t>(zasieg_, gorny - dolny);
+      // Across the boundaries of blocks dolny / 64 + 1 .. gorny / 64 (summed below).
+      ++sprezynyPrzezGranice_[dolny / kPunktyBloku + 1];
+      --sprezynyPrzezGranice_[gorny / kPunktyBloku + 1];
     }
+    for (std::size_t k = 1; k < sprezynyPrzezGranice_.size(); ++k)
+      sprezynyPrzezGranice_[k] += sprezynyPrzezGranice_[k - 1];
     std::size_t liczbaPasm = 0, zapis = 0;
     for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
       pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
@@ -161,6 +168,8 @@ class TPasmaSprezyn {
   const std::uint32_t* MaterialySzerokie() const { return materialSzeroki_.data(); }
   /// Springs whose lower end lies before block `blok` (the thread partition's work measure).
   std::size_t SprezynyPrzedBlokiem(std::size_t blok) const { return sprezynyPrzedBlokiem_[blok]; }
+  /// Springs from before block `blok` to it or beyond: those a part starting there recomputes.
+  std::size_t SprezynyPrzezGranice(std::size_t blok) const { return sprezynyPrzezGranice_[blok]; }
 
   TUkladSprezyn Opis() const {
     TUkladSprezyn u;
@@ -188,6 +197,8 @@ class TPasmaSprezyn {
     pasmoBloku_.assign(inny.pasmoBloku_.begin(), inny.pasmoBloku_.end());
     sprezynyPrzedBlokiem_.assign(inny.sprezynyPrzedBlokiem_.begin(),
                                  inny.sprezynyPrzedBlokiem_.end());
+    sprezynyPrzezGranice_.assign(inny.sprezynyPrzezGranice_.begin(),
+                                 inny.sprezynyPrzezGranice_.end());
   }
 
   void UstawMaterial(std::size_t pozycja, std::uint32_t material) {
@@ -284,6 +295,8 @@ class TPasmaSprezyn {
   std::vector<T> kLTorow_;     ///< kPunktyBloku lanes for each band of differing L.
   std::vector<std::uint32_t> klasa_;  ///< The (k, c) class of each material.
   std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
+  std::vector<std::uint32_t> sprezynyPrzezGranice_{0, 0};  ///< Per block, + 2 (a difference
+                                                           ///< array while building).
 };
 
 }  // namespace detail
