@@ -228,7 +228,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
 
   /// Every registered force [N] on every point at state (r, v, t), without the one-step external
   /// forces: the forces a step evaluates (with the layout of the last step, or the reference loop
-  /// before the first step after building).
+  /// before the first step after building). For a set the sweep numbers its own way
+  /// (UkladSprezyn().przenumerowany) it allocates r, v and the forces in that numbering.
   void ObliczSily(const Macierz& r, const Macierz& v, T t, Macierz& sila) const;
   /// A registered force as it is now, e.g. zbior.Sila<TGrawitacja>().przyspieszenie.
   template <template <typename, int> class S>
