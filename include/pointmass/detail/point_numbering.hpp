@@ -5,7 +5,7 @@
 /// order. The points are sorted along the rows of a grid whose cell is about the shortest spring:
 /// a lattice numbered in any order gets its row-by-row numbering back, and any mesh's springs
 /// come close together in index. The user's indices and the public matrices do not change: the
-/// sweep gathers r and v into this numbering and its spring forces back (sweep.hpp).
+/// sweep brings r and v into this numbering and its spring forces back (sweep.hpp).
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"

@@ -63,11 +63,8 @@ class TPrzemiatanie {
   void Przygotuj(const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) {
     if (aktualny_) return;
     Zbuduj(uklad_, numeracja_, sprezyny, polozenia);
-    if (numeracja_.Aktywna()) {
-      for (TMacierz<T, D>* m : {&polozenieW_, &predkoscW_, &silaW_}) m->resize(D, polozenia.cols());
-    } else {
-      for (TMacierz<T, D>* m : {&polozenieW_, &predkoscW_, &silaW_}) m->resize(D, 0);
-    }
+    const Eigen::Index kolumny = numeracja_.Aktywna() ? polozenia.cols() : 0;
+    for (TMacierz<T, D>* m : {&polozenieW_, &predkoscW_, &silaW_}) m->resize(D, kolumny);
     aktualny_ = true;
   }
 
