@@ -5,3 +5,9 @@ pointmass_strict_warnings(hello)
 
 add_subdirectory(render)      # pointmass_render: scene in, image out (OSMesa, libpng)
 add_subdirectory(jelly_cube)  # jelly_cube: cube, rope and cloth to PNG, PNG sequence, MP4, GIF
+
+# The frame loop of docs/game_loop.md; run as a test: it checks what it prints.
+add_executable(game_loop game_loop.cpp)
+target_link_libraries(game_loop PRIVATE pointmass::pointmass)
+pointmass_strict_warnings(game_loop)
+add_test(NAME example.game_loop COMMAND game_loop)

@@ -513,7 +513,7 @@ class Run {
       case 13: Pin(false); break;
       case 14: Pin(true); break;
       case 15: Unpin(); break;
-      case 16: AddPlane(); break;
+      case 16: AddCollider(); break;
       case 17: SetPointState(true); break;
       case 18: SetPointState(false); break;
       case 19: {
@@ -750,16 +750,46 @@ class Run {
     }
   }
 
-  void AddPlane() {
-    pointmass::TPlaszczyzna<T, D> plane;
-    plane.punkt = Vector<Vec>(in_);
-    plane.normalna = Vector<Vec>(in_);
-    plane.restytucja = Value<T>(in_);
-    plane.tarcie = Value<T>(in_);
-    FUZZ_TRACE("op %zu DodajPlaszczyzne(punkt %s, normalna %s, restytucja %a, tarcie %a)", op_,
-               Text(plane.punkt).c_str(), Text(plane.normalna).c_str(), double(plane.restytucja),
-               double(plane.tarcie));
-    if (Edit("DodajPlaszczyzne", [&] { set_.DodajPlaszczyzne(plane); })) Changed();
+  /// A collider of any shape, static or moving, added or put in place of one; or a point's
+  /// radius.
+  void AddCollider() {
+    const std::uint8_t b = in_.Byte();
+    if ((b >> 5) & 1) {
+      const std::size_t i = Index(in_, set_.LiczbaPunktow());
+      const T radius = Value<T>(in_);
+      FUZZ_TRACE("op %zu UstawPromien(%zu, %a)", op_, i, double(radius));
+      if (Edit("UstawPromien", [&] { set_.UstawPromien(i, radius); })) Changed();
+      return;
+    }
+    pointmass::TZderzacz<T, D> collider;
+    const Vec a = Vector<Vec>(in_), c = Vector<Vec>(in_);
+    const T r = Value<T>(in_);
+    switch (b & 3) {
+      case 0: collider.ksztalt = pointmass::TPlaszczyzna<T, D>{a, c}; break;
+      case 1: collider.ksztalt = pointmass::TKula<T, D>{a, r}; break;
+      case 2: collider.ksztalt = pointmass::TKapsula<T, D>{a, c, r}; break;
+      default: {
+        pointmass::TProstopadloscian<T, D> box{a, c};
+        // A rotation by an angle r in the first two axes (a reflection when bit 4 is set).
+        box.obrot.setIdentity();
+        box.obrot(0, 0) = box.obrot(1, 1) = std::cos(r);
+        box.obrot(1, 0) = std::sin(r);
+        box.obrot(0, 1) = ((b >> 4) & 1) ? std::sin(r) : -std::sin(r);
+        collider.ksztalt = box;
+      }
+    }
+    if ((b >> 2) & 1) collider.predkosc = Vector<Vec>(in_);
+    collider.restytucja = Value<T>(in_);
+    collider.tarcie = Value<T>(in_);
+    const bool replace = (b >> 3) & 1;
+    const std::size_t k = replace ? Index(in_, set_.Zderzacze().size()) : 0;
+    FUZZ_TRACE("op %zu %s(%zu; shape %d, a %s, c %s, r %a, predkosc %s, restytucja %a, tarcie %a)",
+               op_, replace ? "UstawZderzacz" : "DodajZderzacz", k, int(b & 3), Text(a).c_str(),
+               Text(c).c_str(), double(r), Text(collider.predkosc).c_str(),
+               double(collider.restytucja), double(collider.tarcie));
+    const bool ok = replace ? Edit("UstawZderzacz", [&] { set_.UstawZderzacz(k, collider); })
+                            : Edit("DodajZderzacz", [&] { set_.DodajZderzacz(collider); });
+    if (ok) Changed();
   }
 
   void SetPointState(bool position) {
@@ -774,6 +804,15 @@ class Run {
         set_.UstawPredkosc(i, value);
       }
     });
+    const auto pin = pins_.find(i);
+    if (i < set_.LiczbaPunktow() && pin != pins_.end()) {
+      // A pinned point: its velocity is its pin's, a path sets its position, a fixed pin moves.
+      if (!ok) return;
+      Changed();
+      if (!position || pin->second.path) Fail(op_, "a pinned point's velocity or path was set");
+      pin->second.at = value;
+      return;
+    }
     if (!ok) return;
     Changed();
     const Vec now = position ? set_.Polozenie(i) : set_.Predkosc(i);
@@ -1040,7 +1079,10 @@ class Run {
       default: {
         if (set_.SkrotStanu() != set_.SkrotStanu()) Fail(op_, "SkrotStanu is not a function");
         if (set_.LiczbaKontaktow() > n) Fail(op_, "LiczbaKontaktow exceeds the points");
-        if (set_.SkokiKontaktow().size() > n) Fail(op_, "SkokiKontaktow exceeds the points");
+        for (const pointmass::TKontakt<T, D>& k : set_.Kontakty())
+          if (k.punkt >= n || k.zderzacz >= set_.Zderzacze().size() ||
+              !(std::abs(k.normalna.norm() - T(1)) < T(1e-3)) || !(k.glebokosc >= T(0)))
+            Fail(op_, "a contact names no point or collider, or has no unit normal or depth");
         const T free = set_.MaksymalnyStabilnyKrokBezTlumienia();
         FUZZ_TRACE("  MaksymalnyStabilnyKrokBezTlumienia = %a", double(free));
         if (std::isnan(free) || free < T(0))

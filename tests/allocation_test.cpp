@@ -84,6 +84,42 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
   }
 }
 
+TYPED_TEST(AllocationTest, CollidersContactRecordsAndTheFrameLoopAllocateNothingOnceWarm) {
+  // Every shape, one moving, points with a radius, the record and the callback on, stepped by
+  // the fixed-step driver and drawn into a vertex buffer: after a second of warm-up (the record
+  // has grown to the most contacts a step sees) nothing allocates.
+  using T = TypeParam;
+  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
+    Set<T> set = BusyCube<T>(5);
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) set.UstawPromien(i, T(0.01));
+    set.DodajZderzacz({pointmass::TKula<T>{Vector<T>(T(0.3), T(0.1), T(0)), T(0.2)}});
+    set.DodajZderzacz({pointmass::TKapsula<T>{Vector<T>(T(-1), T(0.05), T(-0.3)),
+                                              Vector<T>(T(1), T(0.05), T(-0.3)), T(0.08)}});
+    pointmass::TZderzacz<T> lift{pointmass::TProstopadloscian<T>{
+        Vector<T>(T(-0.3), T(-0.05), T(0.3)), Vector<T>(T(0.2), T(0.1), T(0.2))}};
+    lift.predkosc = Vector<T>(T(0.1), T(0.05), T(0));
+    set.DodajZderzacz(lift);
+    std::size_t seen = 0;
+    set.UstawObslugeKontaktow(
+        [&seen](const std::vector<pointmass::TKontakt<T>>& contacts) { seen += contacts.size(); });
+    pointmass::TStalyKrok<T> loop(SafeStep(set), algorithm, 64);
+    Eigen::Matrix<float, 3, Eigen::Dynamic> buffer(3, Eigen::Index(set.LiczbaPunktow()));
+    Eigen::Map<Eigen::Matrix<float, 3, Eigen::Dynamic>> vertices(buffer.data(), 3, buffer.cols());
+    const T frame = T(2.5) * SafeStep(set);
+    for (int f = 0; f < 400; ++f) loop.Klatka(set, frame);
+    const long before = pointmass_test::AllocationCount().load();
+    const std::size_t seenBefore = seen;
+    for (int f = 0; f < 40; ++f) {
+      loop.Klatka(set, frame);
+      loop.Interpoluj(set, vertices);
+    }
+    EXPECT_EQ(pointmass_test::AllocationCount().load() - before, 0);
+    EXPECT_GT(seen, seenBefore);  // the contacts really ran
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+  }
+}
+
 TYPED_TEST(AllocationTest, ImplicitStepsWithTheMultigridAllocateOnlyInTheFirst) {
   // At a frame step the springs dominate the cube's system, so the V-cycle has coarse levels
   // (it takes fewer iterations than block Jacobi alone: it runs); its levels are built in the

@@ -122,11 +122,15 @@ void Put(std::string& out, const std::optional<TOpisChwytu<T, D>>& o) {
   Put(out, o->tlumienie);
 }
 template <typename T, int D>
-void Put(std::string& out, const std::vector<TSkokKontaktu<T, D>>& skoki) {
-  for (const TSkokKontaktu<T, D>& s : skoki) {
-    Put(out, s.indeks);
-    Put(out, s.skokPolozenia);
-    Put(out, s.skokPredkosci);
+void Put(std::string& out, const std::vector<TKontakt<T, D>>& kontakty) {
+  for (const TKontakt<T, D>& k : kontakty) {
+    Put(out, k.punkt);
+    Put(out, k.zderzacz);
+    Put(out, k.normalna);
+    Put(out, k.glebokosc);
+    Put(out, k.impuls);
+    Put(out, k.skokPolozenia);
+    Put(out, k.skokPredkosci);
   }
 }
 template <typename... X>
@@ -193,7 +197,7 @@ Set<T, D> BusySet() {
   });
   set.PrzypnijPunkt(0);
   set.PrzypnijPunkt(n - 1, [](T t) { return V(Vec<T, D>(0.4, 0.5, 0) + V::Constant(T(0.1) * t)); });
-  set.DodajPlaszczyzne(TPlaszczyzna<T, D>{Vec<T, D>(0, 0.4995, 0)});
+  set.DodajZderzacz({TPlaszczyzna<T, D>{Vec<T, D>(0, 0.4995, 0)}});
   set.UstawGranicePredkosci(T(0.5));  // some points are faster: Status() has something to say
   set.UstawZapisKontaktow(true);
   return set;
@@ -293,7 +297,19 @@ std::vector<Query<Set<T, D>>> ConstQueries() {
       {"LiczbaKontaktow", [](const S& s) { return Of(s.LiczbaKontaktow()); }},
       {"PunktyPrzypiete", [](const S& s) { return Of(s.PunktyPrzypiete()); }},
       {"PracaSilZewnetrznychKroku", [](const S& s) { return Of(s.PracaSilZewnetrznychKroku()); }},
-      {"SkokiKontaktow", [](const S& s) { return Of(s.SkokiKontaktow()); }},
+      {"Kontakty", [](const S& s) { return Of(s.Kontakty()); }},
+      {"Zderzacze",
+       [](const S& s) {
+         std::string out;
+         for (const TZderzacz<T, D>& z : s.Zderzacze()) {
+           const TOdleglosc<T, D> od = z.Odleglosc(TWektor<T, D>::Zero());
+           Put(out, od.odleglosc);
+           Put(out, od.normalna);
+           Put(out, z.predkosc);
+         }
+         return out;
+       }},
+      {"Promien(3)", [](const S& s) { return Of(s.Promien(3)); }},
       {"Sprezyna(every s)",
        [](const S& s) {
          std::string out;
@@ -493,8 +509,10 @@ TYPED_TEST(ConcurrencySteppingTest, TwoSetsSteppedAtOnceGiveTheBitsOfEachStepped
   Set<T> second = first;  // a copy has its own pool of as many threads, never a shared one
   ASSERT_EQ(second.LiczbaWatkow(), 2u);
   second.UstawGrawitacje(Vector<T>(T(0), T(-5), T(1)));
+  const std::vector<std::size_t> pinned = second.PunktyPrzypiete();
   for (std::size_t i = 0; i < second.LiczbaPunktow(); ++i)
-    second.UstawPredkosc(i, -first.Predkosc(i));
+    if (std::find(pinned.begin(), pinned.end(), i) == pinned.end())  // a pin sets its own
+      second.UstawPredkosc(i, -first.Predkosc(i));
   const T dt = SafeStep(first);
   std::size_t touches = 0;  // points on the floor, summed over the steps of `first` alone
   const auto run = [dt](Set<T>& set, Algorytm algorithm, std::size_t& contacts) {

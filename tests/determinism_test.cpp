@@ -63,7 +63,7 @@ TEST(Determinism, RerunsAreBitIdentical) {
   const auto run = [&u] {
     auto set = sceny::Kostka(u);
     set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
-    set.DodajPlaszczyzne(TPlaszczyzna<double>{Eigen::Vector3d(0, -0.6, 0)});
+    set.DodajZderzacz({TPlaszczyzna<double>{Eigen::Vector3d(0, -0.6, 0)}});
     set.ChwycPunkt(0, Eigen::Vector3d(1, 1, 1), 500, 20);
     for (Algorytm algorithm : WszystkieAlgorytmy)
       for (int i = 0; i < 300; ++i) set.Krok(1e-3, algorithm);
@@ -157,7 +157,7 @@ std::vector<std::pair<std::string, Set<double, 3>>> Scenes() {
       pointmass_test::ShuffledCopy(sceny::Kostka(floor.kostka), 4);
   Set<double, 3> mixed = shuffled.set;
   mixed.UstawOporLiniowy(0.01);
-  mixed.DodajPlaszczyzne(*floor.podloga);
+  mixed.DodajZderzacz(*floor.podloga);
   const std::size_t corner = shuffled.order[sceny::NaroznikGornyKostki(6)];
   mixed.ChwycPunkt(corner, mixed.Polozenie(corner), 300, 3);
   mixed.DodajKotwice(shuffled.order[3], 50, Eigen::Vector3d(0, 0.2, 0));
@@ -295,7 +295,7 @@ TYPED_TEST(ThreadTest, StateHashIsEqualForEqualSetsAndChangesWithOneBit) {
   const auto build = [&] {
     Set<T> set = sceny::Kostka(settings);
     set.UstawGrawitacje(Vec<T, 3>(0, T(-9.81), 0));
-    set.DodajPlaszczyzne(TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.55), 0)});
+    set.DodajZderzacz({TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.55), 0)}});
     return set;
   };
   for (Algorytm algorithm : WszystkieAlgorytmy) {
@@ -336,7 +336,7 @@ TYPED_TEST(ThreadTest, StateHashIsTheSameOnOneAndTwoThreads) {
   settings.liczbaNaKrawedz = 14;
   Set<T> scene = sceny::Kostka(settings);
   scene.UstawGrawitacje(Vec<T, 3>(0, T(-9.81), 0));
-  scene.DodajPlaszczyzne(TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.5002), 0)});
+  scene.DodajZderzacz({TPlaszczyzna<T>{Vec<T, 3>(0, T(-0.5002), 0)}});
   for (std::size_t i = 0; i < scene.LiczbaPunktow(); ++i)
     scene.UstawPredkosc(i, Vector<T>(scene.Polozenie(i).y(), T(-1), -scene.Polozenie(i).x()));
   for (Algorytm algorithm : WszystkieAlgorytmy) {

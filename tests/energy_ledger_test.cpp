@@ -77,6 +77,7 @@ TEST(EnergyLedger, DampedOscillatorDissipationMatchesClosedForm) {
 /// whose target moves every step, with optional extras.
 struct Extras {
   bool floor = false, movingPin = false, fixedPin = false, kick = false, damped = true;
+  bool colliders = false;  ///< Points of 2 cm radius; a sphere, and a box rising into the cube.
 };
 
 template <typename T>
@@ -95,6 +96,15 @@ double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out =
     set.PrzypnijPunkt(
         0, [](T t) { return Vector<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
   if (x.fixedPin) set.PrzypnijPunkt(1);
+  if (x.colliders) {
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) set.UstawPromien(i, T(0.02));
+    set.DodajZderzacz({pointmass::TKula<T, 3>{Vector<T>(T(0.45), T(0.2), T(0.45)), T(0.2)}});
+    pointmass::TZderzacz<T, 3> lift{pointmass::TProstopadloscian<T, 3>{
+        Vector<T>(T(-0.5), T(0.05), T(0)), Vector<T>(T(0.3), T(0.1), T(0.3))}};
+    lift.predkosc = Vector<T>(T(0), T(0.2), T(0));
+    lift.restytucja = T(0.5);
+    set.DodajZderzacz(lift);
+  }
   TBilansEnergii<T, 3> ledger(set);
   double worst = 0;
   const int steps = int(std::lround(1.0 / dt));
@@ -141,6 +151,17 @@ TEST(EnergyLedger, ContactsCloseAtFirstOrderOrBetter) {
   x.floor = true;
   for (Algorytm a : {Algorytm::EulerCromer, Algorytm::VelocityVerlet})
     ExpectClosesAtOrder(a, x, 0.8, a == Algorytm::EulerCromer ? 0.5 : 5e-3);
+}
+
+TEST(EnergyLedger, CollidersCloseAtFirstOrderOrBetter) {
+  // Points with a radius on the floor, a sphere and a rising box, each contact a record: a point
+  // touching two colliders adds up both jumps.
+  Extras x;
+  x.floor = true;
+  x.colliders = true;
+  // Measured at dt = 0.25 ms: 1.24 J (Euler-Cromer), 0.012 J (velocity Verlet) of E0 = 7 J.
+  for (Algorytm a : {Algorytm::EulerCromer, Algorytm::VelocityVerlet})
+    ExpectClosesAtOrder(a, x, 0.8, a == Algorytm::EulerCromer ? 2.0 : 0.02);
 }
 
 TEST(EnergyLedger, ContactDissipationIsPositiveAndBooked) {

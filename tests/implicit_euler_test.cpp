@@ -229,8 +229,8 @@ Set<double> TwinCube(bool loader, bool shuffled, bool network = false) {
     set.DodajSprezyne(a, b, 0.01 * u.sztywnosc, 0.0);
   }
   set.UstawGrawitacje(Vector<double>(0, -9.81, 0));
-  set.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{
-      Vector<double>(0, r.row(1).minCoeff() + 0.01, 0), Vector<double>(0, 1, 0)});
+  set.DodajZderzacz({pointmass::TPlaszczyzna<double>{
+      Vector<double>(0, r.row(1).minCoeff() + 0.01, 0), Vector<double>(0, 1, 0)}});
   set.PrzypnijPunkt(order[n - 1]);
   set.DodajKotwice(order[n / 2], 500, set.Polozenie(order[n / 2]) + Vector<double>(0.05, 0, 0));
   return set;
@@ -378,7 +378,7 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     Set<double> line = pointmass::sceny::Lina(rope);
     line.UstawGrawitacje(Vector<double>(0, -9.81, 0));
     line.OdepnijPunkt(0);
-    line.DodajPlaszczyzne(pointmass::TPlaszczyzna<double>{});
+    line.DodajZderzacz({pointmass::TPlaszczyzna<double>{}});
     line = ExpectNoEnergyGained(line, 300);
     EXPECT_LT(line.EnergiaKinetyczna(), 1e-4 * 9.81 * rope.masaCalkowita) << "rope not at rest";
     EXPECT_LT(line.Polozenia().row(1).maxCoeff(), 1e-9) << "the rope does not lie on the floor";

@@ -32,4 +32,33 @@ TYPED_TEST(PinTest, PinnedPointsHoldOrFollowTheirPath) {
   EXPECT_LT(set.Polozenie(0)(1), fixed(1));  // free again: it falls
 }
 
+TYPED_TEST(PinTest, MovingAPinnedPointMovesItsPinAndTheStepTakesItThere) {
+  // A kinematic target set each frame: the point is not teleported, the next step takes it to the
+  // target with the velocity that does it, (target - r) / dt, which the springs' dashpots see.
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(NazwaAlgorytmu(algorithm));
+    auto set = this->FallingPair();
+    set.DodajSprezyne(0, 1, T(20), T(0.5));
+    set.PrzypnijPunkt(0);
+    const V start = set.Polozenie(0), target = start + Vec<T, TestFixture::D>(0.02, -0.01, 0.03);
+    set.UstawPolozenie(0, target);
+    EXPECT_EQ(set.Polozenie(0), start);  // until the step
+    set.Krok(this->dt, algorithm);
+    EXPECT_EQ(set.Polozenie(0), target);
+    EXPECT_LE((set.Predkosc(0) - (target - start) / this->dt).norm(),
+              this->Tolerance(start, 8) / this->dt);
+    set.Krok(this->dt, algorithm);
+    EXPECT_EQ(set.Polozenie(0), target);  // held there
+    EXPECT_EQ(set.Predkosc(0), V::Zero());
+    // A pin's velocity is its own, and a path sets its point's position: both are named.
+    EXPECT_REJECTED(set.UstawPredkosc(0, V::Ones()), "UstawPredkosc", "indeks = 0", "is pinned");
+    set.PrzypnijPunkt(1, [target](T) { return target; });
+    EXPECT_REJECTED(set.UstawPolozenie(1, V::Zero()), "UstawPolozenie", "indeks = 1",
+                    "follows a path");
+    EXPECT_EQ(set.Polozenie(1), target);
+  }
+}
+
 }  // namespace pins_test

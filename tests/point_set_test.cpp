@@ -462,9 +462,9 @@ TEST(Building, PinsAndEditsOfPointsAsideAreThoseOfTheSameCallsAfterTheyWereMerge
     TZbiorPunktowMaterialnych<double, 3> set;
     set.UstawGrawitacje(Eigen::Vector3d(0, -9.81, 0));
     const auto edit = [&set](std::size_t q) {
-      if (q / n == n - 1) set.PrzypnijPunkt(q);
       if (q % 3 == 0) set.UstawPredkosc(q, Eigen::Vector3d(0.1, 0, 0.01 * double(q)));
       if (q == 5) set.UstawPolozenie(q, Eigen::Vector3d(0.5, 0.02, 0.01));
+      if (q / n == n - 1) set.PrzypnijPunkt(q);  // after: a pin sets its point's velocity
       if (q == n * n - 2) set.OdepnijPunkt(q);
     };
     for (std::size_t q = 0; q < n * n; ++q) {

@@ -216,9 +216,11 @@ TEST(Scenes, CubeRejectsEachBadSettingOnceByName) {
                           u.tlumienieChwytu = kNan;
                         })),
                         "sceny::KostkaNadPodloga: tlumienieChwytu = nan");
-  EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(
-                            OverFloor([](F& u) { u.podloga->normalna = Eigen::Vector3d::Zero(); })),
-                        "sceny::KostkaNadPodloga: podloga: |normalna| = 0");
+  EXPECT_BUILD_REJECTED(
+      sceny::KostkaNadPodloga(OverFloor([](F& u) {
+        u.podloga->ksztalt = TPlaszczyzna<double>{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+      })),
+      "sceny::KostkaNadPodloga: podloga: |normalna| = 0");
   EXPECT_BUILD_REJECTED(sceny::KostkaNadPodloga(OverFloor([](F& u) { u.podloga->restytucja = 2; })),
                         "sceny::KostkaNadPodloga: podloga: restytucja = 2");
   const U cube;

@@ -52,7 +52,16 @@ class SnapshotTest : public pointmass_test::SetTest<C> {
     set.PrzypnijPunkt(
         4, [](Real t) { return Vec<Real, Dim>(std::sin(Real(3) * t), Real(6), Real(0.5) * t); });
     set.PrzypnijPunkt(3);
-    set.DodajPlaszczyzne(TPlaszczyzna<Real, Dim>{});
+    set.DodajZderzacz({TPlaszczyzna<Real, Dim>{}});
+    TZderzacz<Real, Dim> ball{TKula<Real, Dim>{Vec<Real, Dim>(0.5, 4, 0), Real(1.5)}};
+    ball.predkosc = Vec<Real, Dim>(0.25, -1, 0);
+    set.DodajZderzacz(ball);
+    TProstopadloscian<Real, Dim> box{Vec<Real, Dim>(-2, 5, 1), Vec<Real, Dim>(1, 2, 0.5)};
+    box.obrot.col(0).swap(box.obrot.col(1));
+    box.obrot.col(0) *= Real(-1);
+    set.DodajZderzacz({box});
+    set.DodajZderzacz({TKapsula<Real, Dim>{Vec<Real, Dim>(1, 3, 0), Vec<Real, Dim>(3, 4, 1)}});
+    set.UstawPromien(2, Real(0.3));
     return set;
   }
 
@@ -63,6 +72,18 @@ class SnapshotTest : public pointmass_test::SetTest<C> {
     EXPECT_EQ(a.Predkosci(), b.Predkosci());
     EXPECT_EQ(a.NumerKroku(), b.NumerKroku());
     EXPECT_EQ(a.Czas(), b.Czas());
+    ASSERT_EQ(a.Zderzacze().size(), b.Zderzacze().size());
+    const auto probe = Vec<Real, Dim>(0.3, 2, -0.4);
+    for (std::size_t k = 0; k < a.Zderzacze().size(); ++k) {
+      EXPECT_EQ(a.Zderzacze()[k].ksztalt.index(), b.Zderzacze()[k].ksztalt.index());
+      EXPECT_EQ(a.Zderzacze()[k].Odleglosc(probe).odleglosc,
+                b.Zderzacze()[k].Odleglosc(probe).odleglosc);
+      EXPECT_EQ(a.Zderzacze()[k].Odleglosc(probe).normalna,
+                b.Zderzacze()[k].Odleglosc(probe).normalna);
+      EXPECT_EQ(a.Zderzacze()[k].predkosc, b.Zderzacze()[k].predkosc);
+      EXPECT_EQ(a.Zderzacze()[k].tarcie, b.Zderzacze()[k].tarcie);
+    }
+    for (std::size_t i = 0; i < a.LiczbaPunktow(); ++i) EXPECT_EQ(a.Promien(i), b.Promien(i));
   }
 };
 TYPED_TEST_SUITE(SnapshotTest, pointmass_test::AllConfigs);
@@ -143,8 +164,8 @@ TYPED_TEST(SnapshotTest, AWrongVersionTypeOrCraftedValueIsNamed) {
   const Bytes saved = set.ZapiszStan();
   const std::uint64_t hash = set.SkrotStanu();
   Bytes version = saved;
-  version[4] = 2;
-  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 2", "reads version 3");
+  version[4] = 3;
+  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 4");
   pointmass_test::Set<T, TestFixture::Dim == 3 ? 2 : 3> otherDimension;
   EXPECT_REJECTED(otherDimension.PrzywrocStan(saved), "-D");
   // The first mass, after the scalars and the mass row's length: made negative, checksum redone.

@@ -111,7 +111,7 @@ TYPED_TEST(ValidationTest, ExtremeButFiniteValuesAreCaughtOrWorked) {
     plane.normalna = V::Zero();
     plane.normalna(1) = scale;
     plane.punkt(1) = T(-5);
-    set.DodajPlaszczyzne(plane);
+    set.DodajZderzacz({plane});
     set.Krok(T(0.01), Algorytm::VelocityVerlet);
     EXPECT_TRUE(set.Diagnoza().stanSkonczony) << scale;
   }
@@ -175,10 +175,43 @@ TYPED_TEST(ValidationTest, ForcesAndConstraintsRejectBadValues) {
                                    {"UstawPredkosc"});
   TPlaszczyzna<T, TestFixture::D> flat;
   flat.normalna = V::Zero();
-  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPlaszczyzne(flat); }, {"normalna"});
-  TPlaszczyzna<T, TestFixture::D> bouncy;
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz({flat}); }, {"normalna"});
+  TZderzacz<T, TestFixture::D> bouncy;
   bouncy.restytucja = T(1.5);
-  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajPlaszczyzne(bouncy); }, {"restytucja = 1.5"});
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz(bouncy); }, {"restytucja = 1.5"});
+  TZderzacz<T, TestFixture::D> moving;
+  moving.predkosc(0) = infinity;
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz(moving); }, {"predkosc"});
+  this->ExpectRejectedAndUnchanged(
+      [&](S& s) {
+        s.DodajZderzacz({TKula<T, TestFixture::D>{V::Zero(), T(-1)}});
+      },
+      {"DodajZderzacz", "promien = -1"});
+  this->ExpectRejectedAndUnchanged(
+      [&](S& s) { s.DodajZderzacz({TKapsula<T, TestFixture::D>{V::Constant(qnan)}}); }, {"a = "});
+  TProstopadloscian<T, TestFixture::D> sheared, mirrored;
+  sheared.obrot(0, 1) = T(0.5);
+  mirrored.obrot(0, 0) = T(-1);
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz({sheared}); },
+                                   {"obrot", "must be at most 1e-4"});
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz({mirrored}); },
+                                   {"obrot.determinant() = -1"});
+  mirrored.polowy(0) = T(-0.1);
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.DodajZderzacz({mirrored}); }, {"polowy"});
+  // Replacing: a collider that exists, with a valid one.
+  this->ExpectRejectedAndUnchanged(
+      [&](S& s) { s.UstawZderzacz(0, TZderzacz<T, TestFixture::D>{}); },
+      {"UstawZderzacz", "indeks = 0"});
+  S withCollider = this->Sample();
+  withCollider.DodajZderzacz({TKula<T, TestFixture::D>{V::Zero(), T(0.25)}});
+  EXPECT_REJECTED(withCollider.UstawZderzacz(0, bouncy), "UstawZderzacz", "restytucja = 1.5");
+  using Sphere = TKula<T, TestFixture::D>;
+  EXPECT_EQ(std::get<Sphere>(withCollider.Zderzacze()[0].ksztalt).promien, T(0.25));
+  EXPECT_EQ(withCollider.Zderzacze()[0].restytucja, T(0.3));
+  this->ExpectRejectedAndUnchanged([](S& s) { s.UstawPromien(0, T(-0.5)); },
+                                   {"UstawPromien", "promien = -0.5"});
+  this->ExpectRejectedAndUnchanged([&](S& s) { s.UstawPromien(0, qnan); }, {"promien", "finite"});
+  this->ExpectRejectedAndUnchanged([](S& s) { s.UstawPromien(7, T(1)); }, {"indeks = 7"});
 }
 
 TYPED_TEST(ValidationTest, PointMassRejectsBadInputAndKeepsItsState) {

@@ -40,9 +40,9 @@ std::string Number(double value) {
 }
 
 // The floor y = 0 of every scene (when it has one), with its restitution and friction.
-std::optional<pointmass::TPlaszczyzna<double, 3>> Floor(bool wanted) {
+std::optional<pointmass::TZderzacz<double, 3>> Floor(bool wanted) {
   if (!wanted) return std::nullopt;
-  pointmass::TPlaszczyzna<double, 3> floor;  // y = 0, normal +y
+  pointmass::TZderzacz<double, 3> floor;  // the plane y = 0, normal +y
   floor.restytucja = 0.3;
   floor.tarcie = 0.6;
   return floor;
@@ -286,7 +286,7 @@ void Simulation::Build() {
   }
   if (s.scene != SceneKind::Cube) {
     if (s.gravity) set_.UstawGrawitacje(Vec(0, -kGravity, 0));
-    if (const auto floor = Floor(s.floor)) set_.DodajPlaszczyzne(*floor);
+    if (const auto floor = Floor(s.floor)) set_.DodajZderzacz(*floor);
   }
 }
 

@@ -117,7 +117,7 @@ class TBilansEnergii {
 
   /// Starts the ledger at the current state of zbior: E0 = K + U, every other term zero. Turns on
   /// the set's record of contact jumps (UstawZapisKontaktow), which costs a step nothing more
-  /// unless a point touches a plane.
+  /// unless a point touches a collider.
   explicit TBilansEnergii(Zbior& zbior) {
     zbior.UstawZapisKontaktow(true);
     Rozpocznij(zbior);
@@ -236,22 +236,26 @@ class TBilansEnergii {
     return strata / Suma(2);
   }
 
-  /// -(dK + dU) of the contact jumps of the last step, over the free points [J].
+  /// -(dK + dU) of the contact jumps of the last step, over the free points [J]. A point that
+  /// touched several colliders has a record for each: their jumps add up.
   Suma EnergiaZabranaPrzezKontakty(const Zbior& zbior) {
-    const auto& skoki = zbior.SkokiKontaktow();
-    if (skoki.empty()) return Suma(0);
+    const auto& kontakty = zbior.Kontakty();
+    if (kontakty.empty()) return Suma(0);
     const Macierz& v = zbior.Predkosci();
     przed_ = zbior.Polozenia();
+    predkoscPrzed_ = v;
     dotknal_.assign(zbior.LiczbaPunktow(), 0);
-    Suma zmiana = Suma(0);
-    for (const TSkokKontaktu<T, D>& s : skoki) {
-      const Eigen::Index i = Eigen::Index(s.indeks);
-      dotknal_[s.indeks] = 1;
-      przed_.col(i) -= s.skokPolozenia;
-      const Wektor vPrzed = v.col(i) - s.skokPredkosci;
-      zmiana += Suma(zbior.Masa(s.indeks)) *
-                (Suma(v.col(i).squaredNorm()) - Suma(vPrzed.squaredNorm())) / Suma(2);
+    for (const TKontakt<T, D>& k : kontakty) {
+      dotknal_[k.punkt] = 1;
+      przed_.col(Eigen::Index(k.punkt)) -= k.skokPolozenia;
+      predkoscPrzed_.col(Eigen::Index(k.punkt)) -= k.skokPredkosci;
     }
+    Suma zmiana = Suma(0);
+    for (Eigen::Index i = 0; i < v.cols(); ++i)
+      if (dotknal_[std::size_t(i)])
+        zmiana += Suma(zbior.Masa(std::size_t(i))) *
+                  (Suma(v.col(i).squaredNorm()) - Suma(predkoscPrzed_.col(i).squaredNorm())) /
+                  Suma(2);
     const TWyborPunktow dotkniete{dotknal_.data(), false};
     const TChwila<T, D> po{zbior.Polozenia(), v, zbior.Czas(), zbior.Masy()};
     const TChwila<T, D> przed{przed_, v, zbior.Czas(), zbior.Masy()};
@@ -321,7 +325,7 @@ class TBilansEnergii {
   Suma rozproszonaKontaktami_ = Suma(0), pracaZewnetrzna_ = Suma(0);
   Suma rozproszonaNumerycznie_ = Suma(0);
   Suma pracaKinematyczna_ = Suma(0), pracaZmian_ = Suma(0);
-  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_, kv_;
+  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_, predkoscPrzed_, kv_;
   T czas_ = T(0);
   std::size_t numerKroku_ = 0, liczbaPunktow_ = 0;
   std::vector<unsigned char> przypiety_, dotknal_;

@@ -96,6 +96,17 @@ class TPrzypiecia {
     lista_.push_back({i, std::move(sciezka), polozenie});
     przypiety_[i] = 1;
   }
+  /// Whether pinned point i follows a path (false for a fixed pin).
+  bool NaSciezce(std::size_t i) const {
+    for (const Przypiecie& p : lista_)
+      if (p.indeks == i) return bool(p.sciezka);
+    return false;
+  }
+  /// Moves the fixed pin of point i to `polozenie` (i pinned, on no path).
+  void PrzesunPrzypiecie(std::size_t i, const Wektor& polozenie) {
+    for (Przypiecie& p : lista_)
+      if (p.indeks == i) p.polozenie = polozenie;
+  }
   void Odepnij(std::size_t i) {
     std::size_t zostaje = 0;
     for (Przypiecie& p : lista_)

@@ -5,6 +5,7 @@
 /// forces the registered ones (forces/forces.hpp), its step the one of steppers.hpp, evaluated by
 /// its sweep (detail/sweep.hpp); docs/architecture.md follows one step through the layers.
 
+#include <algorithm>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -14,9 +15,9 @@
 #include <vector>
 
 #include "algorithm.hpp"
+#include "colliders/collider.hpp"
 #include "forces/forces.hpp"
 #include "pins.hpp"
-#include "plane_contact.hpp"
 #include "set_state.hpp"
 #include "steppers.hpp"
 #include "types.hpp"
@@ -31,7 +32,8 @@ namespace pointmass {
 ///
 /// Forces: those of forces/forces.hpp (gravity, drag, anchors, damped springs, the grab spring of
 /// the article's mouse, a user force), plus one-step external forces. Pinned points follow a fixed
-/// position or a path (pins.hpp). Planes resolve contact with restitution and friction.
+/// position or a path (pins.hpp). Colliders (colliders/collider.hpp: planes, spheres, capsules,
+/// boxes, static or moving) resolve contact with restitution and friction.
 ///
 /// Instants. After every WykonajRuch(), positions, velocities and time belong to one instant for
 /// all four algorithms, so energies and momenta are always of one instant.
@@ -42,16 +44,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::nieskonczonyPrzygotowany_, Stan::ponadGranicaPrzygotowany_, Stan::granicaPredkosci_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
   using Stan::ostatniAlgorytm_, Stan::silaAktualna_, Stan::historiaVerleta_, Stan::przygotowany_;
-  using Stan::P, Stan::punkty_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_,
-      Stan::plaszczyzny_;
-  using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::skokiKontaktow_;
+  using Stan::P, Stan::punkty_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::zderzacze_,
+      Stan::promienie_;
+  using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::kontakty_,
+      Stan::obslugaKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::przyrostAktualny_, Stan::ustawieniaNiejawne_, Stan::niejawny_;
   using Stan::raportPrzygotowany_, Stan::niejawnyKontakt_;
   using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_, Stan::status_;
 
  public:
-  using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika;
+  using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika,
+      typename Stan::ObslugaKontaktow;
   using Sciezka = typename TPrzypiecia<T, D>::Sciezka;
   using Stan::LiczbaPunktow, Stan::LiczbaSprezyn, Stan::Sila, Stan::OpisChwytu;
   /// Returned by DodajPunkt and DodajSprezyne when the call was rejected (only possible when a
@@ -181,25 +185,76 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     if (p) p->odwrotnaMasa(Eigen::Index(indeks)) = T(1) / p->masa(Eigen::Index(indeks));
     Zmieniono();
   }
-  /// Adds a contact plane (see plane_contact.hpp); its normal is normalised here.
-  void DodajPlaszczyzne(const TPlaszczyzna<T, D>& plaszczyzna) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajPlaszczyzne";
-    if (!Wolny(gdzie) || !plaszczyzna.Sprawdz(gdzie)) return;
-    plaszczyzny_.push_back(plaszczyzna);
-    plaszczyzny_.back().normalna /= plaszczyzna.normalna.stableNorm();
+  /// Adds a collider (colliders/collider.hpp), e.g. DodajZderzacz({TKula<double>{srodek, 0.5}});
+  /// a plane's normal is normalised here. Returns its index (Zderzacze()).
+  std::size_t DodajZderzacz(const TZderzacz<T, D>& zderzacz) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajZderzacz";
+    if (!Wolny(gdzie) || !zderzacz.Sprawdz(gdzie)) return NiepoprawnyIndeks;
+    zderzacze_.push_back(zderzacz.Znormalizowany());
+    przygotowany_ = false;
+    return zderzacze_.size() - 1;
+  }
+  /// Replaces collider indeks: a game moves a kinematic one (its shape, velocity or surface)
+  /// between steps. The points it now overlaps are pushed out at the next step.
+  void UstawZderzacz(std::size_t indeks, const TZderzacz<T, D>& zderzacz) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzacz";
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, zderzacze_.size()) ||
+        !zderzacz.Sprawdz(gdzie))
+      return;
+    zderzacze_[indeks] = zderzacz.Znormalizowany();
+    przygotowany_ = false;
+  }
+  /// Calls obsluga(Kontakty()) after each committed step that had contacts (which it records,
+  /// as UstawZapisKontaktow(true) does): a game's sounds, damage, particles. During the call the
+  /// set can be read, not changed; a throw leaves the step committed and reaches the caller of
+  /// WykonajRuch. An empty function removes it.
+  void UstawObslugeKontaktow(ObslugaKontaktow obsluga) {
+    if (Wolny("TZbiorPunktowMaterialnych::UstawObslugeKontaktow"))
+      obslugaKontaktow_ = std::move(obsluga);
+  }
+  /// Gives point indeks a radius [m] >= 0 for contact: its sphere, not its centre, touches the
+  /// colliders. 0 by default.
+  void UstawPromien(std::size_t indeks, T promien) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPromien";
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+        !detail::WymagajSkonczonej(gdzie, "promien", promien) ||
+        !detail::WymagajNieujemnej(gdzie, "promien", promien))
+      return;
+    if (promienie_.size() <= indeks) promienie_.resize(LiczbaPunktow(), T(0));
+    promienie_[indeks] = promien;
     przygotowany_ = false;
   }
   /// Teleports point indeks to polozenie [m]; Verlet restarts from (r, v) at the next step. A
   /// force the set keeps (the velocity Verlets' F(t)) is brought up to date at the cost of the
   /// point's own forces and springs, so the next step still evaluates the forces once.
+  /// A point pinned where it is (PrzypnijPunkt(i)) is not teleported: its pin moves to polozenie,
+  /// and the next step takes the point there with the velocity that does it, (r' - r) / dt, as a
+  /// kinematic target a game sets each frame. A point on a path is rejected: its path moves it.
   void UstawPolozenie(std::size_t indeks, const Wektor& polozenie) {
-    Edytuj("TZbiorPunktowMaterialnych::UstawPolozenie", "polozenie", indeks, polozenie,
-           &Punkty::polozenie);
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPolozenie";
+    if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
+      if (!Wolny(gdzie) || !detail::WymagajSkonczonej(gdzie, "polozenie", polozenie)) return;
+      if (przypiecia_.NaSciezce(indeks)) {
+        detail::Odrzucono(gdzie, "indeks", indeks,
+                          "follows a path, which sets its position (unpin it first)");
+        return;
+      }
+      przypiecia_.PrzesunPrzypiecie(indeks, polozenie);
+      przygotowany_ = false;
+      return;
+    }
+    Edytuj(gdzie, "polozenie", indeks, polozenie, &Punkty::polozenie);
   }
   /// Sets the velocity [m/s] of point indeks at the current instant (the kept force as above).
+  /// Rejected for a pinned point: its pin sets its velocity.
   void UstawPredkosc(std::size_t indeks, const Wektor& predkosc) {
-    Edytuj("TZbiorPunktowMaterialnych::UstawPredkosc", "predkosc", indeks, predkosc,
-           &Punkty::predkosc);
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPredkosc";
+    if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
+      detail::Odrzucono(gdzie, "indeks", indeks,
+                        "is pinned: its pin sets its velocity (unpin it first)");
+      return;
+    }
+    Edytuj(gdzie, "predkosc", indeks, predkosc, &Punkty::predkosc);
   }
   /// Sets every position [m] at once, a column a point (the next step evaluates F afresh).
   void UstawPolozenia(const Macierz& polozenia) {
@@ -417,7 +472,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       z.raportPrzygotowany_ = z.niejawny_.Rozwiaz(
           z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(),
           z.Teraz(), z.P().odwrotnaMasa, SilaKroku(), z.P().nastepnaPredkosc,
-          z.P().przyrostPredkosci, z.plaszczyzny_, dt, z.ustawieniaNiejawne_);
+          z.P().przyrostPredkosci, z.zderzacze_, z.promienie_, dt, z.ustawieniaNiejawne_);
       Przesun(dt);
       for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
         const TChwila<T, D> potem{z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.czas_ + dt,
@@ -451,17 +506,42 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
                                   vN);
       }
     }
-    void Kontakty() {
-      z.liczbaKontaktow_ = RozwiazKontakty(
-          z.plaszczyzny_, z.przypiecia_.Maska(), z.P().nastepnePolozenie, z.P().nastepnaPredkosc,
-          z.P().kontakt, z.zapisKontaktow_ ? &z.skokiKontaktow_ : nullptr);
-      if (z.niejawnyKontakt_) {
-        z.niejawnyKontakt_ = false;
-        z.liczbaKontaktow_ +=
-            z.niejawny_.Kontakty(z.plaszczyzny_, z.P().masa, z.P().nastepnaPredkosc, z.P().kontakt);
-      }
+    void Kontakty(T dt) {
+      std::vector<TKontakt<T, D>>* zapis =
+          z.zapisKontaktow_ || z.obslugaKontaktow_ ? &z.kontakty_ : nullptr;
+      z.liczbaKontaktow_ =
+          RozwiazKontakty(z.zderzacze_, z.promienie_, z.przypiecia_.Maska(), z.P().masa, dt,
+                          z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().kontakt, zapis);
+      if (!z.niejawnyKontakt_) return;
+      z.niejawnyKontakt_ = false;
+      const std::size_t przedNiejawnymi = zapis ? zapis->size() : 0;
+      z.liczbaKontaktow_ += z.niejawny_.Kontakty(z.zderzacze_, z.P().masa, z.P().nastepnaPredkosc,
+                                                 z.P().kontakt, zapis);
+      if (zapis) ScalKontakty(*zapis, przedNiejawnymi);
     }
   };
+
+  /// Orders the records by point and collider and adds up the two of one pair (the push-out's
+  /// and implicit Euler's, appended from `od`) into one. std::sort allocates nothing.
+  static void ScalKontakty(std::vector<TKontakt<T, D>>& zapis, std::size_t od) {
+    if (od == 0 || od == zapis.size()) return;
+    std::sort(zapis.begin(), zapis.end(), [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
+      return x.punkt != y.punkt ? x.punkt < y.punkt : x.zderzacz < y.zderzacz;
+    });
+    std::size_t zostaje = 0;
+    for (std::size_t k = 0; k < zapis.size(); ++k) {
+      TKontakt<T, D>& ostatni = zapis[zostaje - (zostaje > 0)];
+      if (zostaje > 0 && ostatni.punkt == zapis[k].punkt && ostatni.zderzacz == zapis[k].zderzacz) {
+        ostatni.impuls += zapis[k].impuls;
+        ostatni.skokPolozenia += zapis[k].skokPolozenia;
+        ostatni.skokPredkosci += zapis[k].skokPredkosci;
+        ostatni.glebokosc = (std::max)(ostatni.glebokosc, zapis[k].glebokosc);
+      } else {
+        zapis[zostaje++] = zapis[k];
+      }
+    }
+    zapis.resize(zostaje);
+  }
 
   /// a = F / m as an unevaluated expression, fused into the formula's loop.
   auto Przyspieszenie(const Macierz& sila) const {
@@ -695,6 +775,8 @@ void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
   krokPoprzedni_ = przygotowanyKrok_;
   ostatniAlgorytm_ = przygotowanyAlgorytm_;
   czas_ += przygotowanyKrok_;
+  for (TZderzacz<T, D>& zderzacz : zderzacze_)
+    if (!zderzacz.predkosc.isZero(0)) zderzacz.Przesun(zderzacz.predkosc * przygotowanyKrok_);
   ++numerKroku_;
   przygotowany_ = false;
   Zanotuj(nieskonczonyPrzygotowany_, status_.krokNieskonczony, status_.punktNieskonczony);
@@ -704,6 +786,11 @@ void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
     status_.residuumNiejawne = raportPrzygotowany_.residuum;
     if (!raportPrzygotowany_.zbiezny && status_.krokNiezbiezny == 0)
       status_.krokNiezbiezny = numerKroku_;
+  }
+  if (obslugaKontaktow_ && !kontakty_.empty()) {
+    wKroku_.tak = true;
+    const Odblokuj odblokuj{wKroku_.tak};
+    obslugaKontaktow_(kontakty_);
   }
 }
 

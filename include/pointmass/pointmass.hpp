@@ -5,14 +5,15 @@
 /// Include this header; it includes every concept. docs/architecture.md draws the layers.
 
 #include "algorithm.hpp"             // Algorytm: Euler, EulerCromer, Verlet, VelocityVerlet, ...
+#include "colliders/collider.hpp"    // planes, spheres, capsules, boxes: static or moving
 #include "energy_ledger.hpp"         // TBilansEnergii: K + U + dissipated - work = E0
 #include "error.hpp"                 // rejected calls: exceptions or a handler
+#include "fixed_step.hpp"            // TStalyKrok: the frame loop, fixed steps and interpolation
 #include "forces/forces.hpp"         // the forces, one type each, and their registry
 #include "implicit_euler.hpp"        // NiejawnyEuler's settings and report
 #include "instances.hpp"             // opt-in: each set configuration compiled once
 #include "integrators.hpp"           // the stepping formulas, once
 #include "pins.hpp"                  // kinematic points
-#include "plane_contact.hpp"         // floors and walls
 #include "point_mass.hpp"            // TPunktMaterialny: one point, caller's force
 #include "point_set.hpp"             // TZbiorPunktowMaterialnych: a set joined by springs
 #include "scenes.hpp"                // oscillator, jelly cube, rope, cloth, scenarios

@@ -12,8 +12,8 @@
 #include <sstream>
 #include <string>
 
+#include "colliders/collider.hpp"
 #include "forces/spring.hpp"
-#include "plane_contact.hpp"
 #include "point_set.hpp"
 
 namespace pointmass::detail {
@@ -385,9 +385,9 @@ inline std::size_t NaroznikGornyKostki(std::size_t n) {
 template <typename T>
 struct TUstawieniaKostkiNadPodloga {
   TUstawieniaKostki<T> kostka;  ///< The cube; put its centre above the floor.
-  TWektor<T, 3> grawitacja = TWektor<T, 3>(T(0), T(-9.81), T(0));    ///< g [m/s^2], finite.
-  T oporLiniowy = T(0);                                              ///< Air drag gamma [N s/m].
-  std::optional<TPlaszczyzna<T, 3>> podloga = TPlaszczyzna<T, 3>{};  ///< The floor; none: nullopt.
+  TWektor<T, 3> grawitacja = TWektor<T, 3>(T(0), T(-9.81), T(0));  ///< g [m/s^2], finite.
+  T oporLiniowy = T(0);                                            ///< Air drag gamma [N s/m].
+  std::optional<TZderzacz<T, 3>> podloga = TZderzacz<T, 3>{};  ///< The floor y = 0; none: nullopt.
   /// The mouse's grab spring on the top corner, its target at the corner: k [N/m], c [N s/m],
   /// each >= 0; k = 0: nothing is grabbed.
   T sztywnoscChwytu = T(0), tlumienieChwytu = T(0);
@@ -414,7 +414,7 @@ TZbiorPunktowMaterialnych<T, 3> KostkaNadPodloga(const TUstawieniaKostkiNadPodlo
   Zbior zbior = Kostka(u.kostka);
   zbior.UstawGrawitacje(u.grawitacja);
   zbior.UstawOporLiniowy(u.oporLiniowy);
-  if (u.podloga) zbior.DodajPlaszczyzne(*u.podloga);
+  if (u.podloga) zbior.DodajZderzacz(*u.podloga);
   if (u.sztywnoscChwytu > T(0) && zbior.LiczbaPunktow() > 0) {
     const std::size_t naroznik = NaroznikGornyKostki(u.kostka.liczbaNaKrawedz);
     zbior.ChwycPunkt(naroznik, zbior.Polozenie(naroznik), u.sztywnoscChwytu, u.tlumienieChwytu);

@@ -8,16 +8,17 @@
 
 #include <atomic>
 #include <cstddef>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "algorithm.hpp"
+#include "colliders/collider.hpp"
 #include "forces/forces.hpp"
 #include "implicit_euler.hpp"
 #include "pins.hpp"
-#include "plane_contact.hpp"
 #include "stability.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
@@ -63,6 +64,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   using Wektor = TWektor<T, D>;
   using Macierz = TMacierz<T, D>;
   using SilaUzytkownika = typename TSilaUzytkownika<T, D>::Funkcja;
+  /// Called after each committed step that had contacts, with Kontakty().
+  using ObslugaKontaktow = std::function<void(const std::vector<TKontakt<T, D>>&)>;
   static constexpr int Wymiar = D;
 
   // ---- State --------------------------------------------------------------------------------
@@ -123,22 +126,33 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
       return {};
     return Sila<TKotwice>().kotwice[k];
   }
-  /// Points that touched a plane in the last step.
+  /// Points that touched a collider in the last step.
   std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }
   /// Indices of the pinned points (fixed or on a path).
   std::vector<std::size_t> PunktyPrzypiete() const { return przypiecia_.Indeksy(); }
   /// Work [J] of the one-step external forces on the free points over the last committed step,
   /// F . (r(t+dt) - r(t)) (exact for a force constant over the step).
   T PracaSilZewnetrznychKroku() const { return pracaZewnetrznaKroku_; }
-  /// Turns on (or off) the record of what contact resolution does to each touching free point,
-  /// read by SkokiKontaktow() (the energy ledger's). Off by default: then a step does no extra
-  /// work.
+  /// Turns on (or off) the record of the contacts of each step, read by Kontakty(). Off by
+  /// default: then a step does no extra work. On, a step allocates only when it has more
+  /// contacts than any step before.
   void UstawZapisKontaktow(bool zapisuj) {
     if (!Wolny("TZbiorPunktowMaterialnych::UstawZapisKontaktow")) return;
     zapisKontaktow_ = zapisuj;
-    skokiKontaktow_.clear();
+    kontakty_.clear();
   }
-  const std::vector<TSkokKontaktu<T, D>>& SkokiKontaktow() const { return skokiKontaktow_; }
+  /// The contacts of the last step (when recorded), one a point and collider that touched, by
+  /// point then collider.
+  const std::vector<TKontakt<T, D>>& Kontakty() const { return kontakty_; }
+  /// The colliders, in the order added (their positions as of Czas()).
+  const std::vector<TZderzacz<T, D>>& Zderzacze() const { return zderzacze_; }
+  /// Point indeks's radius [m] for contact (0 unless set by UstawPromien).
+  T Promien(std::size_t indeks) const {
+    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Promien", "indeks", indeks,
+                                LiczbaPunktow()))
+      return Nan();
+    return indeks < promienie_.size() ? promienie_[indeks] : T(0);
+  }
 
   TOpisSprezyny<T> Sprezyna(std::size_t s) const {
     if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
@@ -289,7 +303,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// Sized with the points' columns, by their merge, which a const read may do (under its lock).
   mutable TSilaZewnetrzna<T, D> zewnetrzna_;
   TPrzypiecia<T, D> przypiecia_;
-  std::vector<TPlaszczyzna<T, D>> plaszczyzny_;
+  std::vector<TZderzacz<T, D>> zderzacze_;
+  std::vector<T> promienie_;  ///< The points' radii [m]; 0 past its end (none set: empty).
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
   T krokHistorii_ = T(0);  ///< dt of the step that made Verlet's last history [s].
@@ -324,7 +339,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   // The energy ledger's hooks: read by diagnostics, never by the step itself.
   T pracaZewnetrznaKroku_ = T(0);
   bool zapisKontaktow_ = false;
-  std::vector<TSkokKontaktu<T, D>> skokiKontaktow_;
+  std::vector<TKontakt<T, D>> kontakty_;
+  ObslugaKontaktow obslugaKontaktow_;  ///< Empty: none.
 };
 
 // Defined out of the class body, so that a configuration declared extern (instances.hpp)

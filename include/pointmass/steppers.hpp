@@ -107,7 +107,7 @@ bool ZostawiaHistorieVerleta(T dt, T& krokHistorii) {
 ///    lambda = 1/2), block by block as above;
 ///  - Kinematyka(dt): kinematic points (pins, paths) take r(t+dt) and their velocity over the
 ///    step, the one place they are moved; they have zero inverse mass, so no formula moves them;
-///  - Kontakty(): contact resolution on the prepared state;
+///  - Kontakty(dt): contact resolution on the prepared state, the colliders moved over dt;
 ///  - KrokNiejawny(dt): implicit Euler's solve for dv = v(t+dt) - v(t) (implicit_euler.hpp),
 ///    with the kinematic points' v(t+dt) as its constraints, and calkowanie::NiejawnyEuler on the
 ///    free points.
@@ -117,7 +117,7 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
   if (algorytm == Algorytm::NiejawnyEuler) {
     u.Kinematyka(dt);
     u.KrokNiejawny(dt);
-    u.Kontakty();
+    u.Kontakty(dt);
     return;
   }
   if (!CzyDrugiegoRzedu(algorytm)) {
@@ -128,7 +128,7 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
                       rN, vN);
     });
     u.Kinematyka(dt);
-    u.Kontakty();
+    u.Kontakty(dt);
     return;
   }
   u.PrzygotujPrzyspieszenieTeraz();
@@ -136,7 +136,7 @@ void PrzygotujKrok(Uklad& u, Algorytm algorytm, T dt) {
       algorytm, s, u.PrzyspieszenieTeraz(), u.PrzyspieszenieStanuTeraz(), dt, u.KrokPoprzedni(),
       u.HistoriaVerleta(), [&](auto& r, auto& v) { u.DodajDryfZewnetrzny(r, v, dt); },
       [&] { u.Kinematyka(dt); });
-  u.Kontakty();
+  u.Kontakty(dt);
   calkowanie::PolKopniecie(s.nastepnaPredkosc, u.PrzyspieszenieTeraz(), dt, s.schowek);
   u.PrzyspieszeniaPotem(s.nastepnePolozenie, s.schowek, dt,
                         [&](Eigen::Index q0, Eigen::Index n, const auto& aNastepne) {

@@ -21,10 +21,10 @@
 #include <type_traits>
 #include <vector>
 
+#include "../colliders/collider.hpp"
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
 #include "../implicit_euler.hpp"
-#include "../plane_contact.hpp"
 #include "../types.hpp"
 #include "finite.hpp"
 #include "implicit_multigrid.hpp"
@@ -136,16 +136,18 @@ class TNiejawnyEuler {
   /// points of inverse masses w (0: kinematic), the springs' blocks laid out by `uklad` (the
   /// force sweep's, TBlokiPasmowe) or, when it is null, a spring at a time in the order added
   /// (the plain twin, TSprezyny::Bloki); the kinematic points' dv is taken from their
-  /// prepared velocity vNastepne, the free points start from `start`. A free point on or moving
-  /// into a plane (depth + v_n dt <= 0) is constrained to arrive on it, v(t+dt) . n = -depth / dt
+  /// prepared velocity vNastepne, the free points start from `start`. A free point of radius
+  /// rho whose gap g = d - rho to a collider closes within the step (g + v_n dt <= 0, v_n relative
+  /// to the collider's velocity u) is constrained to arrive on it, v(t+dt) . n = u . n - g / dt
   /// (a speculative contact, as Box2D's; Baraff and Witkin constrain cloth contacts in the solve
-  /// likewise), unless the plane would have to pull it (a negative contact impulse): then it is
-  /// released and the system solved again, at most kRozwiazan times in all.
+  /// likewise), unless the collider would have to pull it (a negative contact impulse): then it
+  /// is released and the system solved again, at most kRozwiazan times in all.
   template <typename Sily>
   TRaportNiejawny Rozwiaz(const Sily& sily, const TPasmaSprezyn<T>* uklad,
                           const TNumeracja* numeracja, const TChwila<T, D>& c, const TWiersz<T>& w,
                           const Macierz& sila, const Macierz& vNastepne, const Macierz& start,
-                          const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, T dt,
+                          const std::vector<TZderzacz<T, D>>& zderzacze,
+                          const std::vector<T>& promienie, T dt,
                           const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const Eigen::Index n = w.size();
     for (Macierz* m :
@@ -154,7 +156,7 @@ class TNiejawnyEuler {
     rodzaj_.resize(std::size_t(n));
     kontakty_.reserve(std::size_t(n));
     kontakty_.clear();
-    plaszczyzna_.resize(std::size_t(n));
+    zderzacz_.resize(std::size_t(n));
     impuls_.setZero(n);
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
     PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt);
@@ -171,16 +173,18 @@ class TNiejawnyEuler {
       } else {
         dv_.col(i).setZero();
       }
-      for (const TPlaszczyzna<T, D>& plaszczyzna : plaszczyzny) {
-        const T glebokosc = (c.polozenie.col(i) - plaszczyzna.punkt).dot(plaszczyzna.normalna);
-        const T vn = c.predkosc.col(i).dot(plaszczyzna.normalna);
-        if (!(glebokosc + dt * vn <= T(0))) continue;
+      const T promien = std::size_t(i) < promienie.size() ? promienie[std::size_t(i)] : T(0);
+      for (std::size_t k = 0; k < zderzacze.size(); ++k) {
+        const TOdleglosc<T, D> styk = zderzacze[k].Odleglosc(c.polozenie.col(i));
+        const T szczelina = styk.odleglosc - promien;
+        const T vn = (c.predkosc.col(i) - zderzacze[k].predkosc).dot(styk.normalna);
+        if (!(szczelina + dt * vn <= T(0))) continue;
         rodzaj_[std::size_t(i)] = kKontakt;
         kontakty_.push_back(i);
-        plaszczyzna_[std::size_t(i)] = std::uint32_t(&plaszczyzna - plaszczyzny.data());
-        normalne_.col(i) = plaszczyzna.normalna;
-        const T dvn = -glebokosc / dt - vn;
-        dv_.col(i) += (dvn - dv_.col(i).dot(plaszczyzna.normalna)) * plaszczyzna.normalna;
+        zderzacz_[std::size_t(i)] = std::uint32_t(k);
+        normalne_.col(i) = styk.normalna;
+        const T dvn = -szczelina / dt - vn;
+        dv_.col(i) += (dvn - dv_.col(i).dot(styk.normalna)) * styk.normalna;
         break;
       }
     }
@@ -245,29 +249,34 @@ class TNiejawnyEuler {
     return raport;
   }
 
-  /// After the step's update: each contact's response. Inelastic: a point that arrived on its
-  /// plane keeps no approaching normal velocity, v_n = max(0, v_n). (A bounce, -e v_n as
-  /// RozwiazKontakt gives the other algorithms, sends a stiff body's bottom layer into the rest
-  /// at a frame step; the compressed springs' buckling, which K leaves out, then gains energy: a
-  /// 4^3 cube of k = 10^4 N/m went from 6.6 J to 362 J.) Coulomb friction takes at most mu J off
-  /// its tangential velocity, J = max(0, lambda) / m + max(0, -v_n) the normal impulse a unit of
-  /// mass received. Marks kontakt; returns how many points it marked.
-  std::size_t Kontakty(const std::vector<TPlaszczyzna<T, D>>& plaszczyzny, const TWiersz<T>& masa,
-                       Macierz& vNastepne, std::vector<unsigned char>& kontakt) const {
+  /// After the step's update: each contact's response, relative to its collider's velocity u.
+  /// Inelastic: a point that arrived on its collider keeps no approaching normal velocity,
+  /// v_n = max(0, v_n). (A bounce, -e v_n as RozwiazKontakt gives the other algorithms, sends a
+  /// stiff body's bottom layer into the rest at a frame step; the compressed springs' buckling,
+  /// which K leaves out, then gains energy: a 4^3 cube of k = 10^4 N/m went from 6.6 J to 362 J.)
+  /// Coulomb friction takes at most mu J off its tangential velocity, J = max(0, lambda) / m +
+  /// max(0, -v_n) the normal impulse a unit of mass received. Marks kontakt; appends a record of
+  /// each contact to `zapis` when given (its impulse lambda n plus m times the change here);
+  /// returns how many points it marked.
+  std::size_t Kontakty(const std::vector<TZderzacz<T, D>>& zderzacze, const TWiersz<T>& masa,
+                       Macierz& vNastepne, std::vector<unsigned char>& kontakt,
+                       std::vector<TKontakt<T, D>>* zapis) const {
     std::size_t liczba = 0;
-    for (Eigen::Index i = 0; i < vNastepne.cols(); ++i) {
+    for (const Eigen::Index i : kontakty_) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
-      const TPlaszczyzna<T, D>& p = plaszczyzny[plaszczyzna_[std::size_t(i)]];
-      const TWektor<T, D> vN = vNastepne.col(i);
-      const T vn = vN.dot(p.normalna);
-      const TWektor<T, D> vt = vN - vn * p.normalna;
-      const T impuls = (std::max)(T(0), impuls_(i)) / masa(i) + (std::max)(T(0), -vn);
-      const T vtDlugosc = vt.norm();
-      const T zostaje =
-          vtDlugosc > T(0) ? (std::max)(T(0), T(1) - p.tarcie * impuls / vtDlugosc) : T(0);
-      vNastepne.col(i) = vt * zostaje + (std::max)(T(0), vn) * p.normalna;
+      const std::size_t k = zderzacz_[std::size_t(i)];
+      const TZderzacz<T, D>& z = zderzacze[k];
+      const TWektor<T, D> normalna = normalne_.col(i), vPrzed = vNastepne.col(i);
+      const T lambda = (std::max)(T(0), impuls_(i));
+      vNastepne.col(i) = z.predkosc + PoUderzeniu<T, D>(vPrzed - z.predkosc, normalna, T(0),
+                                                        z.tarcie, lambda / masa(i));
       if (!kontakt[std::size_t(i)]) ++liczba;
       kontakt[std::size_t(i)] = 1;
+      if (zapis) {
+        TKontakt<T, D> zapisany{std::size_t(i), k, normalna};
+        zapisany.impuls = lambda * normalna + masa(i) * (vNastepne.col(i) - vPrzed);
+        zapis->push_back(zapisany);
+      }
     }
     return liczba;
   }
@@ -321,7 +330,7 @@ class TNiejawnyEuler {
     return zwolnione;
   }
 
-  /// What constrains a point's dv: nothing, its path (all of it), a plane (its normal part).
+  /// What constrains a point's dv: nothing, its path (all of it), a collider (its normal part).
   enum Rodzaj : unsigned char { kWolny, kKinematyczny, kKontakt };
 
   template <typename S>
@@ -465,7 +474,7 @@ class TNiejawnyEuler {
   Eigen::Array<T, D * D, Eigen::Dynamic, Eigen::RowMajor> odwrotne_;
   std::vector<Eigen::Index> kontakty_;  ///< The points that were contacts (rodzaj_ tells if still).
   std::vector<Rodzaj> rodzaj_;
-  std::vector<std::uint32_t> plaszczyzna_;  ///< A contact's plane.
+  std::vector<std::uint32_t> zderzacz_;  ///< A contact's collider.
   TPraceGradientow<T, D> prace_;
 };
 

@@ -18,14 +18,15 @@
 #include <optional>
 #include <string>
 #include <type_traits>
+#include <variant>
 #include <vector>
 
 #include "../algorithm.hpp"
+#include "../colliders/collider.hpp"
 #include "../error.hpp"
 #include "../forces/forces.hpp"
 #include "../implicit_euler.hpp"
 #include "../pins.hpp"
-#include "../plane_contact.hpp"
 #include "hash.hpp"
 #include "validation.hpp"
 
@@ -48,7 +49,7 @@ struct TTypStanu {};
 /// "PMSS", the format version, sizeof(T), D, then the payload's length and its FNV-1a checksum.
 struct TNaglowekStanu {
   static constexpr std::uint8_t kZnak[4] = {'P', 'M', 'S', 'S'};
-  static constexpr std::uint32_t kWersja = 3;
+  static constexpr std::uint32_t kWersja = 4;
   static constexpr std::size_t kRozmiar = 4 + 4 + 1 + 1 + 2 + 8 + 8;
 };
 
@@ -82,6 +83,12 @@ class TPisarzStanu {
   void operator()(const std::optional<E>& x) {
     (*this)(x.has_value());
     if (x) E::Pola(*this, *x);
+  }
+  /// One of several structs (a collider's shape): the alternative's index in a byte, then it.
+  template <typename... E>
+  void operator()(const std::variant<E...>& x) {
+    (*this)(std::uint8_t(x.index()));
+    std::visit([&](const auto& e) { std::decay_t<decltype(e)>::Pola(*this, e); }, x);
   }
 
   /// The whole buffer: the header, then the payload.
@@ -201,6 +208,15 @@ class TCzytelnikStanu {
     x.emplace();
     E::Pola(*this, *x);
   }
+  template <typename... E>
+  void operator()(std::variant<E...>& x) {
+    std::uint8_t indeks = 0;
+    (*this)(indeks);
+    if (indeks >= sizeof...(E))
+      return Zle("a variant's index reads " + std::to_string(indeks) + ", it has " +
+                 std::to_string(sizeof...(E)) + " alternatives");
+    Wybierz<0>(x, indeks);
+  }
 
  private:
   template <typename T, int D>
@@ -235,6 +251,15 @@ class TCzytelnikStanu {
     TSkrot skrot;
     skrot.DodajBajty(dane_ + pozycja_, koniec_ - pozycja_);
     if (skrot.Wartosc() != suma) return Zle("corrupted: its checksum does not match its bytes");
+  }
+
+  template <std::size_t I, typename... E>
+  void Wybierz(std::variant<E...>& x, std::size_t indeks) {
+    if constexpr (I < sizeof...(E)) {
+      if (indeks != I) return Wybierz<I + 1>(x, indeks);
+      auto& e = x.template emplace<I>();
+      std::decay_t<decltype(e)>::Pola(*this, e);
+    }
   }
 
   /// n elements of at least `bajtow` bytes each can still be in the buffer (a corrupt length
@@ -304,11 +329,11 @@ struct TMigawka {
 
   /// The format (docs/snapshots.md): the scalars, the points (Verlet's history, the cached
   /// force and implicit Euler's last dv only when the set holds them), every registered force, the
-  /// one-step forces, the pins, the planes.
+  /// one-step forces, the pins, the colliders, the points' radii.
   template <typename A, typename Punkty, typename Sily, typename Zewnetrzna, typename Przypiecia,
-            typename Plaszczyzny>
+            typename Zderzacze, typename Promienie>
   static void Pola(A& a, TSkalary& skalary, Punkty& p, Sily& sily, Zewnetrzna& zewnetrzna,
-                   Przypiecia& przypiecia, Plaszczyzny& plaszczyzny) {
+                   Przypiecia& przypiecia, Zderzacze& zderzacze, Promienie& promienie) {
     TSkalary::Pola(a, skalary);
     a(p.masa);
     a(p.polozenie);
@@ -320,7 +345,8 @@ struct TMigawka {
     sily.DlaKazdej([&](auto& s) { std::decay_t<decltype(s)>::Pola(a, s); });
     std::decay_t<Zewnetrzna>::Pola(a, zewnetrzna);
     a(przypiecia);
-    a(plaszczyzny);
+    a(zderzacze);
+    a(promienie);
   }
 
   static std::vector<std::uint8_t> Zapisz(const Zbior& z) {
@@ -348,7 +374,7 @@ struct TMigawka {
     const auto& p = z.P();  // merges points added aside, and sizes the one-step forces
     const auto& zewnetrzna = z.zewnetrzna_;
     TPisarzStanu a;
-    Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.plaszczyzny_);
+    Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.zderzacze_, z.promienie_);
     return a.template Zamknij<T, D>();
   }
 
@@ -361,8 +387,9 @@ struct TMigawka {
     auto sily = z.sily_;  // keeps the user's functions and the wind's field
     decltype(z.zewnetrzna_) zewnetrzna;
     decltype(z.przypiecia_.Zapis()) zapisPrzypiec;
-    decltype(z.plaszczyzny_) plaszczyzny;
-    if (a.Dobry()) Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, plaszczyzny);
+    decltype(z.zderzacze_) zderzacze;
+    decltype(z.promienie_) promienie;
+    if (a.Dobry()) Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, zderzacze, promienie);
     if (!a.Zakoncz()) {
       Odrzuc(std::string("pointmass: ") + gdzie + ": the snapshot is rejected: " + a.Blad());
       return false;
@@ -376,8 +403,14 @@ struct TMigawka {
         !zewnetrzna.Sprawdz(gdzie, n) || !SprawdzSily(gdzie, sily, n) ||
         !przypiecia.Odtworz(gdzie, zapisPrzypiec, n, z.przypiecia_))
       return false;
-    for (const auto& plaszczyzna : plaszczyzny)
-      if (!plaszczyzna.Sprawdz(gdzie)) return false;
+    for (const auto& zderzacz : zderzacze)
+      if (!zderzacz.Sprawdz(gdzie)) return false;
+    if (promienie.size() > n)
+      return Odrzucono(gdzie, "radii", promienie.size(), "exceed the points");
+    for (const T promien : promienie)
+      if (!WymagajSkonczonej(gdzie, "promien", promien) ||
+          !WymagajNieujemnej(gdzie, "promien", promien))
+        return false;
     p.odwrotnaMasa = p.masa.cwiseInverse();
     for (std::size_t i = 0; i < n; ++i)
       if (przypiecia.CzyPrzypiety(i)) p.odwrotnaMasa(Eigen::Index(i)) = T(0);
@@ -391,7 +424,8 @@ struct TMigawka {
     z.sily_ = std::move(sily);
     z.zewnetrzna_ = std::move(zewnetrzna);
     z.przypiecia_ = std::move(przypiecia);
-    z.plaszczyzny_ = std::move(plaszczyzny);
+    z.zderzacze_ = std::move(zderzacze);
+    z.promienie_ = std::move(promienie);
     z.czas_ = s.czas;
     z.krokPoprzedni_ = s.krokPoprzedni;
     z.krokHistorii_ = s.krokHistorii;

@@ -1,0 +1,161 @@
+#pragma once
+/// \file
+/// Colliders: a shape (a plane, a sphere, a capsule, an oriented box), static or moving at a
+/// velocity the game gives it, with restitution and Coulomb friction; contact resolution of the
+/// points (each with a radius) against them on the state a step has just produced, for any
+/// algorithm; and the record of each contact.
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <variant>
+#include <vector>
+
+#include "../types.hpp"
+#include "box.hpp"
+#include "capsule.hpp"
+#include "distance.hpp"
+#include "plane.hpp"
+#include "sphere.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "../detail/validation.hpp"
+
+namespace pointmass {
+
+/// A collider's shape; each answers Odleglosc(r) (distance.hpp).
+template <typename T, int D = 3>
+using TKsztalt =
+    std::variant<TPlaszczyzna<T, D>, TKula<T, D>, TKapsula<T, D>, TProstopadloscian<T, D>>;
+
+/// A collider: a shape, its motion and its surface. Kinematic when predkosc is not zero: each step
+/// of dt moves it by predkosc dt (a game may also place it anywhere between steps,
+/// UstawZderzacz), and restitution and friction act on the velocity relative to it.
+/// E.g. zbior.DodajZderzacz({TKula<double>{srodek, 0.5}}).
+template <typename T, int D = 3>
+struct TZderzacz {
+  TKsztalt<T, D> ksztalt = TPlaszczyzna<T, D>{};
+  TWektor<T, D> predkosc = TWektor<T, D>::Zero();  ///< [m/s]; zero: a static collider.
+  T restytucja = T(0.3);  ///< Coefficient of restitution e in [0, 1]: -v_n after / v_n before.
+  T tarcie = T(0.5);      ///< Coulomb friction coefficient mu >= 0.
+
+  /// The shape's answer for a point at r (distance.hpp).
+  TOdleglosc<T, D> Odleglosc(const TWektor<T, D>& r) const {
+    return std::visit([&](const auto& k) { return k.Odleglosc(r); }, ksztalt);
+  }
+  /// Translates the shape by o [m].
+  void Przesun(const TWektor<T, D>& o) {
+    std::visit([&](auto& k) { k.Przesun(o); }, ksztalt);
+  }
+  /// The same collider in its stored form (a plane's normal of unit length).
+  TZderzacz Znormalizowany() const {
+    TZderzacz z = *this;
+    std::visit([](auto& k) { k = k.Znormalizowany(); }, z.ksztalt);
+    return z;
+  }
+
+  /// Its fields, in the order of a snapshot (detail/snapshot.hpp): the shape's index, its fields,
+  /// then the motion and the surface.
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.ksztalt);
+    a(ja.predkosc);
+    a(ja.restytucja);
+    a(ja.tarcie);
+  }
+  /// Its parameters at the boundary: false after reporting the bad one.
+  bool Sprawdz(const char* gdzie) const {
+    return std::visit([&](const auto& k) { return k.Sprawdz(gdzie); }, ksztalt) &&
+           detail::WymagajSkonczonej(gdzie, "predkosc", predkosc) &&
+           detail::WymagajPrzedzialu(gdzie, "restytucja", restytucja, T(0), T(1)) &&
+           detail::WymagajNieujemnej(gdzie, "tarcie", tarcie);
+  }
+};
+
+/// One point's contact with one collider in a step (TZbiorPunktowMaterialnych::Kontakty, recorded
+/// when the set is asked to).
+template <typename T, int D = 3>
+struct TKontakt {
+  std::size_t punkt = 0;     ///< The point's index.
+  std::size_t zderzacz = 0;  ///< The collider's index (Zderzacze()).
+  TWektor<T, D> normalna =
+      TWektor<T, D>::Zero();  ///< The surface's unit normal, towards the point.
+  /// How deep the point's sphere was in the collider before it was pushed out [m] (0 for implicit
+  /// Euler's contacts that its solve kept on the surface).
+  T glebokosc = T(0);
+  /// The impulse the collider gave the point [N s]: normal and friction together.
+  TWektor<T, D> impuls = TWektor<T, D>::Zero();
+  /// What the push-out and the bounce did to the point: position and velocity after minus before
+  /// [m, m/s] (the energy ledger's; zero for the part implicit Euler's solve did).
+  TWektor<T, D> skokPolozenia = TWektor<T, D>::Zero();
+  TWektor<T, D> skokPredkosci = TWektor<T, D>::Zero();
+};
+
+/// The velocity after a contact's impulse, relative to the collider: an approaching normal
+/// velocity v_n < 0 becomes -e v_n (a normal impulse J = -(1 + e) v_n per unit mass, plus
+/// `dodatkowy`, a normal impulse per unit mass given otherwise), and the tangential velocity loses
+/// at most mu J (Coulomb's law for the impulse), stopping rather than reversing.
+template <typename T, int D>
+TWektor<T, D> PoUderzeniu(const TWektor<T, D>& vWzgledna, const TWektor<T, D>& normalna, T e, T mu,
+                          T dodatkowy = T(0)) {
+  const T vn = vWzgledna.dot(normalna);
+  const TWektor<T, D> vt = vWzgledna - vn * normalna;
+  const T odbicie = vn < T(0) ? -e * vn : vn;
+  const T impuls = (vn < T(0) ? -(T(1) + e) * vn : T(0)) + dodatkowy;
+  const T vtDlugosc = vt.norm();
+  const T zostaje = vtDlugosc > T(0) ? (std::max)(T(0), T(1) - mu * impuls / vtDlugosc) : T(0);
+  return vt * zostaje + odbicie * normalna;
+}
+
+/// Resolves a point of radius `promien` at r, moving at v, against collider z displaced by
+/// `przesuniecie` (its motion over the step). Position: a point whose sphere overlaps the shape
+/// is moved out along the normal, onto the surface to rounding. Velocity: PoUderzeniu relative to
+/// the collider's. Returns the distance query; the point touched when its odleglosc < promien.
+template <typename T, int D>
+TOdleglosc<T, D> RozwiazKontakt(const TZderzacz<T, D>& z, const TWektor<T, D>& przesuniecie,
+                                T promien, TWektor<T, D>& r, TWektor<T, D>& v) {
+  const TOdleglosc<T, D> styk = z.Odleglosc(r - przesuniecie);
+  if (!(styk.odleglosc < promien)) return styk;
+  r += (promien - styk.odleglosc) * styk.normalna;
+  v = z.predkosc + PoUderzeniu<T, D>(v - z.predkosc, styk.normalna, z.restytucja, z.tarcie);
+  return styk;
+}
+
+/// Resolves every point not marked in `pomin` (the kinematic points, which their path moves)
+/// against every collider, moved by its velocity over the step dt: sets kontakt[i] for the points
+/// that touched and returns their number; appends a record of each contact to `zapis` when given.
+/// promienie: the points' radii [m], 0 past its end.
+template <typename T, int D>
+std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
+                            const std::vector<T>& promienie,
+                            const std::vector<unsigned char>& pomin, const TWiersz<T>& masa, T dt,
+                            TMacierz<T, D>& r, TMacierz<T, D>& v,
+                            std::vector<unsigned char>& kontakt,
+                            std::vector<TKontakt<T, D>>* zapis) {
+  if (zapis) zapis->clear();
+  if (zderzacze.empty()) return 0;
+  std::size_t liczba = 0;
+  for (Eigen::Index i = 0; i < r.cols(); ++i) {
+    const std::size_t punkt = std::size_t(i);
+    kontakt[punkt] = 0;
+    if (pomin[punkt]) continue;
+    const T promien = punkt < promienie.size() ? promienie[punkt] : T(0);
+    for (std::size_t k = 0; k < zderzacze.size(); ++k) {
+      const TWektor<T, D> rPrzed = r.col(i), vPrzed = v.col(i);
+      TWektor<T, D> ri = rPrzed, vi = vPrzed;
+      const TOdleglosc<T, D> styk =
+          RozwiazKontakt(zderzacze[k], TWektor<T, D>(zderzacze[k].predkosc * dt), promien, ri, vi);
+      if (!(styk.odleglosc < promien)) continue;
+      if (!kontakt[punkt]) ++liczba;
+      kontakt[punkt] = 1;
+      r.col(i) = ri;
+      v.col(i) = vi;
+      if (zapis)
+        zapis->push_back({punkt, k, styk.normalna, promien - styk.odleglosc,
+                          TWektor<T, D>(masa(i) * (vi - vPrzed)), TWektor<T, D>(ri - rPrzed),
+                          TWektor<T, D>(vi - vPrzed)});
+    }
+  }
+  return liczba;
+}
+
+}  // namespace pointmass
