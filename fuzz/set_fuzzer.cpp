@@ -754,6 +754,20 @@ class Run {
   /// radius.
   void AddCollider() {
     const std::uint8_t b = in_.Byte();
+    if ((b >> 6) & 1) {
+      pointmass::TZderzeniaPunktow<T> z;
+      z.wlaczone = b & 1;
+      z.wCiele = (b >> 1) & 1;
+      z.restytucja = Value<T>(in_);
+      z.tarcie = Value<T>(in_);
+      const std::size_t i = Index(in_, set_.LiczbaPunktow());
+      const std::uint32_t body = in_.Byte() % 3;
+      FUZZ_TRACE("op %zu UstawZderzeniaPunktow(%d, %d, %a, %a); UstawCialo(%zu, %u)", op_,
+                 int(z.wlaczone), int(z.wCiele), double(z.restytucja), double(z.tarcie), i, body);
+      if (Edit("UstawZderzeniaPunktow", [&] { set_.UstawZderzeniaPunktow(z); })) Changed();
+      if (Edit("UstawCialo", [&] { set_.UstawCialo(i, body); })) Changed();
+      return;
+    }
     if ((b >> 5) & 1) {
       const std::size_t i = Index(in_, set_.LiczbaPunktow());
       const T radius = Value<T>(in_);
@@ -1080,7 +1094,9 @@ class Run {
         if (set_.SkrotStanu() != set_.SkrotStanu()) Fail(op_, "SkrotStanu is not a function");
         if (set_.LiczbaKontaktow() > n) Fail(op_, "LiczbaKontaktow exceeds the points");
         for (const pointmass::TKontakt<T, D>& k : set_.Kontakty())
-          if (k.punkt >= n || k.zderzacz >= set_.Zderzacze().size() ||
+          if (k.punkt >= n ||
+              (k.innyPunkt == k.kZadnego ? k.zderzacz >= set_.Zderzacze().size()
+                                         : k.innyPunkt >= n || k.zderzacz != k.kZadnego) ||
               !(std::abs(k.normalna.norm() - T(1)) < T(1e-3)) || !(k.glebokosc >= T(0)))
             Fail(op_, "a contact names no point or collider, or has no unit normal or depth");
         const T free = set_.MaksymalnyStabilnyKrokBezTlumienia();

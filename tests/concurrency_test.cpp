@@ -310,6 +310,12 @@ std::vector<Query<Set<T, D>>> ConstQueries() {
          return out;
        }},
       {"Promien(3)", [](const S& s) { return Of(s.Promien(3)); }},
+      {"Cialo(3)", [](const S& s) { return Of(s.Cialo(3)); }},
+      {"ZderzeniaPunktow",
+       [](const S& s) {
+         const TZderzeniaPunktow<T>& z = s.ZderzeniaPunktow();
+         return Of(z.wlaczone, z.restytucja, z.tarcie, z.wCiele);
+       }},
       {"Sprezyna(every s)",
        [](const S& s) {
          std::string out;

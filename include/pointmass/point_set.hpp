@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -40,6 +41,7 @@ namespace pointmass {
 template <typename T, int D = 3>
 class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan = TStanZbioru<T, D>;
+  using Stan::ciala_, Stan::zderzeniaPunktow_, Stan::siatka_;
   using Stan::krokHistorii_;
   using Stan::nieskonczonyPrzygotowany_, Stan::ponadGranicaPrzygotowany_, Stan::granicaPredkosci_;
   using Stan::numerKroku_, Stan::liczbaKontaktow_, Stan::przygotowanyAlgorytm_;
@@ -57,7 +59,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using typename Stan::Wektor, typename Stan::Macierz, typename Stan::SilaUzytkownika,
       typename Stan::ObslugaKontaktow;
   using Sciezka = typename TPrzypiecia<T, D>::Sciezka;
-  using Stan::LiczbaPunktow, Stan::LiczbaSprezyn, Stan::Sila, Stan::OpisChwytu;
+  using Stan::LiczbaPunktow, Stan::LiczbaSprezyn, Stan::Sila, Stan::OpisChwytu, Stan::Cialo;
   /// Returned by DodajPunkt and DodajSprezyne when the call was rejected (only possible when a
   /// -fno-exceptions handler returns).
   static constexpr std::size_t NiepoprawnyIndeks = (std::numeric_limits<std::size_t>::max)();
@@ -211,6 +213,23 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   void UstawObslugeKontaktow(ObslugaKontaktow obsluga) {
     if (Wolny("TZbiorPunktowMaterialnych::UstawObslugeKontaktow"))
       obslugaKontaktow_ = std::move(obsluga);
+  }
+  /// Turns collisions between points on or off and sets their restitution and friction
+  /// (point_collisions.hpp). Only points with a radius collide.
+  void UstawZderzeniaPunktow(const TZderzeniaPunktow<T>& zderzenia) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzeniaPunktow";
+    if (!Wolny(gdzie) || !zderzenia.Sprawdz(gdzie)) return;
+    zderzeniaPunktow_ = zderzenia;
+    przygotowany_ = false;
+  }
+  /// Puts point indeks in body `cialo` (0 by default): with TZderzeniaPunktow::wCiele off, points
+  /// collide only with other bodies' (two jelly cubes, not each cube with itself).
+  void UstawCialo(std::size_t indeks, std::uint32_t cialo) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawCialo";
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
+    if (ciala_.size() <= indeks) ciala_.resize(LiczbaPunktow(), 0);
+    ciala_[indeks] = cialo;
+    przygotowany_ = false;
   }
   /// Gives point indeks a radius [m] >= 0 for contact: its sphere, not its centre, touches the
   /// colliders. 0 by default.
@@ -509,29 +528,63 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     void Kontakty(T dt) {
       std::vector<TKontakt<T, D>>* zapis =
           z.zapisKontaktow_ || z.obslugaKontaktow_ ? &z.kontakty_ : nullptr;
-      z.liczbaKontaktow_ =
+      if (zapis) zapis->clear();
+      std::fill(z.P().kontakt.begin(), z.P().kontakt.end(), 0);
+      // Points first, colliders last: no point is left inside a collider by a push.
+      z.liczbaKontaktow_ = z.zderzeniaPunktow_.wlaczone ? z.ZderzeniaPunktowKroku(zapis) : 0;
+      z.liczbaKontaktow_ +=
           RozwiazKontakty(z.zderzacze_, z.promienie_, z.przypiecia_.Maska(), z.P().masa, dt,
                           z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().kontakt, zapis);
-      if (!z.niejawnyKontakt_) return;
-      z.niejawnyKontakt_ = false;
-      const std::size_t przedNiejawnymi = zapis ? zapis->size() : 0;
-      z.liczbaKontaktow_ += z.niejawny_.Kontakty(z.zderzacze_, z.P().masa, z.P().nastepnaPredkosc,
-                                                 z.P().kontakt, zapis);
-      if (zapis) ScalKontakty(*zapis, przedNiejawnymi);
+      if (z.niejawnyKontakt_) {
+        z.niejawnyKontakt_ = false;
+        const std::size_t przedNiejawnymi = zapis ? zapis->size() : 0;
+        z.liczbaKontaktow_ += z.niejawny_.Kontakty(z.zderzacze_, z.P().masa, z.P().nastepnaPredkosc,
+                                                   z.P().kontakt, zapis);
+        if (zapis) ScalKontakty(*zapis, przedNiejawnymi);
+      }
+      // The Verlets checked their blocks before this: a contact's push (a collider or radius
+      // near the largest number) is checked here.
+      if (z.liczbaKontaktow_ == 0) return;
+      for (Eigen::Index i = 0; i < z.P().nastepnePolozenie.cols(); ++i)
+        if (z.P().kontakt[std::size_t(i)] &&
+            !(detail::WszystkieSkonczone(z.P().nastepnePolozenie.col(i)) &&
+              detail::WszystkieSkonczone(z.P().nastepnaPredkosc.col(i))))
+          z.nieskonczonyPrzygotowany_.punkt = std::size_t(i) + 1;
     }
   };
 
+  /// Point-point collisions on the prepared state, skipping the ends of each spring, and one
+  /// body's points when they do not collide.
+  std::size_t ZderzeniaPunktowKroku(std::vector<TKontakt<T, D>>* zapis) {
+    przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
+    const std::uint32_t *pierwszy = przemiatanie_.Pierwszy(), *sasiedzi = przemiatanie_.Sasiedzi();
+    const auto& lista = Sprezyny().Lista();
+    const bool wCiele = zderzeniaPunktow_.wCiele;
+    const auto cialo = [&](std::uint32_t i) { return i < ciala_.size() ? ciala_[i] : 0u; };
+    return siatka_.Rozwiaz(zderzeniaPunktow_, promienie_, P().odwrotnaMasa, P().nastepnePolozenie,
+                           P().nastepnaPredkosc, P().kontakt, zapis,
+                           [&](std::uint32_t i, std::uint32_t j) {
+                             if (!wCiele && cialo(i) == cialo(j)) return true;
+                             for (std::uint32_t k = pierwszy[i]; k < pierwszy[i + 1]; ++k) {
+                               const auto& e = lista[sasiedzi[k]];
+                               if (e.a == j || e.b == j) return true;
+                             }
+                             return false;
+                           });
+  }
   /// Orders the records by point and collider and adds up the two of one pair (the push-out's
   /// and implicit Euler's, appended from `od`) into one. std::sort allocates nothing.
   static void ScalKontakty(std::vector<TKontakt<T, D>>& zapis, std::size_t od) {
     if (od == 0 || od == zapis.size()) return;
     std::sort(zapis.begin(), zapis.end(), [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
-      return x.punkt != y.punkt ? x.punkt < y.punkt : x.zderzacz < y.zderzacz;
+      return std::tie(x.punkt, x.zderzacz, x.innyPunkt) <
+             std::tie(y.punkt, y.zderzacz, y.innyPunkt);
     });
     std::size_t zostaje = 0;
     for (std::size_t k = 0; k < zapis.size(); ++k) {
       TKontakt<T, D>& ostatni = zapis[zostaje - (zostaje > 0)];
-      if (zostaje > 0 && ostatni.punkt == zapis[k].punkt && ostatni.zderzacz == zapis[k].zderzacz) {
+      if (zostaje > 0 && ostatni.punkt == zapis[k].punkt && ostatni.zderzacz == zapis[k].zderzacz &&
+          ostatni.innyPunkt == zapis[k].innyPunkt) {
         ostatni.impuls += zapis[k].impuls;
         ostatni.skokPolozenia += zapis[k].skokPolozenia;
         ostatni.skokPredkosci += zapis[k].skokPredkosci;

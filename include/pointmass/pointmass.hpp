@@ -14,6 +14,7 @@
 #include "instances.hpp"             // opt-in: each set configuration compiled once
 #include "integrators.hpp"           // the stepping formulas, once
 #include "pins.hpp"                  // kinematic points
+#include "point_collisions.hpp"      // TZderzeniaPunktow: points with a radius collide
 #include "point_mass.hpp"            // TPunktMaterialny: one point, caller's force
 #include "point_set.hpp"             // TZbiorPunktowMaterialnych: a set joined by springs
 #include "scenes.hpp"                // oscillator, jelly cube, rope, cloth, scenarios

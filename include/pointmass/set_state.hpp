@@ -19,11 +19,13 @@
 #include "forces/forces.hpp"
 #include "implicit_euler.hpp"
 #include "pins.hpp"
+#include "point_collisions.hpp"
 #include "stability.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/hash.hpp"
 #include "detail/implicit_solver.hpp"
+#include "detail/point_collision_grid.hpp"
 #include "detail/set_points.hpp"
 #include "detail/sweep.hpp"
 #include "detail/validation.hpp"
@@ -146,6 +148,15 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   const std::vector<TKontakt<T, D>>& Kontakty() const { return kontakty_; }
   /// The colliders, in the order added (their positions as of Czas()).
   const std::vector<TZderzacz<T, D>>& Zderzacze() const { return zderzacze_; }
+  /// The settings of collisions between points.
+  const TZderzeniaPunktow<T>& ZderzeniaPunktow() const { return zderzeniaPunktow_; }
+  /// The body of point indeks (0 unless set by UstawCialo).
+  std::uint32_t Cialo(std::size_t indeks) const {
+    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Cialo", "indeks", indeks,
+                                LiczbaPunktow()))
+      return 0;
+    return indeks < ciala_.size() ? ciala_[indeks] : 0;
+  }
   /// Point indeks's radius [m] for contact (0 unless set by UstawPromien).
   T Promien(std::size_t indeks) const {
     if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Promien", "indeks", indeks,
@@ -304,7 +315,10 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   mutable TSilaZewnetrzna<T, D> zewnetrzna_;
   TPrzypiecia<T, D> przypiecia_;
   std::vector<TZderzacz<T, D>> zderzacze_;
-  std::vector<T> promienie_;  ///< The points' radii [m]; 0 past its end (none set: empty).
+  std::vector<T> promienie_;          ///< The points' radii [m]; 0 past its end (none set: empty).
+  std::vector<std::uint32_t> ciala_;  ///< The points' bodies; 0 past its end.
+  TZderzeniaPunktow<T> zderzeniaPunktow_;
+  detail::TSiatkaZderzen<T, D> siatka_;       ///< Point-point collisions' scratch.
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
   T krokHistorii_ = T(0);  ///< dt of the step that made Verlet's last history [s].

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <variant>
 #include <vector>
 
@@ -75,8 +76,10 @@ struct TZderzacz {
 /// when the set is asked to).
 template <typename T, int D = 3>
 struct TKontakt {
+  /// In zderzacz for a contact with another point, in innyPunkt for one with a collider.
+  static constexpr std::size_t kZadnego = (std::numeric_limits<std::size_t>::max)();
   std::size_t punkt = 0;     ///< The point's index.
-  std::size_t zderzacz = 0;  ///< The collider's index (Zderzacze()).
+  std::size_t zderzacz = 0;  ///< The collider's index (Zderzacze()), or kZadnego.
   TWektor<T, D> normalna =
       TWektor<T, D>::Zero();  ///< The surface's unit normal, towards the point.
   /// How deep the point's sphere was in the collider before it was pushed out [m] (0 for implicit
@@ -88,6 +91,7 @@ struct TKontakt {
   /// [m, m/s] (the energy ledger's; zero for the part implicit Euler's solve did).
   TWektor<T, D> skokPolozenia = TWektor<T, D>::Zero();
   TWektor<T, D> skokPredkosci = TWektor<T, D>::Zero();
+  std::size_t innyPunkt = kZadnego;  ///< The other point of a point-point contact, or kZadnego.
 };
 
 /// The velocity after a contact's impulse, relative to the collider: an approaching normal
@@ -122,8 +126,8 @@ TOdleglosc<T, D> RozwiazKontakt(const TZderzacz<T, D>& z, const TWektor<T, D>& p
 
 /// Resolves every point not marked in `pomin` (the kinematic points, which their path moves)
 /// against every collider, moved by its velocity over the step dt: sets kontakt[i] for the points
-/// that touched and returns their number; appends a record of each contact to `zapis` when given.
-/// promienie: the points' radii [m], 0 past its end.
+/// that touched and returns how many it newly marked; appends a record of each contact to
+/// `zapis` when given. promienie: the points' radii [m], 0 past its end.
 template <typename T, int D>
 std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
                             const std::vector<T>& promienie,
@@ -131,12 +135,10 @@ std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
                             TMacierz<T, D>& r, TMacierz<T, D>& v,
                             std::vector<unsigned char>& kontakt,
                             std::vector<TKontakt<T, D>>* zapis) {
-  if (zapis) zapis->clear();
   if (zderzacze.empty()) return 0;
   std::size_t liczba = 0;
   for (Eigen::Index i = 0; i < r.cols(); ++i) {
     const std::size_t punkt = std::size_t(i);
-    kontakt[punkt] = 0;
     if (pomin[punkt]) continue;
     const T promien = punkt < promienie.size() ? promienie[punkt] : T(0);
     for (std::size_t k = 0; k < zderzacze.size(); ++k) {

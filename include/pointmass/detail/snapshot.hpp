@@ -27,6 +27,7 @@
 #include "../forces/forces.hpp"
 #include "../implicit_euler.hpp"
 #include "../pins.hpp"
+#include "../point_collisions.hpp"
 #include "hash.hpp"
 #include "validation.hpp"
 
@@ -331,9 +332,10 @@ struct TMigawka {
   /// force and implicit Euler's last dv only when the set holds them), every registered force, the
   /// one-step forces, the pins, the colliders, the points' radii.
   template <typename A, typename Punkty, typename Sily, typename Zewnetrzna, typename Przypiecia,
-            typename Zderzacze, typename Promienie>
+            typename Zderzacze, typename Promienie, typename Zderzenia, typename Ciala>
   static void Pola(A& a, TSkalary& skalary, Punkty& p, Sily& sily, Zewnetrzna& zewnetrzna,
-                   Przypiecia& przypiecia, Zderzacze& zderzacze, Promienie& promienie) {
+                   Przypiecia& przypiecia, Zderzacze& zderzacze, Promienie& promienie,
+                   Zderzenia& zderzenia, Ciala& ciala) {
     TSkalary::Pola(a, skalary);
     a(p.masa);
     a(p.polozenie);
@@ -347,6 +349,8 @@ struct TMigawka {
     a(przypiecia);
     a(zderzacze);
     a(promienie);
+    TZderzeniaPunktow<T>::Pola(a, zderzenia);
+    a(ciala);
   }
 
   static std::vector<std::uint8_t> Zapisz(const Zbior& z) {
@@ -374,7 +378,8 @@ struct TMigawka {
     const auto& p = z.P();  // merges points added aside, and sizes the one-step forces
     const auto& zewnetrzna = z.zewnetrzna_;
     TPisarzStanu a;
-    Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.zderzacze_, z.promienie_);
+    Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.zderzacze_, z.promienie_, z.zderzeniaPunktow_,
+         z.ciala_);
     return a.template Zamknij<T, D>();
   }
 
@@ -389,7 +394,10 @@ struct TMigawka {
     decltype(z.przypiecia_.Zapis()) zapisPrzypiec;
     decltype(z.zderzacze_) zderzacze;
     decltype(z.promienie_) promienie;
-    if (a.Dobry()) Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, zderzacze, promienie);
+    decltype(z.zderzeniaPunktow_) zderzenia;
+    decltype(z.ciala_) ciala;
+    if (a.Dobry())
+      Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, zderzacze, promienie, zderzenia, ciala);
     if (!a.Zakoncz()) {
       Odrzuc(std::string("pointmass: ") + gdzie + ": the snapshot is rejected: " + a.Blad());
       return false;
@@ -407,6 +415,8 @@ struct TMigawka {
       if (!zderzacz.Sprawdz(gdzie)) return false;
     if (promienie.size() > n)
       return Odrzucono(gdzie, "radii", promienie.size(), "exceed the points");
+    if (ciala.size() > n) return Odrzucono(gdzie, "bodies", ciala.size(), "exceed the points");
+    if (!zderzenia.Sprawdz(gdzie)) return false;
     for (const T promien : promienie)
       if (!WymagajSkonczonej(gdzie, "promien", promien) ||
           !WymagajNieujemnej(gdzie, "promien", promien))
@@ -426,6 +436,8 @@ struct TMigawka {
     z.przypiecia_ = std::move(przypiecia);
     z.zderzacze_ = std::move(zderzacze);
     z.promienie_ = std::move(promienie);
+    z.zderzeniaPunktow_ = zderzenia;
+    z.ciala_ = std::move(ciala);
     z.czas_ = s.czas;
     z.krokPoprzedni_ = s.krokPoprzedni;
     z.krokHistorii_ = s.krokHistorii;

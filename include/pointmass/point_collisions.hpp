@@ -1,0 +1,37 @@
+#pragma once
+/// \file
+/// Collisions between points: each point with a radius (UstawPromien) is a sphere, and two that
+/// overlap at the end of a step are pushed apart and given equal and opposite impulses, with
+/// restitution and Coulomb friction; points joined by a spring never collide, and points of one
+/// body (UstawCialo) collide only when asked (a cloth with itself). The broadphase is a uniform
+/// grid hashed into a table and sorted by counting (detail/point_collision_grid.hpp): linear in
+/// the points, allocation-free once sized.
+
+#include "types.hpp"
+#define POINTMASS_INCLUDING_PUBLIC_HEADER
+#include "detail/validation.hpp"
+
+namespace pointmass {
+
+/// The settings of collisions between points (TZbiorPunktowMaterialnych::UstawZderzeniaPunktow).
+template <typename T>
+struct TZderzeniaPunktow {
+  bool wlaczone = false;  ///< Off by default: points pass through each other.
+  T restytucja = T(0.2);  ///< e in [0, 1]: relative normal velocity after = -e before.
+  T tarcie = T(0.3);      ///< Coulomb friction mu >= 0 on the relative tangential velocity.
+  bool wCiele = true;     ///< Points of one body collide too (false: only different bodies').
+
+  template <typename A, typename Ja>
+  static void Pola(A& a, Ja& ja) {
+    a(ja.wlaczone);
+    a(ja.restytucja);
+    a(ja.tarcie);
+    a(ja.wCiele);
+  }
+  bool Sprawdz(const char* gdzie) const {
+    return detail::WymagajPrzedzialu(gdzie, "restytucja", restytucja, T(0), T(1)) &&
+           detail::WymagajNieujemnej(gdzie, "tarcie", tarcie);
+  }
+};
+
+}  // namespace pointmass

@@ -1,0 +1,166 @@
+// Collisions between points (point_collisions.hpp): two balls against the closed form of a
+// collision with restitution; momentum kept to rounding and energy never rising when two jelly
+// cubes collide; spring ends and one body's points excluded; no tunnelling below a speed of
+// (r_i + r_j) / step.
+#include <cmath>
+
+#include "test_support.hpp"
+
+namespace point_collisions_test {
+
+using namespace pointmass;
+using pointmass_test::Vec;
+
+template <typename C>
+class PointCollisionsTest : public pointmass_test::SetTest<C> {
+ protected:
+  using Real = typename C::Scalar;
+  static TZderzeniaPunktow<Real> On(Real e, Real mu) {
+    TZderzeniaPunktow<Real> z;
+    z.wlaczone = true;
+    z.restytucja = e;
+    z.tarcie = mu;
+    return z;
+  }
+};
+TYPED_TEST_SUITE(PointCollisionsTest, pointmass_test::AllConfigs);
+
+TYPED_TEST(PointCollisionsTest, TwoBallsLeaveAsTheClosedFormOfACollisionWithRestitutionSays) {
+  // m1 = 1 kg at +2 m/s, m2 = 3 kg at -1 m/s, e = 0.5, head-on: v1' = (p - m2 e (v1 - v2)) / M,
+  // v2' = (p + m1 e (v1 - v2)) / M, with p = m1 v1 + m2 v2 and M = m1 + m2.
+  using T = typename TestFixture::Real;
+  constexpr int Dim = TestFixture::D;
+  const T m1 = 1, m2 = 3, v1 = 2, v2 = -1, e = T(0.5);
+  const T p = m1 * v1 + m2 * v2, M = m1 + m2;
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(NazwaAlgorytmu(algorithm));
+    typename TestFixture::Set set;
+    set.DodajPunkt(m1, Vec<T, Dim>(-0.5, 0, 0), Vec<T, Dim>(v1, 0, 0));
+    set.DodajPunkt(m2, Vec<T, Dim>(0.5, 0, 0), Vec<T, Dim>(v2, 0, 0));
+    set.UstawPromien(0, T(0.1));
+    set.UstawPromien(1, T(0.1));
+    set.UstawZderzeniaPunktow(TestFixture::On(e, T(0.4)));
+    for (int i = 0; i < 1000; ++i) set.Krok(T(1e-3), algorithm);
+    EXPECT_NEAR(set.Predkosc(0)(0), (p - m2 * e * (v1 - v2)) / M, T(1e-4));
+    EXPECT_NEAR(set.Predkosc(1)(0), (p + m1 * e * (v1 - v2)) / M, T(1e-4));
+    EXPECT_NEAR(set.Ped()(0), p, pointmass_test::Rounding<T>(64) * T(10));
+    EXPECT_GE(set.Polozenie(1)(0) - set.Polozenie(0)(0), T(0.2) - T(1e-5));
+  }
+}
+
+TYPED_TEST(PointCollisionsTest, TwoJellyCubesBounceOffKeepingMomentumAndNeverGainingEnergy) {
+  using T = typename TestFixture::Real;
+  if constexpr (TestFixture::D == 3) {
+    sceny::TUstawieniaKostki<T> cube;
+    cube.liczbaNaKrawedz = 4;
+    cube.srodek = Vec<T, 3>(-0.8, 0, 0);
+    typename TestFixture::Set set = sceny::Kostka(cube);
+    const std::size_t n = set.LiczbaPunktow();
+    cube.srodek = Vec<T, 3>(0.8, 0.1, 0.05);
+    const typename TestFixture::Set other = sceny::Kostka(cube);
+    for (std::size_t i = 0; i < n; ++i) set.DodajPunkt(other.Masa(i), other.Polozenie(i));
+    for (std::size_t s = 0; s < other.LiczbaSprezyn(); ++s) {
+      const TOpisSprezyny<T> o = other.Sprezyna(s);
+      set.DodajSprezyne(o.a + n, o.b + n, o.material.sztywnosc, o.material.tlumienie,
+                        o.material.dlugoscSwobodna);
+    }
+    const T spacing = cube.bok / T(cube.liczbaNaKrawedz - 1);
+    for (std::size_t i = 0; i < 2 * n; ++i) {
+      set.UstawPromien(i, T(0.45) * spacing);
+      set.UstawCialo(i, i < n ? 0 : 1);
+      set.UstawPredkosc(i, Vec<T, 3>(i < n ? 1.5 : -1.5, 0, 0));
+    }
+    TZderzeniaPunktow<T> z = TestFixture::On(T(0.5), T(0.3));
+    z.wCiele = false;
+    set.UstawZderzeniaPunktow(z);
+    const auto centre = [&](std::size_t from) {
+      TWektor<T, 3> c = TWektor<T, 3>::Zero();
+      for (std::size_t i = from; i < from + n; ++i) c += set.Polozenie(i) / T(n);
+      return c;
+    };
+    const TWektor<T, 3> momentum = set.Ped();
+    T energy = set.EnergiaCalkowita(), closest = 10;
+    bool touched = false;
+    const T step = set.MaksymalnyStabilnyKrokBezTlumienia() / T(4);
+    for (int i = 0; i < 3000; ++i) {
+      set.Krok(step, Algorytm::VelocityVerlet);
+      touched = touched || set.LiczbaKontaktow() > 0;
+      const T now = set.EnergiaCalkowita();
+      EXPECT_LE(now, energy + T(1e-5) * set.EnergiaCalkowita() + T(1e-9)) << "step " << i;
+      energy = now;
+      closest = std::min(closest, (centre(n) - centre(0)).norm());
+      EXPECT_LT((set.Ped() - momentum).norm(), T(1e-4) * momentum.norm() + T(1e-5));
+    }
+    EXPECT_TRUE(touched);
+    EXPECT_GT(closest, T(0.8) * cube.bok);  // they touched, and did not pass into each other
+    EXPECT_LT(centre(0)(0), T(-0.6));       // and came back
+    EXPECT_GT(centre(n)(0), T(0.6));
+  }
+}
+
+TYPED_TEST(PointCollisionsTest, SpringEndsAndOneBodysPointsDoNotCollideUnlessAsked) {
+  using T = typename TestFixture::Real;
+  constexpr int Dim = TestFixture::D;
+  // A spring between two overlapping points: as if collisions were off, to the bit.
+  typename TestFixture::Set joined, free;
+  for (auto* set : {&joined, &free}) {
+    set->DodajPunkt(T(1), Vec<T, Dim>(0, 0, 0), Vec<T, Dim>(0.5, 0, 0));
+    set->DodajPunkt(T(1), Vec<T, Dim>(0.1, 0, 0));
+    set->DodajSprezyne(0, 1, T(10), T(0.1));
+    set->UstawPromien(0, T(0.2));
+    set->UstawPromien(1, T(0.2));
+  }
+  joined.UstawZderzeniaPunktow(TestFixture::On(T(0.5), T(0.3)));
+  for (int i = 0; i < 200; ++i) {
+    joined.Krok(T(1e-3), Algorytm::VelocityVerlet);
+    free.Krok(T(1e-3), Algorytm::VelocityVerlet);
+  }
+  EXPECT_EQ(joined.Polozenia(), free.Polozenia());
+  EXPECT_EQ(joined.LiczbaKontaktow(), 0u);
+  // Two unjoined overlapping points of one body: pushed apart only with wCiele.
+  for (bool withinBodies : {true, false}) {
+    typename TestFixture::Set set;
+    set.DodajPunkt(T(1), Vec<T, Dim>(0, 0, 0));
+    set.DodajPunkt(T(1), Vec<T, Dim>(0.1, 0, 0));
+    set.UstawPromien(0, T(0.2));
+    set.UstawPromien(1, T(0.2));
+    TZderzeniaPunktow<T> z = TestFixture::On(T(0), T(0));
+    z.wCiele = withinBodies;
+    set.UstawZderzeniaPunktow(z);
+    set.UstawZapisKontaktow(true);
+    set.Krok(T(1e-3), Algorytm::EulerCromer);
+    EXPECT_EQ(set.LiczbaKontaktow(), withinBodies ? 2u : 0u);
+    if (withinBodies) {
+      EXPECT_NEAR(set.Polozenie(1)(0) - set.Polozenie(0)(0), T(0.4), T(1e-6));
+      ASSERT_EQ(set.Kontakty().size(), 2u);
+      EXPECT_EQ(set.Kontakty()[0].innyPunkt, 1u);
+      EXPECT_EQ(set.Kontakty()[0].zderzacz, (TKontakt<T, Dim>::kZadnego));
+      EXPECT_NEAR(set.Kontakty()[0].glebokosc, T(0.3), T(1e-6));
+      EXPECT_EQ(set.Kontakty()[1].normalna, (TWektor<T, Dim>(-set.Kontakty()[0].normalna)));
+    }
+    set.UstawCialo(1, 7);
+    set.Krok(T(1e-3), Algorytm::EulerCromer);
+    EXPECT_EQ(set.Cialo(1), 7u);
+  }
+}
+
+TYPED_TEST(PointCollisionsTest, NothingTunnelsBelowASpeedOfTheRadiiOverTheStep) {
+  // A ball at 0.95 (r_1 + r_2) / step at a resting one, from several starting phases: it always
+  // bounces back (e = 1, equal masses: they swap velocities).
+  using T = typename TestFixture::Real;
+  constexpr int Dim = TestFixture::D;
+  const T step = T(1e-3), radius = T(0.05), speed = T(0.95) * T(2) * radius / step;
+  for (int phase = 0; phase < 10; ++phase) {
+    typename TestFixture::Set set;
+    set.DodajPunkt(T(1), Vec<T, Dim>(-1 - 0.01 * phase, 0, 0), Vec<T, Dim>(speed, 0, 0));
+    set.DodajPunkt(T(1), Vec<T, Dim>(0, 0, 0));
+    set.UstawPromien(0, radius);
+    set.UstawPromien(1, radius);
+    set.UstawZderzeniaPunktow(TestFixture::On(T(1), T(0)));
+    for (int i = 0; i < 30; ++i) set.Krok(step, Algorytm::VelocityVerlet);
+    EXPECT_LT(set.Polozenie(0)(0), set.Polozenie(1)(0)) << phase;
+    EXPECT_NEAR(set.Predkosc(1)(0), speed, T(1e-3) * speed) << phase;
+  }
+}
+
+}  // namespace point_collisions_test
