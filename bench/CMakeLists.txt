@@ -1,5 +1,5 @@
 # Benchmarks: energy drift and accuracy (energy_drift/), speed against peers (speed/), stiff
-# springs at a frame step (stiff/).
+# springs at a frame step (stiff/), collisions between points (collisions/).
 # Google Benchmark, Boost's headers (Odeint) and threads, for the timed benchmarks.
 find_package(benchmark REQUIRED)
 find_package(Boost 1.74 REQUIRED)
@@ -26,3 +26,4 @@ endfunction()
 add_subdirectory(energy_drift)
 add_subdirectory(speed)
 add_subdirectory(stiff)
+add_subdirectory(collisions)

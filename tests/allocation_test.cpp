@@ -85,9 +85,9 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
 }
 
 TYPED_TEST(AllocationTest, CollidersContactRecordsAndTheFrameLoopAllocateNothingOnceWarm) {
-  // Every shape, one moving, points with a radius, the record and the callback on, stepped by
-  // the fixed-step driver and drawn into a vertex buffer: after a second of warm-up (the record
-  // has grown to the most contacts a step sees) nothing allocates.
+  // Every shape, one moving, points with a radius colliding with each other, the record and the
+  // callback on, stepped by the fixed-step driver and drawn into a vertex buffer: after a second
+  // of warm-up (the record has grown to the most contacts a step sees) nothing allocates.
   using T = TypeParam;
   for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
     SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
@@ -100,6 +100,9 @@ TYPED_TEST(AllocationTest, CollidersContactRecordsAndTheFrameLoopAllocateNothing
         Vector<T>(T(-0.3), T(-0.05), T(0.3)), Vector<T>(T(0.2), T(0.1), T(0.2))}};
     lift.predkosc = Vector<T>(T(0.1), T(0.05), T(0));
     set.DodajZderzacz(lift);
+    pointmass::TZderzeniaPunktow<T> collisions;
+    collisions.wlaczone = true;
+    set.UstawZderzeniaPunktow(collisions);
     std::size_t seen = 0;
     set.UstawObslugeKontaktow(
         [&seen](const std::vector<pointmass::TKontakt<T>>& contacts) { seen += contacts.size(); });

@@ -143,8 +143,9 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
     zapisKontaktow_ = zapisuj;
     kontakty_.clear();
   }
-  /// The contacts of the last step (when recorded), one a point and collider that touched, by
-  /// point then collider.
+  /// The contacts of the last step (when recorded): one record a point and collider that
+  /// touched, and one for each point of a colliding pair (point-point first, in the order
+  /// resolved; then the colliders', by point; an implicit Euler step sorts them all by point).
   const std::vector<TKontakt<T, D>>& Kontakty() const { return kontakty_; }
   /// The colliders, in the order added (their positions as of Czas()).
   const std::vector<TZderzacz<T, D>>& Zderzacze() const { return zderzacze_; }

@@ -46,23 +46,29 @@ class TSiatkaZderzen {
                       Pomin&& pomin) {
     if (!Posortuj(promienie, r)) return 0;
     std::size_t liczba = 0;
-    Eigen::Index sasiednie[kSasiednich];
     for (std::size_t a = 0; a < punkty_.size(); ++a) {
       const std::uint32_t i = punkty_[a];
-      const std::size_t ile = SasiednieSloty(Komorka(r.col(i)), sasiednie);
-      for (std::size_t s = 0; s < ile; ++s)
-        for (std::uint32_t k = poczatek_[sasiednie[s]]; k < poczatek_[sasiednie[s] + 1]; ++k) {
-          const std::uint32_t j = punkty_[kolejnosc_[k]];
-          if (kolejnosc_[k] <= a || pomin(i, j)) continue;
-          liczba += Para(u, i, j, promienie[i] + promienie[j], w, r, v, kontakt, zapis);
+      for (int sasiad = 0; sasiad < kSasiednich; ++sasiad) {
+        Komorki c = komorka_[a];
+        for (int d = 0, reszta = sasiad; d < D; ++d, reszta /= 3) c(d) += reszta % 3 - 1;
+        const std::size_t s = Slot(c);
+        // A slot holds the points of every cell hashed to it: only cell c's are its neighbours,
+        // so that a pair is met once from each side, whatever collides in the table.
+        for (std::uint32_t k = poczatek_[s]; k < poczatek_[s + 1]; ++k) {
+          const std::uint32_t b = kolejnosc_[k], j = punkty_[b];
+          if (b <= a || komorka_[b] != c) continue;
+          const T suma = promienie[i] + promienie[j];
+          if (!((r.col(i) - r.col(j)).squaredNorm() < suma * suma) || pomin(i, j)) continue;
+          liczba += Para(u, i, j, suma, w, r, v, kontakt, zapis);
         }
+      }
     }
     return liczba;
   }
 
  private:
   static constexpr int kSasiednich = D == 1 ? 3 : D == 2 ? 9 : 27;
-  using Komorki = Eigen::Matrix<std::int64_t, D, 1>;
+  using Komorki = Eigen::Matrix<std::int64_t, D, 1, Eigen::DontAlign>;
 
   /// Lists the points with a radius and a finite cell, and sorts them by slot; false when fewer
   /// than two.
@@ -88,17 +94,19 @@ class TSiatkaZderzen {
     maska_ = std::uint64_t(sloty - 1);
     poczatek_.assign(sloty + 1, 0);
     slot_.resize(punkty_.size());
+    komorka_.resize(punkty_.size());
     kolejnosc_.resize(punkty_.size());
     // Counts, their running sums (the end of each slot), then a backward fill that leaves each
     // slot's start: stable, so the pairs come in a fixed order.
     for (std::size_t a = 0; a < punkty_.size(); ++a) {
-      slot_[a] = Slot(Komorka(r.col(punkty_[a])));
-      ++poczatek_[std::size_t(slot_[a])];
+      komorka_[a] = Komorka(r.col(punkty_[a]));
+      slot_[a] = Slot(komorka_[a]);
+      ++poczatek_[slot_[a]];
     }
     for (std::size_t s = 1; s < sloty; ++s) poczatek_[s] += poczatek_[s - 1];
     poczatek_[sloty] = std::uint32_t(punkty_.size());
     for (std::size_t a = punkty_.size(); a-- > 0;)
-      kolejnosc_[--poczatek_[std::size_t(slot_[a])]] = std::uint32_t(a);
+      kolejnosc_[--poczatek_[slot_[a]]] = std::uint32_t(a);
     return true;
   }
 
@@ -106,25 +114,13 @@ class TSiatkaZderzen {
   Komorki Komorka(const R& r) const {
     return (r.array() / bok_).floor().template cast<std::int64_t>().matrix();
   }
-  Eigen::Index Slot(const Komorki& c) const {
+  std::size_t Slot(const Komorki& c) const {
     // Teschner's primes, on 64 bits.
     constexpr std::uint64_t kPierwsze[3] = {73856093u, 19349663u, 83492791u};
     std::uint64_t h = 0;
     for (int d = 0; d < D; ++d) h ^= std::uint64_t(c(d)) * kPierwsze[d];
-    return Eigen::Index(h & maska_);
+    return std::size_t(h & maska_);
   }
-  /// The distinct slots of the cell c and its neighbours; how many.
-  std::size_t SasiednieSloty(const Komorki& c, Eigen::Index* sloty) const {
-    std::size_t ile = 0;
-    for (int k = 0; k < kSasiednich; ++k) {
-      Komorki sasiad = c;
-      for (int d = 0, reszta = k; d < D; ++d, reszta /= 3) sasiad(d) += reszta % 3 - 1;
-      const Eigen::Index s = Slot(sasiad);
-      if (std::find(sloty, sloty + ile, s) == sloty + ile) sloty[ile++] = s;
-    }
-    return ile;
-  }
-
   /// One pair; returns how many of its points were newly marked.
   static std::size_t Para(const TZderzeniaPunktow<T>& u, std::uint32_t i, std::uint32_t j, T suma,
                           const TWiersz<T>& w, TMacierz<T, D>& r, TMacierz<T, D>& v,
@@ -160,7 +156,8 @@ class TSiatkaZderzen {
   T bok_ = T(1);
   std::uint64_t maska_ = 0;
   std::vector<std::uint32_t> punkty_;  ///< The points with a radius.
-  std::vector<Eigen::Index> slot_;     ///< Of each listed point.
+  std::vector<std::size_t> slot_;      ///< Of each listed point.
+  std::vector<Komorki> komorka_;       ///< Of each listed point.
   std::vector<std::uint32_t>
       poczatek_;  ///< The listed points of slot s: kolejnosc_[poczatek_[s] ..
   std::vector<std::uint32_t> kolejnosc_;  ///< .. poczatek_[s + 1]), as indices into punkty_.

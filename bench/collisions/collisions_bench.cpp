@@ -1,0 +1,150 @@
+// Collisions between points (issue 13): a granular pile of N balls in a box, one Google
+// Benchmark run.
+//
+//   pointmass_collisions [--smoke] [benchmark flags]
+//
+// N = 10^3, 10^4, 10^5, 10^6 balls of radius 5 mm, 1 g each, dropped from a jittered grid of
+// spacing 2.05 radii into a box of planes under gravity, settled for 0.05 s, then timed: a velocity
+// Verlet step of 0.5 ms with point-point collisions (e = 0.1, mu = 0.3) and the box's planes.
+// Before timing, every size must keep the balls inside the box and finite, and each time counts
+// the contacts of the step (the pile really collides). Printed after the table: ns a point-step,
+// the ratio of the largest to the smallest, and the 10^5 step time against the issue's 10 ms.
+// --smoke: N = 1000, token timings.
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <pointmass/pointmass.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using pointmass::Algorytm;
+using Set = pointmass::TZbiorPunktowMaterialnych<double, 3>;
+using Vec = Eigen::Vector3d;
+
+constexpr double kRadius = 0.005, kStep = 5e-4;
+
+/// N balls on a jittered grid, in a box whose floor is y = 0 and whose walls hold a square
+/// column of the balls.
+Set Pile(std::size_t count) {
+  const std::size_t side = std::size_t(std::ceil(std::cbrt(double(count) / 4)));  // 4 x as tall
+  const double spacing = 2.05 * kRadius, width = double(side) * spacing;
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> jitter(-0.02 * kRadius, 0.02 * kRadius);
+  pointmass::TWiersz<double> mass = pointmass::TWiersz<double>::Constant(Eigen::Index(count), 1e-3);
+  Set::Macierz r(3, Eigen::Index(count)), v = Set::Macierz::Zero(3, Eigen::Index(count));
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t x = i % side, z = (i / side) % side, y = i / (side * side);
+    r.col(Eigen::Index(i)) = Vec((double(x) + 0.5) * spacing + jitter(random),
+                                 (double(y) + 0.5) * spacing + jitter(random),
+                                 (double(z) + 0.5) * spacing + jitter(random));
+  }
+  Set set;
+  set.DodajPunkty(mass, r, v);
+  for (std::size_t i = 0; i < count; ++i) set.UstawPromien(i, kRadius);
+  set.UstawGrawitacje(Vec(0, -9.81, 0));
+  for (const auto& [point, normal] :
+       {std::pair{Vec(0, 0, 0), Vec(0, 1, 0)}, std::pair{Vec(0, 0, 0), Vec(1, 0, 0)},
+        std::pair{Vec(width, 0, 0), Vec(-1, 0, 0)}, std::pair{Vec(0, 0, 0), Vec(0, 0, 1)},
+        std::pair{Vec(0, 0, width), Vec(0, 0, -1)}}) {
+    pointmass::TZderzacz<double> wall{pointmass::TPlaszczyzna<double>{point, normal}};
+    wall.restytucja = 0.1;
+    wall.tarcie = 0.3;
+    set.DodajZderzacz(wall);
+  }
+  pointmass::TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0.1;
+  collisions.tarcie = 0.3;
+  set.UstawZderzeniaPunktow(collisions);
+  for (int i = 0; i < 100; ++i) set.Krok(kStep, Algorytm::VelocityVerlet);
+  return set;
+}
+
+/// Inside the box (to a tenth of a radius) and finite.
+bool Contained(const Set& set) {
+  const Set::Macierz& r = set.Polozenia();
+  return set.Diagnoza().stanSkonczony && r.row(1).minCoeff() > 0.9 * kRadius &&
+         r.row(0).minCoeff() > 0.9 * kRadius && r.row(2).minCoeff() > 0.9 * kRadius;
+}
+
+std::map<std::size_t, double>& NanosecondsAPointStep() {
+  static std::map<std::size_t, double> ns;
+  return ns;
+}
+
+void BM_Pile(benchmark::State& state) {
+  const std::size_t count = std::size_t(state.range(0));
+  Set set = Pile(count);
+  if (!Contained(set)) {
+    state.SkipWithError("the pile left its box or went non-finite");
+    return;
+  }
+  std::size_t contacts = 0;
+  for (auto _ : state) {
+    set.Krok(kStep, Algorytm::VelocityVerlet);
+    contacts += set.LiczbaKontaktow();
+  }
+  if (!Contained(set)) state.SkipWithError("the pile left its box or went non-finite");
+  state.counters["contacts a step"] = double(contacts) / double(state.iterations());
+  state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(count));
+}
+
+/// Keeps each run's ns a point-step for the summary.
+class Summary : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred || run.iterations == 0) continue;
+      if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      const std::size_t count = std::size_t(std::stoull(run.run_name.args));
+      NanosecondsAPointStep()[count] = run.GetAdjustedRealTime() * 1e9 /
+                                       benchmark::GetTimeUnitMultiplier(run.time_unit) /
+                                       double(count);
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool smoke = false;
+  std::vector<char*> rest{argv[0]};
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--smoke") {
+      smoke = true;
+    } else {
+      rest.push_back(argv[i]);
+    }
+  }
+  static char tokenTime[] = "--benchmark_min_time=0.01";
+  if (smoke) rest.push_back(tokenTime);
+  auto* bench = benchmark::RegisterBenchmark("pile", BM_Pile)->Unit(benchmark::kMillisecond);
+  for (const std::size_t count : smoke ? std::vector<std::size_t>{1000}
+                                       : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
+    bench->Arg(std::int64_t(count));
+  int restCount = int(rest.size());
+  benchmark::Initialize(&restCount, rest.data());
+  Summary summary;
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&summary);
+  const auto& ns = NanosecondsAPointStep();
+  if (ran == 0 || ns.empty()) return 1;
+  double lowest = 1e300, highest = 0;
+  for (const auto& [count, value] : ns) {
+    lowest = std::min(lowest, value);
+    highest = std::max(highest, value);
+    std::printf("N = %8zu: %7.1f ns a point-step\n", count, value);
+  }
+  std::printf("largest / smallest: %.2fx (the issue's bound: 1.5x)\n", highest / lowest);
+  if (ns.count(100000))
+    std::printf("10^5 points: %.2f ms a step (the issue's bound: 10 ms)\n",
+                ns.at(100000) * 1e5 * 1e-6);
+  return 0;
+}
