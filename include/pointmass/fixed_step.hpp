@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
-#include <utility>
 
 #include "algorithm.hpp"
 #include "types.hpp"
