@@ -474,7 +474,7 @@ class Run {
 
   void Step() {
     const std::uint8_t code = in_.Byte();
-    switch (code % 34) {
+    switch (code % 35) {
       case 0: AddPoint(true); break;
       case 1: AddPoint(false); break;
       case 2: AddPoints(); break;
@@ -551,7 +551,8 @@ class Run {
       case 30: Forces(); break;
       case 31: CopyAndStep(); break;
       case 32: SaveStepRestore(); break;
-      default: SaveCorruptRestore(); break;
+      case 33: SaveCorruptRestore(); break;
+      default: Topology(); break;
     }
   }
 
@@ -806,6 +807,59 @@ class Run {
     if (ok) Changed();
   }
 
+  /// Removes points or a spring, or sets the tearing limits: the index contracts hold.
+  void Topology() {
+    const std::uint8_t b = in_.Byte();
+    if (b & 1) {
+      pointmass::TRozrywanie<T> tearing;
+      if (b & 2) tearing.wydluzenie = Value<T>(in_);
+      if (b & 4) tearing.sila = Value<T>(in_);
+      FUZZ_TRACE("op %zu UstawRozrywanie(%a, %a)", op_, double(tearing.wydluzenie),
+                 double(tearing.sila));
+      if (Edit("UstawRozrywanie", [&] { set_.UstawRozrywanie(tearing); })) Changed();
+      return;
+    }
+    if (b & 2) {
+      const std::size_t s = Index(in_, set_.LiczbaSprezyn());
+      FUZZ_TRACE("op %zu UsunSprezyne(%zu)", op_, s);
+      const std::size_t springs = set_.LiczbaSprezyn();
+      const pointmass::TOpisSprezyny<T> next =
+          s + 1 < springs ? set_.Sprezyna(s + 1) : pointmass::TOpisSprezyny<T>{};
+      if (!Edit("UsunSprezyne", [&] { set_.UsunSprezyne(s); })) return;
+      Changed();
+      if (set_.LiczbaSprezyn() != springs - 1) Fail(op_, "UsunSprezyne did not remove one");
+      if (s + 1 < springs && (set_.Sprezyna(s).a != next.a || set_.Sprezyna(s).b != next.b))
+        Fail(op_, "UsunSprezyne did not move the next spring down");
+      return;
+    }
+    std::vector<std::size_t> removed(1 + (b >> 2) % 3);
+    for (std::size_t& i : removed) i = Index(in_, set_.LiczbaPunktow());
+    FUZZ_TRACE("op %zu UsunPunkty(%zu indices, the first %zu)", op_, removed.size(), removed[0]);
+    const std::size_t n = set_.LiczbaPunktow();
+    std::vector<unsigned char> gone(n, 0);
+    for (const std::size_t i : removed)
+      if (i < n) gone[i] = 1;
+    // Each spring that stays, its ends renumbered.
+    std::vector<std::size_t> newIndex(n, 0);
+    for (std::size_t i = 0, k = 0; i < n; ++i) newIndex[i] = gone[i] ? n : k++;
+    std::vector<std::pair<std::size_t, std::size_t>> springs;
+    for (std::size_t s = 0; s < set_.LiczbaSprezyn(); ++s) {
+      const auto e = set_.Sprezyna(s);
+      if (!gone[e.a] && !gone[e.b]) springs.emplace_back(newIndex[e.a], newIndex[e.b]);
+    }
+    if (!Edit("UsunPunkty", [&] { set_.UsunPunkty(removed); })) return;
+    Changed();
+    std::size_t left = 0;
+    for (const unsigned char g : gone) left += !g;
+    if (set_.LiczbaPunktow() != left || set_.LiczbaSprezyn() != springs.size())
+      Fail(op_, "UsunPunkty did not remove the points and their springs");
+    for (std::size_t s = 0; s < springs.size(); ++s)
+      if (set_.Sprezyna(s).a != springs[s].first || set_.Sprezyna(s).b != springs[s].second)
+        Fail(op_, "UsunPunkty did not renumber the springs that stay");
+    for (const std::size_t i : set_.PunktyPrzypiete())
+      if (i >= left) Fail(op_, "UsunPunkty left a pin past the points");
+  }
+
   void SetPointState(bool position) {
     const std::size_t i = Index(in_, set_.LiczbaPunktow());
     const Vec value = Vector<Vec>(in_);
@@ -910,7 +964,7 @@ class Run {
     }
     if (!validDt || !validAlg) Fail(op_, "a step of a bad dt or algorithm was accepted");
     if (commit) {
-      Committed(dt, bound);
+      Committed(dt, bound, b.springs);
     } else {
       SameAsKept(kept, "PrzygotujRuch changed the current state");
       prepared_ = Prepared::Yes;
@@ -942,7 +996,7 @@ class Run {
       return;
     }
     if (prepared_ == Prepared::No) Fail(op_, "WykonajRuch committed a motion it should not have");
-    Committed(preparedDt_, preparedBound_);
+    Committed(preparedDt_, preparedBound_, b.springs);
   }
 
   void StepMany(int count) {
@@ -956,8 +1010,14 @@ class Run {
   }
 
   /// The oracle of a committed step of dt, checked against the speed bound in force then.
-  void Committed(T dt, T bound) {
+  void Committed(T dt, T bound, std::size_t springsBefore) {
     prepared_ = Prepared::No;
+    if (set_.LiczbaSprezyn() + set_.Zerwane().size() != springsBefore)
+      Fail(op_, "the springs that broke are not the springs removed");
+    for (std::size_t k = 0; k < set_.Zerwane().size(); ++k)
+      if (set_.Zerwane()[k].indeks >= springsBefore ||
+          (k > 0 && set_.Zerwane()[k].indeks <= set_.Zerwane()[k - 1].indeks))
+        Fail(op_, "Zerwane() does not list old spring indices in increasing order");
     ++committed_;
     time_ += dt;
     if (set_.NumerKroku() != committed_) Fail(op_, "NumerKroku is not the number of steps");

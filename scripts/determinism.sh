@@ -7,26 +7,32 @@
 # mode are shown beside them: they differ, which is why the mode exists (informational only, so
 # CI leaves them out: DETERMINISM_INFORMATIONAL=0).
 #
-#   [DETERMINISM_INFORMATIONAL=0] bash scripts/determinism.sh [build folder, default build/determinism]
+#   [DETERMINISM_INFORMATIONAL=0] [DETERMINISM_QUICK=1] bash scripts/determinism.sh [build folder,
+#   default build/determinism]
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 out=$(realpath -m "${1:-$root/build/determinism}")
 mkdir -p "$out"
 start=$SECONDS
 
-# name|compiler|flags|mode; -mavx2 -mfma only where this CPU runs AVX2 and FMA.
+# name|compiler|flags|mode; -mavx2 -mfma only where this CPU runs AVX2 and FMA. DETERMINISM_QUICK=1
+# (CI) keeps the three builds furthest apart: GCC -O2 (SSE2), GCC -O3 -march=native (AVX2 and FMA
+# where the CPU has them, which -O2 -mavx2 -mfma adds nothing to), clang -O3 -march=native.
 builds=("gcc-O2|g++|-O2")
-if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
-  builds+=("gcc-O2-avx2-fma|g++|-O2 -mavx2 -mfma")
-else
-  echo "determinism: this CPU has no AVX2/FMA: the -O2 -mavx2 -mfma build is left out"
+if [ "${DETERMINISM_QUICK:-0}" != 1 ]; then
+  if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
+    builds+=("gcc-O2-avx2-fma|g++|-O2 -mavx2 -mfma")
+  else
+    echo "determinism: this CPU has no AVX2/FMA: the -O2 -mavx2 -mfma build is left out"
+  fi
 fi
 builds+=("gcc-O3-native|g++|-O3 -march=native")
 compared=("${builds[@]/%/|ON}")
 informational=()
 [ "${DETERMINISM_INFORMATIONAL:-1}" = 0 ] || informational=("${builds[@]/%/|OFF}")
 if command -v clang++ >/dev/null; then
-  compared+=("clang-O2|clang++|-O2|ON" "clang-O3-native|clang++|-O3 -march=native|ON")
+  [ "${DETERMINISM_QUICK:-0}" = 1 ] || compared+=("clang-O2|clang++|-O2|ON")
+  compared+=("clang-O3-native|clang++|-O3 -march=native|ON")
 fi
 
 echo "== determinism: hash_scene built ${#compared[@]} ways with POINTMASS_DETERMINISTIC=ON and" \

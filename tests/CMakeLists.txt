@@ -13,7 +13,7 @@ target_link_libraries(pointmass_test_support INTERFACE pointmass_test_headers po
 
 add_executable(pointmass_tests
   integrators_test.cpp forces_test.cpp point_mass_test.cpp point_set_test.cpp pins_test.cpp
-  contact_test.cpp point_collisions_test.cpp fixed_step_test.cpp stability_test.cpp
+  contact_test.cpp point_collisions_test.cpp topology_test.cpp fixed_step_test.cpp stability_test.cpp
   spring_layout_test.cpp determinism_test.cpp conservation_test.cpp validation_test.cpp
   scenes_test.cpp energy_ledger_test.cpp snapshot_test.cpp implicit_euler_test.cpp)
 set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)

@@ -86,8 +86,9 @@ TYPED_TEST(AllocationTest, StepsAfterBuildingNeverAllocate) {
 
 TYPED_TEST(AllocationTest, CollidersContactRecordsAndTheFrameLoopAllocateNothingOnceWarm) {
   // Every shape, one moving, points with a radius colliding with each other, the record and the
-  // callback on, stepped by the fixed-step driver and drawn into a vertex buffer: after a second
-  // of warm-up (the record has grown to the most contacts a step sees) nothing allocates.
+  // callback on, tearing checked, stepped by the fixed-step driver and drawn into a vertex buffer:
+  // after a second of warm-up (the record has grown to the most contacts a step sees) nothing
+  // allocates.
   using T = TypeParam;
   for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
     SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
@@ -103,6 +104,9 @@ TYPED_TEST(AllocationTest, CollidersContactRecordsAndTheFrameLoopAllocateNothing
     pointmass::TZderzeniaPunktow<T> collisions;
     collisions.wlaczone = true;
     set.UstawZderzeniaPunktow(collisions);
+    pointmass::TRozrywanie<T> tearing;  // checked every step, never reached
+    tearing.wydluzenie = T(10);
+    set.UstawRozrywanie(tearing);
     std::size_t seen = 0;
     set.UstawObslugeKontaktow(
         [&seen](const std::vector<pointmass::TKontakt<T>>& contacts) { seen += contacts.size(); });

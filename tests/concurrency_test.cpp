@@ -316,6 +316,17 @@ std::vector<Query<Set<T, D>>> ConstQueries() {
          const TZderzeniaPunktow<T>& z = s.ZderzeniaPunktow();
          return Of(z.wlaczone, z.restytucja, z.tarcie, z.wCiele);
        }},
+      {"Rozrywanie", [](const S& s) { return Of(s.Rozrywanie().wydluzenie, s.Rozrywanie().sila); }},
+      {"Zerwane",
+       [](const S& s) {
+         std::string out;
+         for (const TZerwanaSprezyna<T>& z : s.Zerwane()) {
+           Put(out, z.indeks);
+           Put(out, z.opis);
+           Put(out, z.energia);
+         }
+         return out;
+       }},
       {"Sprezyna(every s)",
        [](const S& s) {
          std::string out;

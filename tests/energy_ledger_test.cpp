@@ -78,6 +78,7 @@ TEST(EnergyLedger, DampedOscillatorDissipationMatchesClosedForm) {
 struct Extras {
   bool floor = false, movingPin = false, fixedPin = false, kick = false, damped = true;
   bool colliders = false;  ///< Points of 2 cm radius; a sphere, and a box rising into the cube.
+  bool tearing = false;    ///< Pinned by a corner, springs break above a strain (tearing.hpp).
 };
 
 template <typename T>
@@ -95,7 +96,12 @@ double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out =
   if (x.movingPin)
     set.PrzypnijPunkt(
         0, [](T t) { return Vector<T>(T(-0.5) + T(0.1) * std::sin(T(3) * t), T(0.3), T(-0.5)); });
-  if (x.fixedPin) set.PrzypnijPunkt(1);
+  if (x.fixedPin || x.tearing) set.PrzypnijPunkt(1);
+  if (x.tearing) {
+    pointmass::TRozrywanie<T> tearing;
+    tearing.wydluzenie = T(0.008);  // 7 of the 158 springs break, at each dt
+    set.UstawRozrywanie(tearing);
+  }
   if (x.colliders) {
     for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) set.UstawPromien(i, T(0.02));
     set.DodajZderzacz({pointmass::TKula<T, 3>{Vector<T>(T(0.45), T(0.2), T(0.45)), T(0.2)}});
@@ -106,6 +112,7 @@ double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out =
     set.DodajZderzacz(lift);
   }
   TBilansEnergii<T, 3> ledger(set);
+  const std::size_t springs = set.LiczbaSprezyn();
   double worst = 0;
   const int steps = int(std::lround(1.0 / dt));
   for (int n = 0; n < steps; ++n) {
@@ -119,6 +126,9 @@ double CubeResidual(Algorytm a, double dt, Extras x, TBilansEnergii<T, 3>* out =
     worst = std::max(worst, std::abs(double(ledger.Niedomkniecie())));
   }
   EXPECT_TRUE(ledger.CzyCiagly());
+  if (x.tearing) {
+    EXPECT_LT(set.LiczbaSprezyn(), springs);
+  }
   if (out) *out = ledger;
   return worst;
 }
@@ -162,6 +172,21 @@ TEST(EnergyLedger, CollidersCloseAtFirstOrderOrBetter) {
   // Measured at dt = 0.25 ms: 1.24 J (Euler-Cromer), 0.012 J (velocity Verlet) of E0 = 7 J.
   for (Algorytm a : {Algorytm::EulerCromer, Algorytm::VelocityVerlet})
     ExpectClosesAtOrder(a, x, 0.8, a == Algorytm::EulerCromer ? 2.0 : 0.02);
+}
+
+TEST(EnergyLedger, TearingClosesAtTheAlgorithmsOrderWithTheBrokenSpringsEnergyBooked) {
+  // The grab tears the cube from its pinned corner: each broken spring's last step (its dashpot,
+  // its pull on the pin) and its energy at the break are booked.
+  Extras x;
+  x.tearing = true;
+  for (Algorytm a : {Algorytm::EulerCromer, Algorytm::Verlet, Algorytm::VelocityVerlet})
+    ExpectClosesAtOrder(a, x, ExpectedOrder(a) - 0.3, a == Algorytm::EulerCromer ? 0.05 : 3e-4);
+  TBilansEnergii<double, 3> ledger = [&] {
+    pointmass::TZbiorPunktowMaterialnych<double, 3> empty;
+    return TBilansEnergii<double, 3>(empty);
+  }();
+  CubeResidual<double>(Algorytm::VelocityVerlet, 2.5e-4, x, &ledger);
+  EXPECT_GT(ledger.Skladniki().zabranaZerwaniem, 100 * 3e-4);
 }
 
 TEST(EnergyLedger, ContactDissipationIsPositiveAndBooked) {

@@ -62,6 +62,9 @@ class SnapshotTest : public pointmass_test::SetTest<C> {
     set.DodajZderzacz({box});
     set.DodajZderzacz({TKapsula<Real, Dim>{Vec<Real, Dim>(1, 3, 0), Vec<Real, Dim>(3, 4, 1)}});
     set.UstawPromien(2, Real(0.3));
+    TRozrywanie<Real> tearing;
+    tearing.wydluzenie = Real(0.6);  // the spring to the path tears after the save
+    set.UstawRozrywanie(tearing);
     return set;
   }
 
@@ -84,6 +87,9 @@ class SnapshotTest : public pointmass_test::SetTest<C> {
       EXPECT_EQ(a.Zderzacze()[k].tarcie, b.Zderzacze()[k].tarcie);
     }
     for (std::size_t i = 0; i < a.LiczbaPunktow(); ++i) EXPECT_EQ(a.Promien(i), b.Promien(i));
+    EXPECT_EQ(a.LiczbaSprezyn(), b.LiczbaSprezyn());
+    EXPECT_EQ(a.Rozrywanie().wydluzenie, b.Rozrywanie().wydluzenie);
+    EXPECT_EQ(a.Rozrywanie().sila, b.Rozrywanie().sila);
   }
 };
 TYPED_TEST_SUITE(SnapshotTest, pointmass_test::AllConfigs);
@@ -104,6 +110,7 @@ TYPED_TEST(SnapshotTest, RollbackGivesTheSameBitsAtEveryStep) {
       hashes.push_back(set.SkrotStanu());
     }
     ASSERT_TRUE(set.Diagnoza().stanSkonczony);
+    EXPECT_LT(set.LiczbaSprezyn(), 4u);
     const auto end = set;
     // Back to the saved state in this set, and in a fresh one built with the same path.
     ASSERT_TRUE(set.PrzywrocStan(saved));
@@ -115,6 +122,7 @@ TYPED_TEST(SnapshotTest, RollbackGivesTheSameBitsAtEveryStep) {
     this->ExpectSameState(set, end);
     auto fresh = this->RichScene();
     fresh.UstawGrawitacje(V::Zero());  // differs, and the snapshot restores it
+    fresh.UstawRozrywanie({});
     ASSERT_TRUE(fresh.PrzywrocStan(saved));
     for (int k = 0; k < 300; ++k) {
       if (k == 150) fresh.PuscPunkt();
@@ -165,14 +173,14 @@ TYPED_TEST(SnapshotTest, AWrongVersionTypeOrCraftedValueIsNamed) {
   const std::uint64_t hash = set.SkrotStanu();
   Bytes version = saved;
   version[4] = 3;
-  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 4");
+  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 5");
   pointmass_test::Set<T, TestFixture::Dim == 3 ? 2 : 3> otherDimension;
   EXPECT_REJECTED(otherDimension.PrzywrocStan(saved), "-D");
   // The first mass, after the scalars and the mass row's length: made negative, checksum redone.
   Bytes crafted = saved;
   // (5 scalars and the implicit tolerance in T, 8 counters, the residual, the iteration caps and
-  // the multigrid's threshold, the algorithm, 3 flags.)
-  const std::size_t firstMass = kHeader + 6 * sizeof(T) + 8 * 8 + 8 + 8 + 8 + 8 + 1 + 3 + 8;
+  // the multigrid's threshold, the two tearing limits in T, the algorithm, 3 flags.)
+  const std::size_t firstMass = kHeader + 8 * sizeof(T) + 8 * 8 + 8 + 8 + 8 + 8 + 1 + 3 + 8;
   const T minusOne = T(-1);
   std::memcpy(crafted.data() + firstMass, &minusOne, sizeof(T));
   Reseal(crafted);

@@ -9,6 +9,9 @@
 // Before timing, every size must keep the balls inside the box and finite, and each time counts
 // the contacts of the step (the pile really collides). Printed after the table: ns a point-step,
 // the ratio of the largest to the smallest, and the 10^5 step time against the 10 ms.
+// Then the cost of tearing's check (tearing.hpp): a 100 x 100 cloth hanging from its corners,
+// a velocity Verlet step of 1 ms without limits and with a strain limit it never reaches; printed:
+// the check's ns a spring.
 // --smoke: N = 1000, token timings.
 
 #include <benchmark/benchmark.h>
@@ -96,6 +99,30 @@ void BM_Pile(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(count));
 }
 
+/// The cloth of the tearing runs, hung for 0.1 s; with a strain limit of 10 when tearing is on.
+void BM_ClothTearingCheck(benchmark::State& state) {
+  pointmass::sceny::TUstawieniaTkaniny<double> cloth;
+  cloth.liczbaX = cloth.liczbaZ = 100;
+  Set set = pointmass::sceny::Tkanina(cloth);
+  set.UstawGrawitacje(Vec(0, -9.81, 0));
+  if (state.range(0) == 1) {
+    pointmass::TRozrywanie<double> tearing;
+    tearing.wydluzenie = 10;
+    set.UstawRozrywanie(tearing);
+  }
+  for (int i = 0; i < 100; ++i) set.Krok(1e-3, Algorytm::VelocityVerlet);
+  const std::size_t springs = set.LiczbaSprezyn();
+  for (auto _ : state) set.Krok(1e-3, Algorytm::VelocityVerlet);
+  if (set.LiczbaSprezyn() != springs || !set.Diagnoza().stanSkonczony)
+    state.SkipWithError("the cloth tore or went non-finite");
+  state.counters["springs"] = double(springs);
+}
+
+std::map<int, double>& ClothStepNanoseconds() {
+  static std::map<int, double> ns;
+  return ns;
+}
+
 /// Keeps each run's ns a point-step for the summary.
 class Summary : public benchmark::ConsoleReporter {
  public:
@@ -104,10 +131,14 @@ class Summary : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       if (run.error_occurred || run.iterations == 0) continue;
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
+      const double ns =
+          run.GetAdjustedRealTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      if (run.run_name.function_name == "cloth tearing check") {
+        ClothStepNanoseconds()[std::stoi(run.run_name.args)] = ns;
+        continue;
+      }
       const std::size_t count = std::size_t(std::stoull(run.run_name.args));
-      NanosecondsAPointStep()[count] = run.GetAdjustedRealTime() * 1e9 /
-                                       benchmark::GetTimeUnitMultiplier(run.time_unit) /
-                                       double(count);
+      NanosecondsAPointStep()[count] = ns / double(count);
     }
   }
 };
@@ -130,6 +161,10 @@ int main(int argc, char** argv) {
   for (const std::size_t count : smoke ? std::vector<std::size_t>{1000}
                                        : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
     bench->Arg(std::int64_t(count));
+  benchmark::RegisterBenchmark("cloth tearing check", BM_ClothTearingCheck)
+      ->Unit(benchmark::kMillisecond)
+      ->Arg(0)
+      ->Arg(1);
   int restCount = int(rest.size());
   benchmark::Initialize(&restCount, rest.data());
   Summary summary;
@@ -146,5 +181,16 @@ int main(int argc, char** argv) {
   if (ns.count(100000))
     std::printf("10^5 points: %.2f ms a step (the issue's bound: 10 ms)\n",
                 ns.at(100000) * 1e5 * 1e-6);
+  const auto& cloth = ClothStepNanoseconds();
+  if (cloth.count(0) && cloth.count(1)) {
+    Set springs = pointmass::sceny::Tkanina([] {
+      pointmass::sceny::TUstawieniaTkaniny<double> c;
+      c.liczbaX = c.liczbaZ = 100;
+      return c;
+    }());
+    std::printf("tearing's check: %.2f ns a spring (a step of %.3f ms becomes %.3f ms)\n",
+                (cloth.at(1) - cloth.at(0)) / double(springs.LiczbaSprezyn()), cloth.at(0) * 1e-6,
+                cloth.at(1) * 1e-6);
+  }
   return 0;
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <variant>
 
 namespace jelly {
 namespace {
@@ -12,6 +13,8 @@ const Eigen::Vector3f kStretched(0.90f, 0.04f, 0.02f);
 const Eigen::Vector3f kCompressed(0.03f, 0.16f, 0.95f);
 const Eigen::Vector3f kPinned(0.10f, 0.10f, 0.11f);
 const Eigen::Vector3f kGrab(1.00f, 0.62f, 0.05f);  // the hand and its spring
+const Eigen::Vector3f kBall(0.55f, 0.58f, 0.62f);  // a collider
+const Eigen::Vector3f kCrate(0.45f, 0.26f, 0.08f);
 
 Eigen::Vector3f ToFloat(const Vec& v) { return v.cast<float>(); }
 
@@ -42,6 +45,25 @@ void FramedBox(const Simulation& simulation, const View& view, Vec& lo, Vec& hi)
   const bool nearStage = (pointsLo.array() >= (stageLo - slack).array()).all() &&
                          (pointsHi.array() <= (stageHi + slack).array()).all();
   if (nearStage && pointsLo.allFinite() && pointsHi.allFinite()) lo = pointsLo, hi = pointsHi;
+  // A game scene's colliders stay in view with its points.
+  if (IsGameScene(simulation.Used().scene)) lo = lo.cwiseMin(stageLo), hi = hi.cwiseMax(stageHi);
+}
+
+// The colliders but the floor (drawn as such): a ball as a sphere, a box by its twelve edges.
+void AddColliders(const Set& set, render::Scene& frame) {
+  for (const pointmass::TZderzacz<double, 3>& collider : set.Zderzacze()) {
+    if (const auto* ball = std::get_if<pointmass::TKula<double, 3>>(&collider.ksztalt))
+      frame.spheres.push_back({ToFloat(ball->srodek), static_cast<float>(ball->promien), kBall});
+    const auto* box = std::get_if<pointmass::TProstopadloscian<double, 3>>(&collider.ksztalt);
+    if (!box) continue;
+    const auto corner = [&](int k) {
+      const Vec sign((k & 1) ? 1 : -1, (k & 2) ? 1 : -1, (k & 4) ? 1 : -1);
+      return ToFloat(Vec(box->srodek + box->obrot * box->polowy.cwiseProduct(sign)));
+    };
+    for (int k = 0; k < 8; ++k)
+      for (int bit : {1, 2, 4})
+        if (!(k & bit)) frame.lines.push_back({corner(k), corner(k | bit), kCrate, kCrate});
+  }
 }
 
 }  // namespace
@@ -64,6 +86,8 @@ Eigen::Vector3f PointColor(SceneKind scene) {
     case SceneKind::Cube: return {0.22f, 0.62f, 0.05f};   // lime jelly
     case SceneKind::Rope: return {0.30f, 0.10f, 0.03f};   // auburn braid
     case SceneKind::Cloth: return {0.80f, 0.45f, 0.06f};  // ochre linen
+    case SceneKind::Cubes: return {0.22f, 0.62f, 0.05f};  // lime jelly (and cherry, below)
+    case SceneKind::Tear: return {0.70f, 0.12f, 0.10f};   // red linen
   }
   return {0.5f, 0.5f, 0.5f};
 }
@@ -77,6 +101,9 @@ render::Scene MakeFrame(const Simulation& simulation, const View& view) {
   for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
     frame.spheres.push_back({ToFloat(set.Polozenie(i)), radius, color});
   for (std::size_t i : simulation.PinnedPoints()) frame.spheres[i].color = kPinned;
+  if (simulation.Used().scene == SceneKind::Cubes)
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
+      if (set.Cialo(i) == 1) frame.spheres[i].color = Eigen::Vector3f(0.65f, 0.06f, 0.12f);
 
   std::vector<std::size_t> springs;
   if (view.springs == Springs::Main) springs = simulation.MainSprings();
@@ -98,6 +125,7 @@ render::Scene MakeFrame(const Simulation& simulation, const View& view) {
     frame.lines.push_back({ToFloat(set.Polozenie(*grabbed)), target, kGrab, kGrab});
   }
 
+  AddColliders(set, frame);
   frame.drawFloor = simulation.Used().floor;
   frame.floorHeight = 0.f;
   frame.floorTileSize = static_cast<float>(0.5 * simulation.Size());

@@ -64,6 +64,8 @@ double DefaultPictureTime(SceneKind scene) {
     case SceneKind::Cube: return 2.5;
     case SceneKind::Rope: return 1.15;
     case SceneKind::Cloth: return 3.0;
+    case SceneKind::Cubes: return 0.27;  // as they meet
+    case SceneKind::Tear: return 2.2;    // the crate through the cloth
   }
   return 0;
 }
@@ -245,8 +247,10 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   for (const CameraPreset& p : CameraPresets()) cameraNames.emplace_back(p.name);
   app.add_option("--scene", sceneName,
                  "What to simulate: cube (the jelly cube), rope (a braid "
-                 "on a moving head) or cloth (pinned at two corners)")
-      ->check(CLI::IsMember({"cube", "rope", "cloth"}))
+                 "on a moving head), cloth (pinned at two corners), or the game scenes "
+                 "(60 Hz frames of fixed steps): cubes (two jelly cubes thrown at each "
+                 "other) and tear (a cloth over a ball, torn by a falling crate)")
+      ->check(CLI::IsMember({"cube", "rope", "cloth", "cubes", "tear"}))
       ->capture_default_str();
   const Settings cube = DefaultSettings(SceneKind::Cube), rope = DefaultSettings(SceneKind::Rope),
                  cloth = DefaultSettings(SceneKind::Cloth);
@@ -257,11 +261,13 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                  "Points per cube edge (default %zu), along the rope (%zu) or per cloth side (%zu)",
                  cube.points, rope.points, cloth.points))
           ->check(kNonNegative);
-  app.add_option("-a,--algorithm", algorithmName,
-                 "Integrator: euler, euler-cromer, verlet, velocity-verlet, implicit-euler")
-      ->check(
-          CLI::IsMember({"euler", "euler-cromer", "verlet", "velocity-verlet", "implicit-euler"}))
-      ->capture_default_str();
+  auto* algorithmOption =
+      app.add_option(
+             "-a,--algorithm", algorithmName,
+             "Integrator: euler, euler-cromer, verlet, velocity-verlet, implicit-euler (default: "
+             "velocity-verlet; tear: implicit-euler)")
+          ->check(CLI::IsMember(
+              {"euler", "euler-cromer", "verlet", "velocity-verlet", "implicit-euler"}));
   auto* dtOption = app.add_option("--dt", dt,
                                   "Time step [s] (default: automatic, at most 1 ms "
                                   "and below 40 % of the stability limit; implicit-euler, "
@@ -290,11 +296,12 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                             cube.duration, rope.duration, cloth.duration))
           ->check(kFinite)
           ->check(CLI::Range(1e-6, 3600.0));
-  auto* atOption = app.add_option("--at", at,
-                                  "Simulated time of the picture [s] (default: cube "
-                                  "2.5, hanging from the grab; rope 1.15; cloth 3)")
-                       ->check(kFinite)
-                       ->check(kNonNegative);
+  auto* atOption =
+      app.add_option("--at", at,
+                     "Simulated time of the picture [s] (default: cube "
+                     "2.5, hanging from the grab; rope 1.15; cloth 3; cubes 0.27; tear 2.2)")
+          ->check(kFinite)
+          ->check(kNonNegative);
   app.add_option("-W,--width", width, "Image width [px]")
       ->check(CLI::Range(16, 8192))
       ->capture_default_str();
@@ -348,7 +355,7 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   const SceneKind scene = *SceneFromName(sceneName);
   r.settings = DefaultSettings(scene);
   Settings& s = r.settings;
-  s.algorithm = *pointmass::AlgorytmZNazwy(algorithmName);
+  if (algorithmOption->count()) s.algorithm = *pointmass::AlgorytmZNazwy(algorithmName);
   if (pointsOption->count()) s.points = points;
   if (stiffnessOption->count()) s.stiffness = stiffness;
   if (zetaOption->count()) s.zeta = zeta;

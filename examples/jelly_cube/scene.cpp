@@ -53,19 +53,43 @@ void Extend(Vec& lo, Vec& hi, const Vec& p, double margin) {
   hi = hi.cwiseMax(p + Vec::Constant(margin));
 }
 
+// The tear scene's crate: it hangs until kCrateDrop, then falls freely onto the floor [m, s].
+constexpr double kCrateDrop = 1.6, kCrateHalf = 0.18, kCrateHeight = 1.4;
+const Vec kCrateXZ(0.6, 0, 0.1);  // a cloth point's width clear of the ball, over the overhang
+// Its centre's height at time t [m]: it lands on what it tore down, 7 cm above the floor (a
+// kinematic crate would squeeze the cloth into the floor otherwise).
+double CrateHeight(double t) {
+  const double fall = t > kCrateDrop ? 0.5 * kGravity * (t - kCrateDrop) * (t - kCrateDrop) : 0.0;
+  return std::max(kCrateHalf + 0.07, kCrateHeight - fall);
+}
+pointmass::TZderzacz<double, 3> Crate(double t) {
+  pointmass::TProstopadloscian<double, 3> box{Vec(kCrateXZ.x(), CrateHeight(t), kCrateXZ.z()),
+                                              Vec(kCrateHalf, kCrateHalf, 1.6 * kCrateHalf)};
+  pointmass::TZderzacz<double, 3> crate{box};
+  // Moved by the set over the frame at its mean velocity there; put back on its path each frame.
+  crate.predkosc = Vec(0, (CrateHeight(t + kGameFrame) - CrateHeight(t)) / kGameFrame, 0);
+  crate.tarcie = 0.8;
+  return crate;
+}
+
 }  // namespace
+
+bool IsGameScene(SceneKind scene) { return scene == SceneKind::Cubes || scene == SceneKind::Tear; }
 
 std::string_view SceneName(SceneKind scene) {
   switch (scene) {
     case SceneKind::Cube: return "cube";
     case SceneKind::Rope: return "rope";
     case SceneKind::Cloth: return "cloth";
+    case SceneKind::Cubes: return "cubes";
+    case SceneKind::Tear: return "tear";
   }
   return "unknown";
 }
 
 std::optional<SceneKind> SceneFromName(std::string_view name) {
-  for (SceneKind scene : {SceneKind::Cube, SceneKind::Rope, SceneKind::Cloth})
+  for (SceneKind scene :
+       {SceneKind::Cube, SceneKind::Rope, SceneKind::Cloth, SceneKind::Cubes, SceneKind::Tear})
     if (SceneName(scene) == name) return scene;
   return std::nullopt;
 }
@@ -90,16 +114,32 @@ Settings DefaultSettings(SceneKind scene) {
       s.points = cloth.liczbaX, s.stiffness = cloth.sztywnosc, s.zeta = cloth.zeta, s.duration = 6;
       break;
     }
+    case SceneKind::Cubes:
+      // Stiff enough to keep their shape through the collision at 3 m/s each.
+      s.points = 5, s.stiffness = 300, s.zeta = 0.3, s.duration = 2.5;
+      break;
+    case SceneKind::Tear: {
+      // Implicit Euler: the cloth's springs at a game's step (velocity Verlet would need 60 steps
+      // a frame for this 0.6 g a point cloth).
+      const pointmass::sceny::TUstawieniaTkaniny<double> cloth;
+      s.points = 30, s.stiffness = cloth.sztywnosc, s.zeta = cloth.zeta, s.duration = 3.5;
+      s.algorithm = Algorytm::NiejawnyEuler;
+      break;
+    }
   }
   return s;
 }
 
-std::size_t MinPoints(SceneKind scene) { return scene == SceneKind::Cube ? 2 : 3; }
+std::size_t MinPoints(SceneKind scene) {
+  return scene == SceneKind::Cube || scene == SceneKind::Cubes ? 2 : 3;
+}
 std::size_t MaxPoints(SceneKind scene) {
   switch (scene) {
     case SceneKind::Cube: return 30;  // 27 000 points, ~350 000 springs
     case SceneKind::Rope: return 2000;
     case SceneKind::Cloth: return 200;  // 40 000 points
+    case SceneKind::Cubes: return 12;   // 3 456 points
+    case SceneKind::Tear: return 100;   // 10 000 points
   }
   return 0;
 }
@@ -123,9 +163,13 @@ StepLimit StableStepLimit(const Set& set, Algorytm algorithm) {
           Number(100 * kLinearMargin) + " % of the linear limit of " + modes};
 }
 
-double AutomaticTimeStep(double limitSeconds) {
+double AutomaticTimeStep(double limitSeconds, bool gameScene) {
   if (!(limitSeconds > 0)) return 0;
-  if (std::isinf(limitSeconds)) return 1.0 / 60;  // no limit (implicit Euler): a game's frame
+  // No limit (implicit Euler): a game's frame, or a quarter of one in a game scene, so that a
+  // point moves less than its radius a step.
+  if (std::isinf(limitSeconds)) return gameScene ? kGameFrame / 4 : kGameFrame;
+  if (gameScene)  // 4 steps a frame at least: a collision's push resolves in a step
+    return kGameFrame / std::max(4.0, std::ceil(kGameFrame / (0.4 * limitSeconds)));
   const double target = 0.4 * limitSeconds;
   if (target >= 1e-3) return 1e-3;
   return 1e-3 / std::ceil(1e-3 / target);
@@ -164,7 +208,7 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
     worst.ChwycPunkt(grab_->point, worst.Polozenie(grab_->point), grab_->stiffness, grab_->damping);
   limit_ = StableStepLimit(worst, s.algorithm);
   if (settings_.timeStep == 0) {
-    settings_.timeStep = AutomaticTimeStep(limit_.seconds);
+    settings_.timeStep = AutomaticTimeStep(limit_.seconds, IsGameScene(s.scene));
     Require(settings_.timeStep > 0, "no stable time step exists: " + limit_.reason +
                                         "; give --zeta > 0 or an explicit --dt");
   }
@@ -173,6 +217,10 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
   Require(
       s.duration / settings_.timeStep <= 5e7,
       "time / dt = " + Number(s.duration / settings_.timeStep) + " steps is more than 50 million");
+  if (IsGameScene(s.scene))
+    frameLoop_.emplace(settings_.timeStep, s.algorithm,
+                       std::size_t(std::ceil(kGameFrame / settings_.timeStep)) + 1);
+  springsAtStart_ = set_.LiczbaSprezyn();
 }
 
 void Simulation::Build() {
@@ -265,32 +313,119 @@ void Simulation::Build() {
       Extend(stageLo_, stageHi_, Vec(0.5, 0.4, -0.5) + g.offset, 0.1);
       break;
     }
+    case SceneKind::Cubes: BuildCubes(); break;
+    case SceneKind::Tear: BuildTear(); break;
   }
-  for (std::size_t spring = 0; spring < set_.LiczbaSprezyn(); ++spring) {
-    const pointmass::TOpisSprezyny<double> d = set_.Sprezyna(spring);
-    bool main = true;
-    if (s.scene == SceneKind::Cube) {
-      // In a face: along some axis both ends lie on the same outer layer.
-      const std::size_t n = s.points;
-      main = false;
-      for (std::size_t stride : {std::size_t(1), n, n * n}) {
-        const std::size_t ca = d.a / stride % n, cb = d.b / stride % n;
-        main = main || (ca == cb && (ca == 0 || ca == n - 1));
-      }
-    } else {
-      // Bending springs span two segments; structural and shear ones at most a cell diagonal.
-      const double cell = size_ / double(s.points - 1);
-      main = d.material.dlugoscSwobodna < 1.5 * cell;
-    }
-    if (main) mainSprings_.push_back(spring);
-  }
-  if (s.scene != SceneKind::Cube) {
+  if (s.scene != SceneKind::Cube && s.scene != SceneKind::Cubes) {
     if (s.gravity) set_.UstawGrawitacje(Vec(0, -kGravity, 0));
     if (const auto floor = Floor(s.floor)) set_.DodajZderzacz(*floor);
   }
 }
 
+// Two jelly cubes of one set, bodies 0 and 1, thrown at each other: their points' spheres
+// collide with the other cube's (not their own: the springs keep those apart).
+void Simulation::BuildCubes() {
+  namespace sceny = pointmass::sceny;
+  const Settings& s = settings_;
+  sceny::TUstawieniaKostki<double> u;
+  u.liczbaNaKrawedz = s.points;
+  u.bok = 0.5;
+  u.masaCalkowita = 1.0;
+  u.sztywnosc = s.stiffness;
+  u.zeta = s.zeta;
+  u.srodek = Vec(-0.9, 0.9, 0);
+  u.predkosc = Vec(2.6, 2.2, 0);
+  set_ = sceny::Kostka(u);
+  u.srodek = Vec(0.9, 1.05, 0.12);
+  u.predkosc = Vec(-2.6, 1.9, 0);
+  const Set other = sceny::Kostka(u);
+  const std::size_t first = set_.DodajPunkty(other.Masy(), other.Polozenia(), other.Predkosci());
+  for (std::size_t k = 0; k < other.LiczbaSprezyn(); ++k) {
+    const pointmass::TOpisSprezyny<double> d = other.Sprezyna(k);
+    set_.DodajSprezyne(first + d.a, first + d.b, d.material.sztywnosc, d.material.tlumienie,
+                       d.material.dlugoscSwobodna);
+  }
+  pointRadius_ = 0.45 * u.bok / double(s.points - 1);  // neighbours nearly touch
+  for (std::size_t i = 0; i < set_.LiczbaPunktow(); ++i) {
+    set_.UstawPromien(i, pointRadius_);
+    set_.UstawCialo(i, i < first ? 0 : 1);
+  }
+  pointmass::TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0.4;
+  collisions.tarcie = 0.3;
+  collisions.wCiele = false;
+  set_.UstawZderzeniaPunktow(collisions);
+  if (s.gravity) set_.UstawGrawitacje(Vec(0, -kGravity, 0));
+  if (const auto floor = Floor(s.floor)) set_.DodajZderzacz(*floor);
+  size_ = u.bok;
+  stageLo_ = Vec(-1.2, 0, -0.4);
+  stageHi_ = Vec(1.2, 1.7, 0.5);
+}
+
+// A cloth dropped onto a ball, over a floor; a crate falls on its overhanging edge and tears it.
+// The cloth's points collide with each other (it folds onto itself without passing through).
+void Simulation::BuildTear() {
+  namespace sceny = pointmass::sceny;
+  const Settings& s = settings_;
+  sceny::TUstawieniaTkaniny<double> u;
+  const sceny::TUstawieniaTkaniny<double> defaults;
+  u.liczbaX = u.liczbaZ = s.points;
+  u.szerokosc = u.glebokosc = 1.4;
+  u.sztywnosc = s.stiffness;
+  u.sztywnoscZginania = defaults.sztywnoscZginania * s.stiffness / defaults.sztywnosc;
+  u.zeta = s.zeta;
+  u.naroznik = Vec(-0.7, 1.05, -0.7);
+  set_ = sceny::Tkanina(u);
+  for (const std::size_t pin : set_.PunktyPrzypiete()) set_.OdepnijPunkt(pin);
+  size_ = u.szerokosc;
+  const double cell = u.szerokosc / double(s.points - 1);
+  pointRadius_ = 0.4 * cell;
+  for (std::size_t i = 0; i < set_.LiczbaPunktow(); ++i) set_.UstawPromien(i, pointRadius_);
+  pointmass::TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0.0;
+  collisions.tarcie = 0.3;
+  set_.UstawZderzeniaPunktow(collisions);
+  pointmass::TZderzacz<double, 3> ball{pointmass::TKula<double, 3>{Vec(0, 0.45, 0), 0.35}};
+  ball.tarcie = 0.6;
+  set_.DodajZderzacz(ball);
+  set_.DodajZderzacz(Crate(0));
+  pointmass::TRozrywanie<double> tearing;
+  tearing.wydluzenie = 0.25;  // a spring breaks at 1.25 times its rest length
+  set_.UstawRozrywanie(tearing);
+  set_.UstawOporLiniowy(0.02 * u.masaCalkowita);
+  stageLo_ = Vec(-0.8, 0, -0.8);
+  stageHi_ = Vec(0.8, 1.3, 0.8);
+  Extend(stageLo_, stageHi_, Vec(kCrateXZ.x(), kCrateHeight, kCrateXZ.z()), kCrateHalf);
+}
+
+std::vector<std::size_t> Simulation::MainSprings() const {
+  const Settings& s = settings_;
+  std::vector<std::size_t> main;
+  for (std::size_t spring = 0; spring < set_.LiczbaSprezyn(); ++spring) {
+    const pointmass::TOpisSprezyny<double> d = set_.Sprezyna(spring);
+    bool shown = true;
+    if (s.scene == SceneKind::Cube || s.scene == SceneKind::Cubes) {
+      // In a face: along some axis both ends lie on the same outer layer (of their own cube).
+      const std::size_t n = s.points, a = d.a % (n * n * n), b = d.b % (n * n * n);
+      shown = false;
+      for (std::size_t stride : {std::size_t(1), n, n * n}) {
+        const std::size_t ca = a / stride % n, cb = b / stride % n;
+        shown = shown || (ca == cb && (ca == 0 || ca == n - 1));
+      }
+    } else {
+      // Bending springs span two segments; structural and shear ones at most a cell diagonal.
+      const double cell = size_ / double(s.points - 1);
+      shown = d.material.dlugoscSwobodna < 1.5 * cell;
+    }
+    if (shown) main.push_back(spring);
+  }
+  return main;
+}
+
 void Simulation::ApplyScript(double t) {
+  if (settings_.scene == SceneKind::Tear && settings_.script) set_.UstawZderzacz(1, Crate(t));
   if (!grab_) return;
   const Grab& g = *grab_;
   if (!grabbed_ && !released_ && t >= g.grabAt) {
@@ -314,12 +449,17 @@ void Simulation::ApplyScript(double t) {
 void Simulation::Step() {
   if (blownUpAt_) return;
   ApplyScript(set_.Czas());
-  set_.Krok(settings_.timeStep, settings_.algorithm);
+  if (frameLoop_) {
+    frameLoop_->Klatka(set_, kGameFrame);
+  } else {
+    set_.Krok(settings_.timeStep, settings_.algorithm);
+  }
   if (!set_.Polozenia().allFinite() || !set_.Predkosci().allFinite()) blownUpAt_ = set_.Czas();
 }
 
 bool Simulation::AdvanceTo(double t) {
-  while (!blownUpAt_ && set_.Czas() + 0.5 * settings_.timeStep <= t) Step();
+  const double step = frameLoop_ ? kGameFrame : settings_.timeStep;
+  while (!blownUpAt_ && set_.Czas() + 0.5 * step <= t) Step();
   return !blownUpAt_;
 }
 
@@ -343,6 +483,8 @@ std::string Simulation::Describe() const {
     case SceneKind::Cube: out << "jelly cube " << n << "x" << n << "x" << n; break;
     case SceneKind::Rope: out << "rope (a braid) of " << n << " points"; break;
     case SceneKind::Cloth: out << "cloth " << n << "x" << n << " pinned at two corners"; break;
+    case SceneKind::Cubes: out << "two jelly cubes " << n << "x" << n << "x" << n; break;
+    case SceneKind::Tear: out << "cloth " << n << "x" << n << " over a ball"; break;
   }
   out << ": " << set_.LiczbaPunktow() << " points, " << set_.LiczbaSprezyn()
       << " springs (k = " << Number(s.stiffness) << " N/m, zeta = " << Number(s.zeta) << "), mass "
@@ -356,6 +498,15 @@ std::string Simulation::DescribeScript() const {
   if (s.scene == SceneKind::Cube) out << "falls 0.7 m onto the floor";
   if (s.scene == SceneKind::Rope) out << "hangs from its pinned head";
   if (s.scene == SceneKind::Cloth) out << "falls from horizontal and hangs";
+  if (s.scene == SceneKind::Cubes)
+    out << "thrown at each other at 2.6 m/s each, collide in the air and fall to the floor "
+           "(collisions between points, 60 Hz frames of "
+        << std::lround(kGameFrame / s.timeStep) << " fixed steps)";
+  if (s.scene == SceneKind::Tear)
+    out << "falls onto the ball and drapes over it; a crate falls onto its edge at "
+        << Number(kCrateDrop) << " s and tears it (springs break at 1.25 times their rest "
+        << "length; self-collisions; 60 Hz frames of " << std::lround(kGameFrame / s.timeStep)
+        << " fixed steps)";
   if (s.scene == SceneKind::Rope && s.script)
     out << "; the head moves 0.6 m at 0.5-0.95 s and back at 2-2.6 s";
   if (grab_) {

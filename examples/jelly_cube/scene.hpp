@@ -1,6 +1,7 @@
 #pragma once
 /// \file
-/// The scenes of the jelly_cube program (the jelly cube, a rope, a cloth) and their scripts: what
+/// The scenes of the jelly_cube program (the jelly cube, a rope, a cloth, and two game scenes:
+/// two jelly cubes thrown at each other, a cloth torn by a falling crate) and their scripts: what
 /// is grabbed or moved, when and where. Physics only; picture.hpp turns a scene into a frame.
 
 #include <cstddef>
@@ -19,9 +20,14 @@ namespace jelly {
 using Set = pointmass::TZbiorPunktowMaterialnych<double, 3>;
 using Vec = pointmass::TWektor<double, 3>;
 
-enum class SceneKind { Cube, Rope, Cloth };
+/// Cubes and Tear are the game scenes (docs/game_loop.md): colliders, collisions between points,
+/// tearing, stepped by the fixed-step driver (pointmass::TStalyKrok) a 60 Hz frame at a time.
+enum class SceneKind { Cube, Rope, Cloth, Cubes, Tear };
 
-/// "cube", "rope", "cloth".
+/// Whether a scene is a game scene (stepped a frame at a time by the frame loop).
+bool IsGameScene(SceneKind scene);
+
+/// "cube", "rope", "cloth", "cubes", "tear".
 std::string_view SceneName(SceneKind scene);
 /// Inverse of SceneName; nullopt for an unknown name.
 std::optional<SceneKind> SceneFromName(std::string_view name);
@@ -29,7 +35,7 @@ std::optional<SceneKind> SceneFromName(std::string_view name);
 /// What a user may choose, SI units. DefaultSettings gives each scene's values.
 struct Settings {
   SceneKind scene = SceneKind::Cube;
-  std::size_t points = 5;  ///< Cube: per edge; rope: along it; cloth: per side.
+  std::size_t points = 5;  ///< Cube(s): per edge; rope: along it; cloth, tear: per side.
   pointmass::Algorytm algorithm = pointmass::Algorytm::VelocityVerlet;
   double stiffness = 80;  ///< k of the structural springs [N/m]; bending springs scale with it.
   double zeta = 0.15;     ///< Fraction of critical damping of every spring.
@@ -60,8 +66,12 @@ struct StepLimit {
 StepLimit StableStepLimit(const Set& set, pointmass::Algorytm algorithm);
 
 /// The step used when the user gives none: 1 ms, or 1 ms / n for the smallest n that puts it
-/// below 40 % of the limit (a margin for the grab and for contact).
-double AutomaticTimeStep(double limitSeconds);
+/// below 40 % of the limit (a margin for the grab and for contact). For a game scene, a whole
+/// part of a 60 Hz frame: 1/240 s, or 1/(60 n) below 40 % of the limit.
+double AutomaticTimeStep(double limitSeconds, bool gameScene = false);
+
+/// A game scene's frame [s]: the frame loop takes the steps of one per Step().
+constexpr double kGameFrame = 1.0 / 60;
 
 /// Kinetic, potential (springs, gravity, grab) and total energy at one instant [J].
 struct Energies {
@@ -76,8 +86,9 @@ class Simulation {
   /// timeStep above StableStepLimit is accepted here (the program decides whether to refuse it).
   explicit Simulation(const Settings& settings);
 
-  /// One time step: applies the script at the current time, then steps every point. Does
-  /// nothing once the state has stopped being finite.
+  /// One time step (a game scene: one 60 Hz frame through the frame loop): applies the script at
+  /// the current time, then steps every point. Does nothing once the state has stopped being
+  /// finite.
   void Step();
   /// Steps while the next step ends no later than t (within half a step). Returns false when the
   /// state stopped being finite (BlownUpAt() says when).
@@ -94,9 +105,12 @@ class Simulation {
   std::optional<std::size_t> GrabbedPoint() const;
   std::optional<Vec> GrabTarget() const;
   const std::vector<std::size_t>& PinnedPoints() const { return pinned_; }
-  /// The springs a picture shows by default: those lying in the cube's faces (the inner ones
+  /// The springs a picture shows by default: those lying in the cubes' faces (the inner ones
   /// would hide them), the structural springs of the rope and cloth (not the bending ones).
-  const std::vector<std::size_t>& MainSprings() const { return mainSprings_; }
+  /// Of the springs there are now (the tear scene's break).
+  std::vector<std::size_t> MainSprings() const;
+  /// The springs broken so far (the tear scene).
+  std::size_t BrokenSprings() const { return springsAtStart_ - set_.LiczbaSprezyn(); }
   /// Radius a point is drawn with [m]: about a quarter of the lattice spacing.
   double PointRadius() const { return pointRadius_; }
   /// A box the scene keeps to over its script [m], for a camera that does not move.
@@ -119,6 +133,8 @@ class Simulation {
 
  private:
   void Build();
+  void BuildCubes();
+  void BuildTear();
   void ApplyScript(double t);
 
   Settings settings_;
@@ -127,7 +143,9 @@ class Simulation {
   std::optional<Grab> grab_;
   Vec grabStart_ = Vec::Zero();
   bool grabbed_ = false, released_ = false, dragDone_ = false;
-  std::vector<std::size_t> pinned_, mainSprings_;
+  std::vector<std::size_t> pinned_;
+  std::optional<pointmass::TStalyKrok<double, 3>> frameLoop_;  ///< Of a game scene.
+  std::size_t springsAtStart_ = 0;
   double pointRadius_ = 0.05, size_ = 1;
   Vec stageLo_ = Vec::Zero(), stageHi_ = Vec::Ones();
   std::optional<double> blownUpAt_;

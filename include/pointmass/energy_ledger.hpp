@@ -37,6 +37,8 @@ struct TSkladnikiBilansu {
   /// Taken by implicit Euler itself: a step's (dv^T M dv + dt^2 v+^T K v+) / 2 [J], its loss on
   /// the linearised system (docs/physics.md); 0 for the explicit algorithms.
   T rozproszonaNumerycznie = T(0);
+  /// Taken by broken springs (tearing.hpp): the elastic energy each had when it broke [J].
+  T zabranaZerwaniem = T(0);
   T pracaZewnetrzna = T(0);    ///< Done by one-step external forces, sum F . dr [J].
   T pracaKinematyczna = T(0);  ///< Done by the pins on their paths [J].
   T pracaZmian = T(0);         ///< Jumps of K + U at edits accepted by UwzglednijZmiane [J].
@@ -52,9 +54,10 @@ struct TSkladnikiBilansu {
   T Praca() const {
     return pracaSil[Sily::template kIndeks<S<T, D>>];
   }
-  /// D: everything the dampers took, and implicit Euler's own loss [J].
+  /// D: everything the dampers took, implicit Euler's own loss, and the broken springs' [J].
   T Rozproszona() const {
-    return Suma(rozproszonaSilami) + rozproszonaKontaktami + rozproszonaNumerycznie;
+    return Suma(rozproszonaSilami) + rozproszonaKontaktami + rozproszonaNumerycznie +
+           zabranaZerwaniem;
   }
   /// W: everything done on the set from outside [J].
   T Praca() const { return Suma(pracaSil) + pracaZewnetrzna + pracaKinematyczna + pracaZmian; }
@@ -93,6 +96,9 @@ struct TSkladnikiBilansu {
 ///    put into K + U. The powers count only the free points: a dashpot with a pinned end counts
 ///    its power on the free end, and drag, grab or user force on a pinned point exchange energy
 ///    with the pin alone, never with K + U;
+///  - a spring that breaks (tearing.hpp) acts over its last step and leaves at its end: its
+///    dashpot's power and its pull on the pins enter that step's trapezoid, its elastic energy
+///    at the end is booked as zabranaZerwaniem;
 ///  - contact resolution is instantaneous: the set records each jump (dr, dv), and the ledger books
 ///    -(dK + dU), with dU exact (U of the elements touching the moved points, before and after)
 ///    and dK = m (|v|^2 - |v - dv|^2) / 2 exact for Euler and Euler-Cromer, second order for the
@@ -139,7 +145,8 @@ class TBilansEnergii {
     OznaczPrzypiete(zbior);
     const TChwila<T, D> poczatek{polozenie_, predkosc_, czas_, zbior.Masy()};
     const TChwila<T, D> koniec{zbior.Polozenia(), zbior.Predkosci(), zbior.Czas(), zbior.Masy()};
-    const Moce mocePoczatku = ObliczMoce(zbior, poczatek), moceKonca = ObliczMoce(zbior, koniec);
+    Moce mocePoczatku = ObliczMoce(zbior, poczatek), moceKonca = ObliczMoce(zbior, koniec);
+    Zerwane(zbior, poczatek, koniec, mocePoczatku, moceKonca);
     for (std::size_t k = 0; k < Sily::kLiczba; ++k) {
       rozproszona_[k] += (mocePoczatku[k].rozproszona + moceKonca[k].rozproszona) * dt / Suma(2);
       praca_[k] += (mocePoczatku[k].praca + moceKonca[k].praca) * dt / Suma(2);
@@ -260,6 +267,10 @@ class TBilansEnergii {
     const TChwila<T, D> po{zbior.Polozenia(), v, zbior.Czas(), zbior.Masy()};
     const TChwila<T, D> przed{przed_, v, zbior.Czas(), zbior.Masy()};
     zmiana += Potencjalna(zbior, po, dotkniete) - Potencjalna(zbior, przed, dotkniete);
+    // The contacts came before the breaks: a broken spring's energy changed with them.
+    if (zerwane_.Aktywna())
+      zmiana += zerwane_.template EnergiaPotencjalna<Suma>(po, dotkniete) -
+                zerwane_.template EnergiaPotencjalna<Suma>(przed, dotkniete);
     return -zmiana;
   }
 
@@ -281,7 +292,12 @@ class TBilansEnergii {
     if (przypiete_.empty()) return Suma(0);
     const Macierz& r = zbior.Polozenia();
     const Macierz& v = zbior.Predkosci();
-    SilyZachowawczePrzypietych(zbior, {r, v, zbior.Czas(), zbior.Masy()}, silaNowa_);
+    const TChwila<T, D> koniec{r, v, zbior.Czas(), zbior.Masy()};
+    SilyZachowawczePrzypietych(zbior, koniec, silaNowa_);
+    if (zerwane_.Aktywna()) {
+      silaZerwanych_.setZero(D, r.cols());
+      zerwane_.DodajSileZachowawcza(koniec, {przypiety_.data(), false}, silaZerwanych_);
+    }
     Suma praca = Suma(0);
     if (sila_.cols() == r.cols()) {
       for (std::size_t i : przypiete_) {
@@ -290,16 +306,34 @@ class TBilansEnergii {
                         (Suma(v.col(c).squaredNorm()) - Suma(predkosc_.col(c).squaredNorm())) /
                         Suma(2);
         const Wektor przesuniecie = r.col(c) - polozenie_.col(c);
-        praca += dK - Suma((sila_.col(c) + silaNowa_.col(c)).dot(przesuniecie)) / Suma(2);
+        Wektor sila = sila_.col(c) + silaNowa_.col(c);
+        if (zerwane_.Aktywna()) sila += silaZerwanych_.col(c);
+        praca += dK - Suma(sila.dot(przesuniecie)) / Suma(2);
       }
     }
     sila_.swap(silaNowa_);
     return praca;
   }
 
+  /// The springs the last step broke (Zbior::Zerwane), in zerwane_: their dashpots' power at both
+  /// ends of the step joins the springs', their energy at its end is booked.
+  void Zerwane(const Zbior& zbior, const TChwila<T, D>& poczatek, const TChwila<T, D>& koniec,
+               Moce& mocePoczatku, Moce& moceKonca) {
+    zerwane_ = {};
+    if (zbior.Zerwane().empty()) return;
+    for (const TZerwanaSprezyna<T>& z : zbior.Zerwane())
+      zerwane_.Dodaj(z.opis.a, z.opis.b, z.opis.material);
+    constexpr std::size_t sprezyny = Sily::template kIndeks<TSprezyny<T, D>>;
+    mocePoczatku[sprezyny].rozproszona +=
+        zerwane_.template Moc<Suma>(poczatek, Wolne()).rozproszona;
+    moceKonca[sprezyny].rozproszona += zerwane_.template Moc<Suma>(koniec, Wolne()).rozproszona;
+    zabranaZerwaniem_ += zerwane_.template EnergiaPotencjalna<Suma>(koniec, {});
+  }
+
   Suma NiedomkniecieSumy() const {
-    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ + rozproszonaNumerycznie_ -
-                pracaZewnetrzna_ - pracaKinematyczna_ - pracaZmian_ - energiaPoczatkowa_;
+    Suma suma = energiaMechaniczna_ + rozproszonaKontaktami_ + rozproszonaNumerycznie_ +
+                zabranaZerwaniem_ - pracaZewnetrzna_ - pracaKinematyczna_ - pracaZmian_ -
+                energiaPoczatkowa_;
     for (std::size_t k = 0; k < Sily::kLiczba; ++k) suma += rozproszona_[k] - praca_[k];
     return suma;
   }
@@ -313,6 +347,7 @@ class TBilansEnergii {
     }
     skladniki_.rozproszonaKontaktami = T(rozproszonaKontaktami_);
     skladniki_.rozproszonaNumerycznie = T(rozproszonaNumerycznie_);
+    skladniki_.zabranaZerwaniem = T(zabranaZerwaniem_);
     skladniki_.pracaZewnetrzna = T(pracaZewnetrzna_);
     skladniki_.pracaKinematyczna = T(pracaKinematyczna_);
     skladniki_.pracaZmian = T(pracaZmian_);
@@ -323,9 +358,10 @@ class TBilansEnergii {
   Suma kinetyczna_ = Suma(0), potencjalna_ = Suma(0);
   std::array<Suma, Sily::kLiczba> rozproszona_{}, praca_{};
   Suma rozproszonaKontaktami_ = Suma(0), pracaZewnetrzna_ = Suma(0);
-  Suma rozproszonaNumerycznie_ = Suma(0);
+  Suma rozproszonaNumerycznie_ = Suma(0), zabranaZerwaniem_ = Suma(0);
   Suma pracaKinematyczna_ = Suma(0), pracaZmian_ = Suma(0);
-  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_, predkoscPrzed_, kv_;
+  Macierz polozenie_, predkosc_, sila_, silaNowa_, przed_, predkoscPrzed_, kv_, silaZerwanych_;
+  TSprezyny<T, D> zerwane_;  ///< The springs the last step broke.
   T czas_ = T(0);
   std::size_t numerKroku_ = 0, liczbaPunktow_ = 0;
   std::vector<unsigned char> przypiety_, dotknal_;

@@ -4,6 +4,7 @@
 /// head a braid hangs from). The one place where such points move during a step.
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <utility>
 #include <vector>
@@ -87,6 +88,19 @@ class TPrzypiecia {
       Przypnij(z.indeks, std::move(sciezka), z.polozenie);
     }
     return true;
+  }
+
+  /// The pins of the points that stay when point i becomes nowy[i] (kUsuniety: removed), the
+  /// flags of the `zostaja` points in order. Strong guarantee: this one is untouched.
+  TPrzypiecia Przenumerowane(const std::vector<std::uint32_t>& nowy,
+                             const std::vector<std::uint32_t>& zostaja) const {
+    TPrzypiecia wynik;
+    for (const Przypiecie& p : lista_)
+      if (nowy[p.indeks] != kUsuniety)
+        wynik.lista_.push_back({nowy[p.indeks], p.sciezka, p.polozenie});
+    wynik.przypiety_.reserve(przypiety_.capacity());
+    for (const std::uint32_t i : zostaja) wynik.przypiety_.push_back(przypiety_[i]);
+    return wynik;
   }
 
   /// Pins point i at `polozenie`, or on sciezka when it is set (replacing an earlier pin of i).

@@ -53,6 +53,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::przyrostAktualny_, Stan::ustawieniaNiejawne_, Stan::niejawny_;
   using Stan::raportPrzygotowany_, Stan::niejawnyKontakt_;
+  using Stan::rozrywanie_, Stan::zrywane_, Stan::zerwane_;
   using Stan::Sprezyny, Stan::Teraz, Stan::Wolny, Stan::wKroku_, Stan::status_;
 
  public:
@@ -105,6 +106,101 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     przemiatanie_.Zmieniono();
     Zmieniono();
     return s;
+  }
+
+  // ---- Topology at run time: removal and tearing ---------------------------------------------
+
+  /// Removes spring s (a rope cut by a sword). The springs after it keep their order and move
+  /// down one index (s + 1 becomes s, ...); points keep theirs. Its force leaves a kept F(t)
+  /// (the velocity Verlets'), so the next step still evaluates the forces once. O(springs).
+  void UsunSprezyne(std::size_t s) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunSprezyne";
+    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "s", s, LiczbaSprezyn())) return;
+    if (silaAktualna_) OdejmijSileSprezyny(Sprezyny().Lista()[s], P().polozenie, P().predkosc);
+    sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([s](std::size_t k) { return k == s; });
+    PoZmianieTopologii();
+  }
+  /// Removes point indeks and every spring on it (UsunPunkty).
+  void UsunPunkt(std::size_t indeks) { UsunPunkty({indeks}); }
+  /// Removes the points `indeksy` lists (any order; a repeat counts once), every spring on them,
+  /// their pins, anchors, one-step forces, radii and bodies, and the grab if it held one. The
+  /// points and springs that stay keep their order: each moves down by the number removed before
+  /// it (old index i becomes i minus the removed indices below i). Contacts and Zerwane() of the
+  /// last step are cleared (they name old indices). A user force (UstawSileUzytkownika) is called
+  /// with the new indices from now on. All or nothing, also when memory runs out; O(points +
+  /// springs). The energy ledger books what leaves with them as an edit (UwzglednijZmiane).
+  void UsunPunkty(const std::vector<std::size_t>& indeksy) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunPunkty";
+    if (!Wolny(gdzie)) return;
+    for (const std::size_t i : indeksy)
+      if (!detail::WymagajIndeksu(gdzie, "indeks", i, LiczbaPunktow())) return;
+    if (indeksy.empty()) return;
+    const Punkty& stare = P();
+    // nowy[i]: point i's index after, or kUsuniety.
+    std::vector<std::uint32_t> nowy(LiczbaPunktow(), 0), zostaja;
+    for (const std::size_t i : indeksy) nowy[i] = kUsuniety;
+    zostaja.reserve(nowy.size());
+    for (std::size_t i = 0; i < nowy.size(); ++i)
+      if (nowy[i] != kUsuniety) {
+        nowy[i] = std::uint32_t(zostaja.size());
+        zostaja.push_back(std::uint32_t(i));
+      }
+    // Everything aside first, each with the strong guarantee.
+    Punkty p = stare.Wybrane(zostaja);
+    TPrzypiecia<T, D> przypiecia = przypiecia_.Przenumerowane(nowy, zostaja);
+    decltype(zewnetrzna_) zewnetrzna = zewnetrzna_;
+    zewnetrzna.Wybierz(zostaja);
+    const auto wybrane = [&](const auto& wartosci) {
+      std::decay_t<decltype(wartosci)> wynik;
+      for (const std::uint32_t i : zostaja)
+        if (i < wartosci.size()) wynik.push_back(wartosci[i]);
+      return wynik;
+    };
+    std::vector<T> promienie = wybrane(promienie_);
+    std::vector<std::uint32_t> ciala = wybrane(ciala_);
+    // A kept F(t) loses the pull of the removed springs on the points that stay; a user force
+    // sees new indices, so F is evaluated afresh.
+    const bool silaZostaje =
+        silaAktualna_ && !sily_.template Pobierz<TSilaUzytkownika<T, D>>().Aktywna();
+    if (silaZostaje)
+      for (const auto& e : Sprezyny().Lista())
+        if ((nowy[e.a] == kUsuniety) != (nowy[e.b] == kUsuniety)) {
+          const Wektor f = SilaSprezyny(Wektor(stare.polozenie.col(e.b) - stare.polozenie.col(e.a)),
+                                        Wektor(stare.predkosc.col(e.b) - stare.predkosc.col(e.a)),
+                                        Sprezyny().Materialy()[e.material]);
+          if (nowy[e.a] != kUsuniety) p.sila.col(nowy[e.a]) -= f;
+          if (nowy[e.b] != kUsuniety) p.sila.col(nowy[e.b]) += f;
+        }
+    // Nothing below allocates or fails.
+    sily_.template Pobierz<TSprezyny<T, D>>().Przenumeruj(nowy);
+    std::vector<TKotwica<T, D>>& kotwice = sily_.template Pobierz<TKotwice<T, D>>().kotwice;
+    std::size_t zostajeKotwic = 0;
+    for (const TKotwica<T, D>& k : kotwice)
+      if (nowy[k.indeks] != kUsuniety)
+        kotwice[zostajeKotwic++] = {nowy[k.indeks], k.sztywnosc, k.polozenie};
+    kotwice.resize(zostajeKotwic);
+    std::optional<TOpisChwytu<T, D>>& chwyt = sily_.template Pobierz<TChwyt<T, D>>().opis;
+    if (chwyt && nowy[chwyt->indeks] == kUsuniety) chwyt.reset();
+    if (chwyt) chwyt->indeks = nowy[chwyt->indeks];
+    punkty_.Zastap(std::move(p));
+    przypiecia_ = std::move(przypiecia);
+    zewnetrzna_ = std::move(zewnetrzna);
+    promienie_.swap(promienie);
+    ciala_.swap(ciala);
+    kontakty_.clear();
+    liczbaKontaktow_ = 0;
+    PoZmianieTopologii();
+    silaAktualna_ = silaZostaje;
+  }
+  /// Springs break when stretched or pulled beyond `rozrywanie`'s limits (tearing.hpp): at the
+  /// end of each step, the prepared state is checked (one pass over the springs, only while a
+  /// limit is finite) and the springs beyond a limit are removed as the step commits, as
+  /// UsunSprezyne would, listed in Zerwane(). A rejected setting changes nothing.
+  void UstawRozrywanie(const TRozrywanie<T>& rozrywanie) {
+    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawRozrywanie";
+    if (!Wolny(gdzie) || !rozrywanie.Sprawdz(gdzie)) return;
+    rozrywanie_ = rozrywanie;
+    przygotowany_ = false;
   }
 
   /// Replaces a registered force (forces/forces.hpp) after checking it, e.g. after
@@ -755,6 +851,49 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     Zmieniono();
   }
 
+  /// F_a -= f_s, F_b += f_s on the kept force F(t): spring e's force at (r, v) leaves it.
+  void OdejmijSileSprezyny(const typename TSprezyny<T, D>::TSprezyna& e, const Macierz& r,
+                           const Macierz& v) {
+    const Wektor f = SilaSprezyny(Wektor(r.col(e.b) - r.col(e.a)), Wektor(v.col(e.b) - v.col(e.a)),
+                                  Sprezyny().Materialy()[e.material]);
+    P().sila.col(e.a) -= f;
+    P().sila.col(e.b) += f;
+  }
+  /// Springs or points were removed: the layout and the record of breaks no longer hold; the
+  /// state, Verlet's history and a kept force (updated by the caller) do.
+  void PoZmianieTopologii() {
+    przemiatanie_.Zmieniono();
+    zerwane_.clear();
+    przygotowany_ = false;
+  }
+  /// The springs beyond rozrywanie_'s limits at the prepared state, into zrywane_.
+  void ZnajdzZerwane() {
+    const Macierz &r = P().nastepnePolozenie, &v = P().nastepnaPredkosc;
+    const auto& lista = Sprezyny().Lista();
+    for (std::size_t s = 0; s < lista.size(); ++s) {
+      const auto& e = lista[s];
+      const TMaterialSprezyny<T>& m = Sprezyny().Materialy()[e.material];
+      const Wektor d = r.col(e.b) - r.col(e.a);
+      T napiecie = T(0);
+      if (rozrywanie_.Zrywa(d, Wektor(v.col(e.b) - v.col(e.a)), m, napiecie))
+        zrywane_.push_back({s, Sprezyny().Opis(s), napiecie, EnergiaSprezyny(d, m)});
+    }
+  }
+  /// Removes the springs the committed step broke (zrywane_, now zerwane_) from the state at its
+  /// end, and their force from a kept F(t + dt). Allocates nothing.
+  void Zerwij() {
+    if (silaAktualna_)
+      for (const TZerwanaSprezyna<T>& z : zerwane_)
+        OdejmijSileSprezyny(Sprezyny().Lista()[z.indeks], P().polozenie, P().predkosc);
+    std::size_t k = 0;
+    sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([&](std::size_t s) {
+      if (k == zerwane_.size() || zerwane_[k].indeks != s) return false;
+      ++k;
+      return true;
+    });
+    przemiatanie_.Zmieniono();
+  }
+
   /// Any change of state or forces: the cached force and Verlet's history no longer hold.
   void Zmieniono() {
     silaAktualna_ = false;
@@ -787,6 +926,8 @@ bool TZbiorPunktowMaterialnych<T, D>::PrzygotujRuch(T krokCzasowy, Algorytm algo
   // A first-order or implicit step's pins and contacts come after its forces: its state is
   // checked whole.
   if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
+  zrywane_.clear();
+  if (rozrywanie_.Aktywne()) ZnajdzZerwane();
   przygotowany_ = true;
   przygotowanyKrok_ = krokCzasowy;
   przygotowanyAlgorytm_ = algorytm;
@@ -819,6 +960,9 @@ void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
   silaAktualna_ = drugiegoRzedu;
   historiaVerleta_ = przygotowanyAlgorytm_ == Algorytm::Verlet &&
                      kroki::ZostawiaHistorieVerleta(przygotowanyKrok_, krokHistorii_);
+  // Before Verlet's history is rebuilt from F(t + dt), which loses the broken springs.
+  zerwane_.swap(zrywane_);
+  if (!zerwane_.empty()) Zerwij();
   if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
     kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
                                 przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {

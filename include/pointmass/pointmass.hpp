@@ -22,4 +22,5 @@
 #include "spring_layout_report.hpp"  // TUkladSprezyn: how the sweep lays out the springs
 #include "stability.hpp"             // the largest stable time step
 #include "steppers.hpp"              // each algorithm's step, once
+#include "tearing.hpp"               // TRozrywanie: springs that break
 #include "types.hpp"                 // TWektor, TMacierz

@@ -21,6 +21,7 @@
 #include "pins.hpp"
 #include "point_collisions.hpp"
 #include "stability.hpp"
+#include "tearing.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
 #include "detail/hash.hpp"
@@ -165,6 +166,11 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
       return Nan();
     return indeks < promienie_.size() ? promienie_[indeks] : T(0);
   }
+
+  /// When springs break (UstawRozrywanie).
+  const TRozrywanie<T>& Rozrywanie() const { return rozrywanie_; }
+  /// The springs that broke at the end of the last step, by their index before it (increasing).
+  const std::vector<TZerwanaSprezyna<T>>& Zerwane() const { return zerwane_; }
 
   TOpisSprezyny<T> Sprezyna(std::size_t s) const {
     if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
@@ -319,7 +325,10 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   std::vector<T> promienie_;          ///< The points' radii [m]; 0 past its end (none set: empty).
   std::vector<std::uint32_t> ciala_;  ///< The points' bodies; 0 past its end.
   TZderzeniaPunktow<T> zderzeniaPunktow_;
-  detail::TSiatkaZderzen<T, D> siatka_;       ///< Point-point collisions' scratch.
+  detail::TSiatkaZderzen<T, D> siatka_;  ///< Point-point collisions' scratch.
+  TRozrywanie<T> rozrywanie_;
+  /// The springs the prepared step breaks, and those the last committed step broke.
+  std::vector<TZerwanaSprezyna<T>> zrywane_, zerwane_;
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
   T krokHistorii_ = T(0);  ///< dt of the step that made Verlet's last history [s].

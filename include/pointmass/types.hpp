@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>  // cross products of angular momentum
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 
 namespace pointmass {
 
@@ -23,6 +24,10 @@ using TMacierz = Eigen::Matrix<T, D, Eigen::Dynamic, Eigen::RowMajor>;
 /// One value per point (masses, inverse masses).
 template <typename T>
 using TWiersz = Eigen::Array<T, 1, Eigen::Dynamic>;
+
+/// In a renumbering of points (a removal: TZbiorPunktowMaterialnych::UsunPunkty), the new index
+/// of a point that is removed.
+inline constexpr std::uint32_t kUsuniety = (std::numeric_limits<std::uint32_t>::max)();
 
 /// Angular momentum: a vector in 3-D, the z component (a scalar) in 2-D [kg m^2/s].
 template <typename T, int D>

@@ -1,10 +1,12 @@
 // Physics of the jelly_cube scenes, through the program's own Simulation: the cube comes to rest
-// on the floor, never sinks through it, the grab pulls, free flight keeps momentum.
+// on the floor, never sinks through it, the grab pulls, free flight keeps momentum; the game
+// scenes' bodies collide without passing through each other, and the crate tears the cloth.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 #include <string>
+#include <variant>
 
 #include "scene.hpp"
 
@@ -227,6 +229,66 @@ TEST(Settings, BadValuesAreRefusedWithTheirName) {
   s = DefaultSettings(SceneKind::Cube);
   s.algorithm = Algorytm::Euler, s.zeta = 0;  // no automatic step exists
   EXPECT_THROW(Simulation{s}, std::invalid_argument);
+}
+
+// The two cubes meet in the air: their points' spheres never sink into the other cube's by more
+// than a quarter of a radius (a step's travel at their speed is a fifth of one), each bounces
+// back (its x velocity changes sign before they land), and in flight the pair keeps its momentum
+// but for gravity's (M g t) to the collisions' rounding.
+TEST(GameScenes, TwoCubesCollideInsteadOfPassingThroughEachOther) {
+  Settings s = DefaultSettings(SceneKind::Cubes);
+  s.points = 4;
+  Simulation simulation(s);
+  const Set& set = simulation.Points();
+  const double r = simulation.PointRadius();
+  const Vec momentum = set.Ped();
+  const double mass = simulation.TotalMass();
+  const Eigen::Index half = Eigen::Index(set.LiczbaPunktow() / 2);
+  double closest = 1e9, leftSpeed = 0, rightSpeed = 0;
+  bool touched = false;
+  while (set.Czas() < 1.0) {
+    ASSERT_TRUE(simulation.AdvanceTo(set.Czas() + kGameFrame));
+    const auto& p = set.Polozenia();
+    for (Eigen::Index i = 0; i < half; ++i)
+      for (Eigen::Index j = half; j < p.cols(); ++j)
+        closest = std::min(closest, (p.col(i) - p.col(j)).norm());
+    touched = touched || set.LiczbaKontaktow() > 0;
+    if (p.row(1).minCoeff() < r + 1e-9) break;  // on the floor: friction acts
+    const Vec expected = momentum + mass * Vec(0, -kG * set.Czas(), 0);
+    EXPECT_LT((set.Ped() - expected).norm(), 1e-9 * mass) << "t = " << set.Czas();
+    leftSpeed = set.Predkosci().leftCols(half).row(0).mean();
+    rightSpeed = set.Predkosci().rightCols(half).row(0).mean();
+  }
+  EXPECT_TRUE(touched);
+  EXPECT_GT(closest, 1.5 * r);
+  EXPECT_LT(leftSpeed, -0.1);  // thrown right at 2.6 m/s, the left cube now moves left
+  EXPECT_GT(rightSpeed, 0.1);
+}
+
+// The cloth drapes over the ball without a point inside it (more than a fifth of a point's radius)
+// or below the floor; nothing breaks until the crate falls; then the crate tears it.
+TEST(GameScenes, TheFallingCrateTearsTheClothDrapedOverTheBall) {
+  Settings s = DefaultSettings(SceneKind::Tear);
+  s.points = 20;
+  Simulation simulation(s);
+  const Set& set = simulation.Points();
+  const auto& ball = std::get<pointmass::TKula<double, 3>>(set.Zderzacze()[0].ksztalt);
+  const double r = simulation.PointRadius();
+  double intoBall = 0, intoFloor = 0;
+  while (set.Czas() < s.duration) {
+    ASSERT_TRUE(simulation.AdvanceTo(set.Czas() + kGameFrame));
+    const auto& p = set.Polozenia();
+    for (Eigen::Index i = 0; i < p.cols(); ++i) {
+      intoBall = std::max(intoBall, ball.promien + r - (Vec(p.col(i)) - ball.srodek).norm());
+      intoFloor = std::max(intoFloor, r - p(1, i));
+    }
+    if (set.Czas() < 1.6) {
+      ASSERT_EQ(simulation.BrokenSprings(), 0u) << "t = " << set.Czas();
+    }
+  }
+  EXPECT_LT(intoBall, 0.2 * r);
+  EXPECT_LT(intoFloor, 0.2 * r);
+  EXPECT_GT(simulation.BrokenSprings(), 10u);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cstddef>
+#include <cstdint>
 #include <mutex>
 #include <utility>
 #include <vector>
@@ -29,6 +30,25 @@ struct TPunktyZbioru {
   std::vector<unsigned char> kontakt;  ///< Touched a plane in the last step.
 
   Eigen::Index Liczba() const { return polozenie.cols(); }
+
+  /// A copy of the points `zostaja` lists (old indices, increasing), in that order: every
+  /// column and entry, the scratch sized. Strong guarantee.
+  TPunktyZbioru Wybrane(const std::vector<std::uint32_t>& zostaja) const {
+    TPunktyZbioru p;
+    for (auto [z, na] :
+         {std::pair{&polozenie, &p.polozenie}, std::pair{&predkosc, &p.predkosc},
+          std::pair{&poprzedniePolozenie, &p.poprzedniePolozenie}, std::pair{&sila, &p.sila},
+          std::pair{&przyrostPredkosci, &p.przyrostPredkosci}})
+      *na = (*z)(Eigen::all, zostaja);
+    p.masa = masa(zostaja);
+    p.odwrotnaMasa = odwrotnaMasa(zostaja);
+    const Eigen::Index n = Eigen::Index(zostaja.size());
+    for (Macierz* m : {&p.nastepnePolozenie, &p.nastepnaPredkosc, &p.predkoscPrzewidywana,
+                       &p.nastepnaSila, &p.silaKroku})
+      m->resize(D, n);
+    p.kontakt.assign(zostaja.size(), 0);
+    return p;
+  }
 
   /// A copy with the points (masy, r, v) appended (Eigen expressions of k entries, D x k).
   template <typename Masy, typename R, typename V>

@@ -50,7 +50,7 @@ struct TTypStanu {};
 /// "PMSS", the format version, sizeof(T), D, then the payload's length and its FNV-1a checksum.
 struct TNaglowekStanu {
   static constexpr std::uint8_t kZnak[4] = {'P', 'M', 'S', 'S'};
-  static constexpr std::uint32_t kWersja = 4;
+  static constexpr std::uint32_t kWersja = 5;
   static constexpr std::size_t kRozmiar = 4 + 4 + 1 + 1 + 2 + 8 + 8;
 };
 
@@ -307,6 +307,7 @@ struct TMigawka {
                 punktPonadGranica = 0, krokNiezbiezny = 0, iteracjeNiejawne = 0;
     double residuumNiejawne = 0;
     TUstawieniaNiejawnegoEulera<T> niejawne;
+    TRozrywanie<T> rozrywanie;
     Algorytm ostatniAlgorytm = Algorytm::EulerCromer;
     bool historiaVerleta = false, silaAktualna = false, przyrostAktualny = false;
 
@@ -321,6 +322,7 @@ struct TMigawka {
         a(*x);
       a(ja.residuumNiejawne);
       TUstawieniaNiejawnegoEulera<T>::Pola(a, ja.niejawne);
+      TRozrywanie<T>::Pola(a, ja.rozrywanie);
       a(ja.ostatniAlgorytm);
       a(ja.historiaVerleta);
       a(ja.silaAktualna);
@@ -370,6 +372,7 @@ struct TMigawka {
     s.iteracjeNiejawne = z.status_.iteracjeNiejawne;
     s.residuumNiejawne = z.status_.residuumNiejawne;
     s.niejawne = z.ustawieniaNiejawne_;
+    s.rozrywanie = z.rozrywanie_;
     s.ostatniAlgorytm = z.ostatniAlgorytm_;
     s.historiaVerleta = z.historiaVerleta_;
     s.silaAktualna = z.silaAktualna_;
@@ -448,6 +451,9 @@ struct TMigawka {
     z.status_ = {s.krokNieskonczony, s.punktNieskonczony, s.krokPonadGranica, s.punktPonadGranica,
                  s.krokNiezbiezny,   s.iteracjeNiejawne,  s.residuumNiejawne};
     z.ustawieniaNiejawne_ = s.niejawne;
+    z.rozrywanie_ = s.rozrywanie;
+    z.zerwane_.clear();
+    z.kontakty_.clear();  // they name the points of the state replaced
     z.przyrostAktualny_ = s.przyrostAktualny;
     z.ostatniAlgorytm_ = s.ostatniAlgorytm;
     z.historiaVerleta_ = s.historiaVerleta;
@@ -484,6 +490,7 @@ struct TMigawka {
            (s.granicaPredkosci == std::numeric_limits<T>::infinity() ||
             WymagajDodatniej(gdzie, "granicaPredkosci", s.granicaPredkosci)) &&
            WymagajAlgorytmu(gdzie, s.ostatniAlgorytm) && s.niejawne.Sprawdz(gdzie) &&
+           s.rozrywanie.Sprawdz(gdzie) &&
            (s.liczbaKontaktow <= n ||
             !Odrzucono(gdzie, "liczbaKontaktow", s.liczbaKontaktow, "exceeds the points"));
   }

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "force.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
@@ -27,6 +29,12 @@ class TSilaZewnetrzna {
     TMacierz<T, D> nowa = TMacierz<T, D>::Zero(D, n);
     const Eigen::Index stare = (std::min)(n, sila_.cols());
     nowa.leftCols(stare) = sila_.leftCols(stare);
+    sila_.swap(nowa);
+  }
+  /// Keeps the forces of the points `zostaja` lists (old indices, increasing), renumbered in
+  /// that order. Strong guarantee.
+  void Wybierz(const std::vector<std::uint32_t>& zostaja) {
+    TMacierz<T, D> nowa = sila_(Eigen::all, zostaja);
     sila_.swap(nowa);
   }
   void Dodaj(std::size_t indeks, const TWektor<T, D>& sila) {

@@ -246,6 +246,28 @@ class TSprezyny {
     return sprezyny_.size() - 1;
   }
 
+  /// Removes the springs for which usun(s) is true (called once for each s, in increasing
+  /// order); the others keep their order, each moving down by the number removed before it.
+  /// Their materials stay. Allocates nothing.
+  template <typename F>
+  void UsunJesli(F&& usun) {
+    std::size_t zostaje = 0;
+    for (std::size_t s = 0; s < sprezyny_.size(); ++s)
+      if (!usun(s)) sprezyny_[zostaje++] = sprezyny_[s];
+    sprezyny_.resize(zostaje);
+  }
+  /// Renumbers the ends by nowy[old index] (kUsuniety for a removed point) and removes the
+  /// springs on removed points, the others keeping their order. Allocates nothing.
+  void Przenumeruj(const std::vector<std::uint32_t>& nowy) {
+    UsunJesli([&](std::size_t s) {
+      return nowy[sprezyny_[s].a] == kUsuniety || nowy[sprezyny_[s].b] == kUsuniety;
+    });
+    for (TSprezyna& s : sprezyny_) {
+      s.a = nowy[s.a];
+      s.b = nowy[s.b];
+    }
+  }
+
   /// The plain loop: each spring once, in the order added (the reference of the fast sweep).
   void DodajSily(const TChwila<T, D>& c, Eigen::Index q0, Eigen::Index n,
                  TMacierz<T, D>& sila) const {
