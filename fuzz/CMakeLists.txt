@@ -1,8 +1,7 @@
 # The fuzz harness of the set (set_fuzzer.cpp, fuzz/README.md).
 #  - set_fuzzer_replay: the harness with a main() that replays files, built with the tests by any
 #    compiler; the ctests fuzz_replay_corpus and fuzz_replay_regressions replay every committed
-#    input, so that each stays a regression test (under the asan and noexcept-reference presets
-#    too).
+#    input, so that each stays a regression test (in the release build).
 #  - set_fuzzer: the harness linked with libFuzzer under ASan and UBSan, when
 #    POINTMASS_BUILD_FUZZERS is on and the compiler is a clang that has -fsanitize=fuzzer
 #    (Debian's clang-14 with libclang-rt-14-dev). scripts/fuzz.sh builds and runs it.

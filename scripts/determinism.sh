@@ -16,8 +16,8 @@ mkdir -p "$out"
 start=$SECONDS
 
 # name|compiler|flags|mode; -mavx2 -mfma only where this CPU runs AVX2 and FMA. DETERMINISM_QUICK=1
-# (CI) keeps the three builds furthest apart: GCC -O2 (SSE2), GCC -O3 -march=native (AVX2 and FMA
-# where the CPU has them, which -O2 -mavx2 -mfma adds nothing to), clang -O3 -march=native.
+# (CI) keeps the two builds furthest apart: GCC -O2 (SSE2) and clang -O3 -march=native (AVX2 and
+# FMA where the CPU has them, another compiler and optimiser).
 builds=("gcc-O2|g++|-O2")
 if [ "${DETERMINISM_QUICK:-0}" != 1 ]; then
   if grep -qw avx2 /proc/cpuinfo && grep -qw fma /proc/cpuinfo; then
@@ -25,8 +25,8 @@ if [ "${DETERMINISM_QUICK:-0}" != 1 ]; then
   else
     echo "determinism: this CPU has no AVX2/FMA: the -O2 -mavx2 -mfma build is left out"
   fi
+  builds+=("gcc-O3-native|g++|-O3 -march=native")
 fi
-builds+=("gcc-O3-native|g++|-O3 -march=native")
 compared=("${builds[@]/%/|ON}")
 informational=()
 [ "${DETERMINISM_INFORMATIONAL:-1}" = 0 ] || informational=("${builds[@]/%/|OFF}")

@@ -32,7 +32,7 @@ add_executable(glossary_test glossary_test.cpp)
 target_link_libraries(glossary_test PRIVATE GTest::gtest GTest::gtest_main)
 target_compile_definitions(glossary_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pointmass_strict_warnings(glossary_test)
-# GCC 12 under the asan preset's -O1 warns falsely inside libstdc++'s <regex> (std::function in
+# GCC 12 under the sanitizer presets' -O1 warns falsely inside libstdc++'s <regex> (std::function in
 # its NFA states); after the strict flags so that it wins.
 target_compile_options(glossary_test PRIVATE -Wno-maybe-uninitialized)
 gtest_discover_tests(glossary_test)

@@ -2,7 +2,10 @@
 // collision with restitution; momentum kept to rounding and energy never rising when two jelly
 // cubes collide; spring ends and one body's points excluded; no tunnelling below a speed of
 // (r_i + r_j) / step.
+#include <algorithm>
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "test_support.hpp"
 
@@ -161,6 +164,50 @@ TYPED_TEST(PointCollisionsTest, NothingTunnelsBelowASpeedOfTheRadiiOverTheStep) 
     EXPECT_LT(set.Polozenie(0)(0), set.Polozenie(1)(0)) << phase;
     EXPECT_NEAR(set.Predkosc(1)(0), speed, T(1e-3) * speed) << phase;
   }
+}
+
+// A cloth dropped on a ball folds over it and onto itself: no point sinks into the ball by more
+// than a fifth of its radius, and no two points that no spring joins come closer than one radius
+// (their spheres would have passed through each other), checked every tenth step of 2 s.
+TEST(PointCollisionsCloth, ACollidingClothDrapedOverABallPassesThroughNeitherItNorItself) {
+  using Set = TZbiorPunktowMaterialnych<double, 3>;
+  using V = TWektor<double, 3>;
+  sceny::TUstawieniaTkaniny<double> cloth;
+  cloth.liczbaX = cloth.liczbaZ = 16;
+  cloth.naroznik = V(-0.5, 0.75, -0.5);
+  Set set = sceny::Tkanina(cloth);
+  for (const std::size_t pin : set.PunktyPrzypiete()) set.OdepnijPunkt(pin);
+  const double cell = 1.0 / 15, radius = 0.4 * cell;
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) set.UstawPromien(i, radius);
+  const TKula<double, 3> ball{V(0.1, 0.3, 0.05), 0.3};
+  set.DodajZderzacz({ball});
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{}});
+  set.UstawGrawitacje(V(0, -9.81, 0));
+  TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0;
+  set.UstawZderzeniaPunktow(collisions);
+  std::vector<std::vector<bool>> joined(set.LiczbaPunktow(),
+                                        std::vector<bool>(set.LiczbaPunktow(), false));
+  for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s)
+    joined[set.Sprezyna(s).a][set.Sprezyna(s).b] = joined[set.Sprezyna(s).b][set.Sprezyna(s).a] =
+        true;
+  double intoBall = 0, closest = 1;
+  for (int n = 0; n < 4000; ++n) {
+    set.Krok(5e-4, Algorytm::VelocityVerlet);
+    if (n % 10) continue;
+    const auto& r = set.Polozenia();
+    for (Eigen::Index i = 0; i < r.cols(); ++i) {
+      intoBall = std::max(intoBall, ball.promien + radius - (V(r.col(i)) - ball.srodek).norm());
+      for (Eigen::Index j = i + 1; j < r.cols(); ++j)
+        if (!joined[std::size_t(i)][std::size_t(j)])
+          closest = std::min(closest, (r.col(i) - r.col(j)).norm());
+    }
+  }
+  ASSERT_TRUE(set.Diagnoza().stanSkonczony);
+  EXPECT_LT(intoBall, 0.2 * radius);
+  EXPECT_GT(closest, radius);
+  EXPECT_LT(set.Polozenia().row(1).maxCoeff(), 0.75);  // it fell onto the ball
 }
 
 }  // namespace point_collisions_test

@@ -36,8 +36,8 @@ struct Config {
 };
 
 #ifdef POINTMASS_TEST_TWO_CONFIGS
-// Sanitizer builds (preset asan): both scalars and both dimensions in two of the four pairs, which
-// halves the slowest part of CI; the release build runs all four.
+// Sanitizer builds (presets asan-noexcept, tsan): both scalars and both dimensions in two of the
+// four pairs, which halves the slowest part of CI; the release build runs all four.
 using AllConfigs = ::testing::Types<Config<float, 2>, Config<double, 3>>;
 #else
 using AllConfigs =
