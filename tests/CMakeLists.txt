@@ -1,5 +1,5 @@
 # Unit tests: one source a header (or concept), in the order of the layers of
-# docs/architecture.md, built into one executable in two unity batches. The tests link
+# docs/architecture.md, built into one executable in unity batches of 8 sources. The tests link
 # pointmass::instances (docs/compile_time.md): the set's step is compiled once for all of them,
 # where each TU that stepped a set compiled it again (the test command's time was mostly that).
 find_package(GTest REQUIRED)
