@@ -19,7 +19,7 @@ GRAVITY, DRAG, ANCHOR, SET_FORCE, GRAB, MOVE_GRAB, RELEASE, EXTERNAL = 5, 6, 7, 
 PIN, PIN_PATH, UNPIN, PLANE, SET_POSITION, SET_VELOCITY, SPEED_BOUND = 13, 14, 15, 16, 17, 18, 19
 THREADS, PREPARE, COMMIT, STEP, STEPS, RESET_STATUS, USER_FORCE = 20, 21, 22, 23, 24, 25, 26
 SWITCHES, QUERIES, STABILITY, FORCES, COPY = 27, 28, 29, 30, 31
-SAVE_STEP_RESTORE, SAVE_CORRUPT_RESTORE = 32, 33
+SAVE_STEP_RESTORE, SAVE_CORRUPT_RESTORE, TOPOLOGY = 32, 33, 34
 EULER, EULER_CROMER, VERLET, VELOCITY_VERLET = 0, 1, 2, 3
 SPECIAL = {0.0: 0, 1.0: 2, -1.0: 3, 0.5: 4, 2.0: 5, 10.0: 6, -10.0: 7, 100.0: 8, 1000.0: 9,
            1e6: 10, 1e-3: 11, 1e-6: 12, 1e-9: 13, 0.1: 14, 9.81: 15, -9.81: 16, 0.3: 20,
@@ -329,10 +329,27 @@ def snapshot_of_finite_state_with_nan_force():
     return s
 
 
+def removed_pinned_point_kept_in_pin_model():
+    """The harness's own model: UsunPunkty removed a pinned point (the set dropped its pin, as it
+    should), but the model kept its pins under the old indices, and the next check reported
+    "PunktyPrzypiete are not the points pinned". The model now renumbers its pins as the set
+    renumbers its points."""
+    s = Seed(True)
+    s.op(ADD_POINT_AT_REST, 1.0, [0.0, 0.0, 0.0])
+    s.op(ADD_POINT_AT_REST, 1.0, [1.0, 0.0, 0.0])
+    s.op(ADD_POINT_AT_REST, 1.0, [2.0, 0.0, 0.0])
+    s.op(PIN, Idx(0))
+    s.op(PIN, Idx(2))
+    s.op(TOPOLOGY, B(0), Idx(0))  # UsunPunkty({0}): the pin of 2 is now 1's
+    s.op(STEP, 1e-3, B(VELOCITY_VERLET))
+    return s
+
+
 REGRESSIONS = [first_order_speed_before_contact, first_order_path_velocity_overflow,
                first_order_contact_overflow, noexcept_rejected_step_commits,
                float_stability_limit_slow, collapsed_spring_stability_limit_slow,
-               restore_of_overflowed_time, snapshot_of_finite_state_with_nan_force]
+               restore_of_overflowed_time, snapshot_of_finite_state_with_nan_force,
+               removed_pinned_point_kept_in_pin_model]
 
 
 def main():

@@ -761,10 +761,12 @@ class Run {
       z.wCiele = (b >> 1) & 1;
       z.restytucja = Value<T>(in_);
       z.tarcie = Value<T>(in_);
+      z.iteracje = in_.Byte() % 13;  // 0 is rejected
       const std::size_t i = Index(in_, set_.LiczbaPunktow());
       const std::uint32_t body = in_.Byte() % 3;
-      FUZZ_TRACE("op %zu UstawZderzeniaPunktow(%d, %d, %a, %a); UstawCialo(%zu, %u)", op_,
-                 int(z.wlaczone), int(z.wCiele), double(z.restytucja), double(z.tarcie), i, body);
+      FUZZ_TRACE("op %zu UstawZderzeniaPunktow(%d, %d, %a, %a, %zu); UstawCialo(%zu, %u)", op_,
+                 int(z.wlaczone), int(z.wCiele), double(z.restytucja), double(z.tarcie), z.iteracje,
+                 i, body);
       if (Edit("UstawZderzeniaPunktow", [&] { set_.UstawZderzeniaPunktow(z); })) Changed();
       if (Edit("UstawCialo", [&] { set_.UstawCialo(i, body); })) Changed();
       return;
@@ -858,6 +860,11 @@ class Run {
         Fail(op_, "UsunPunkty did not renumber the springs that stay");
     for (const std::size_t i : set_.PunktyPrzypiete())
       if (i >= left) Fail(op_, "UsunPunkty left a pin past the points");
+    // The model's pins, renumbered as the set's points: a removed point's pin goes with it.
+    std::map<std::size_t, PinModel> pins;
+    for (const auto& [i, pin] : pins_)
+      if (i < n && !gone[i]) pins[newIndex[i]] = pin;
+    pins_ = std::move(pins);
   }
 
   void SetPointState(bool position) {

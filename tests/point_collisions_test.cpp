@@ -1,7 +1,7 @@
 // Collisions between points (point_collisions.hpp): two balls against the closed form of a
 // collision with restitution; momentum kept to rounding and energy never rising when two jelly
 // cubes collide; spring ends and one body's points excluded; no tunnelling below a speed of
-// (r_i + r_j) / step.
+// (r_i + r_j) / step; a cloth over a ball; a pile of a thousand balls at rest.
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -208,6 +208,70 @@ TEST(PointCollisionsCloth, ACollidingClothDrapedOverABallPassesThroughNeitherItN
   EXPECT_LT(intoBall, 0.2 * radius);
   EXPECT_GT(closest, radius);
   EXPECT_LT(set.Polozenia().row(1).maxCoeff(), 0.75);  // it fell onto the ball
+}
+
+// A light ball 1.5 radii from a wall, a heavy one nearly on top of it: the pass pushes the light
+// ball 2 radii, past the wall it was not near before the passes (so not in its list of near
+// colliders); having moved more than a radius, it is checked against every collider again and
+// ends outside the wall.
+TEST(PointCollisionsWalls, APushIntoAWallThatWasNotNearIsUndone) {
+  using Set = TZbiorPunktowMaterialnych<double, 3>;
+  using V = TWektor<double, 3>;
+  const double radius = 0.1;
+  Set set;
+  set.UstawPromien(set.DodajPunkt(1e-3, V(0.25, 0, 0)), radius);
+  set.UstawPromien(set.DodajPunkt(1e3, V(0.255, 0, 0)), radius);
+  TZderzacz<double, 3> wall{TPlaszczyzna<double, 3>{V(0, 0, 0), V(1, 0, 0)}};
+  wall.restytucja = 0;
+  set.DodajZderzacz(wall);
+  TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  set.UstawZderzeniaPunktow(collisions);
+  set.Krok(1e-6, Algorytm::VelocityVerlet);
+  EXPECT_GE(set.Polozenie(0)(0), radius * (1 - 1e-12));
+}
+
+// A thousand balls stacked 28 high in a box that fits them (simple cubic), under gravity: the
+// warm-started relaxation carries the stack's weight, so after 1 s they rest. Oracles: the
+// kinetic energy of resting contact, at most N m ((1 + e) g dt)^2 (each ball's velocity after a
+// step is within the bounce of one step's fall, (1 + e) g dt, of rest), the stack's height (the
+// top centre at r + 27 (2 r)), and no two balls inside each other by more than 5 % of a radius.
+TEST(PointCollisionsPile, AThousandBallsStackedInABoxComeToRestWithoutSinkingIntoEachOther) {
+  using Set = TZbiorPunktowMaterialnych<double, 3>;
+  using V = TWektor<double, 3>;
+  const double radius = 0.005, mass = 0.001, step = 1e-3, g = 9.81, e = 0.1;
+  const int side = 6, layers = 28;
+  Set set;
+  for (int l = 0; l < layers; ++l)
+    for (int a = 0; a < side; ++a)
+      for (int b = 0; b < side; ++b)
+        set.UstawPromien(set.DodajPunkt(mass, V((a + 0.5) * 2 * radius, radius + l * 2.02 * radius,
+                                                (b + 0.5) * 2 * radius)),
+                         radius);
+  const double width = side * 2 * radius * 1.001;
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{}});
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{V(0, 0, 0), V(1, 0, 0)}});
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{V(width, 0, 0), V(-1, 0, 0)}});
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{V(0, 0, 0), V(0, 0, 1)}});
+  set.DodajZderzacz({TPlaszczyzna<double, 3>{V(0, 0, width), V(0, 0, -1)}});
+  set.UstawGrawitacje(V(0, -g, 0));
+  TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = e;
+  collisions.tarcie = 0.3;
+  set.UstawZderzeniaPunktow(collisions);
+  for (int n = 0; n < 1000; ++n) set.Krok(step, Algorytm::VelocityVerlet);
+  ASSERT_TRUE(set.Diagnoza().stanSkonczony);
+  const double n = double(set.LiczbaPunktow());
+  EXPECT_LT(set.EnergiaKinetyczna(), n * mass * std::pow((1 + e) * g * step, 2));
+  const auto& r = set.Polozenia();
+  EXPECT_NEAR(r.row(1).maxCoeff(), radius + (layers - 1) * 2 * radius, 0.1 * radius);
+  EXPECT_GT(r.row(1).minCoeff(), 0.95 * radius);
+  double deepest = 0;
+  for (Eigen::Index i = 0; i < r.cols(); ++i)
+    for (Eigen::Index j = i + 1; j < r.cols(); ++j)
+      deepest = std::max(deepest, 2 * radius - (r.col(i) - r.col(j)).norm());
+  EXPECT_LT(deepest, 0.05 * radius);
 }
 
 }  // namespace point_collisions_test

@@ -133,6 +133,43 @@ TYPED_TEST(SnapshotTest, RollbackGivesTheSameBitsAtEveryStep) {
   }
 }
 
+// A resting pile's contacts carry its weight through the impulses each step hands to the next
+// (the warm start): restored into a fresh set, with them, the pile goes on bit for bit.
+TYPED_TEST(SnapshotTest, APileRestoresTheImpulsesThatCarryItsWeight) {
+  using T = typename TestFixture::Scalar;
+  const T radius = T(0.05);
+  const auto pile = [&] {
+    typename TestFixture::S set;
+    for (int l = 0; l < 6; ++l)
+      for (int a = 0; a < 3; ++a)
+        set.UstawPromien(
+            set.DodajPunkt(T(0.1), Vec<T, TestFixture::Dim>(T(0.101) * a + T(0.0004) * l,
+                                                            radius + T(0.101) * l, 0)),
+            radius);
+    set.DodajZderzacz({TPlaszczyzna<T, TestFixture::Dim>{}});
+    set.UstawGrawitacje(Vec<T, TestFixture::Dim>(0, -9.81, 0));
+    TZderzeniaPunktow<T> collisions;
+    collisions.wlaczone = true;
+    set.UstawZderzeniaPunktow(collisions);
+    return set;
+  };
+  auto set = pile();
+  for (int k = 0; k < 300; ++k) set.Krok(T(1e-3), Algorytm::VelocityVerlet);
+  const Bytes saved = set.ZapiszStan();
+  std::vector<std::uint64_t> hashes;
+  for (int k = 0; k < 100; ++k) {
+    set.Krok(T(1e-3), Algorytm::VelocityVerlet);
+    hashes.push_back(set.SkrotStanu());
+  }
+  auto fresh = pile();
+  ASSERT_TRUE(fresh.PrzywrocStan(saved));
+  for (int k = 0; k < 100; ++k) {
+    fresh.Krok(T(1e-3), Algorytm::VelocityVerlet);
+    ASSERT_EQ(fresh.SkrotStanu(), hashes[std::size_t(k)]) << "step " << k;
+  }
+  EXPECT_EQ(fresh.ZapiszStan(), set.ZapiszStan());
+}
+
 TYPED_TEST(SnapshotTest, AnEmptySetRoundTrips) {
   typename TestFixture::S empty, other = this->FallingPair();
   ASSERT_TRUE(other.PrzywrocStan(empty.ZapiszStan()));
@@ -173,7 +210,7 @@ TYPED_TEST(SnapshotTest, AWrongVersionTypeOrCraftedValueIsNamed) {
   const std::uint64_t hash = set.SkrotStanu();
   Bytes version = saved;
   version[4] = 3;
-  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 5");
+  EXPECT_REJECTED(set.PrzywrocStan(version), "format version 3", "reads version 6");
   pointmass_test::Set<T, TestFixture::Dim == 3 ? 2 : 3> otherDimension;
   EXPECT_REJECTED(otherDimension.PrzywrocStan(saved), "-D");
   // The first mass, after the scalars and the mass row's length: made negative, checksum redone.

@@ -5,13 +5,14 @@
 //
 // N = 10^3, 10^4, 10^5, 10^6 balls of radius 5 mm, 1 g each, dropped from a jittered grid of
 // spacing 2.05 radii into a box of planes under gravity, settled for 0.05 s, then timed: a velocity
-// Verlet step of 0.5 ms with point-point collisions (e = 0.1, mu = 0.3) and the box's planes.
+// Verlet step of 0.5 ms with point-point collisions (e = 0.1, mu = 0.3, the default 8 relaxation
+// passes) and the box's planes; 10^4 also with one pass, for what the passes cost.
 // Before timing, every size must keep the balls inside the box and finite, and each time counts
 // the contacts of the step (the pile really collides). Printed after the table: ns a point-step,
 // the ratio of the largest to the smallest, and the 10^5 step time against the 10 ms.
 // Then the cost of tearing's check (tearing.hpp): a 100 x 100 cloth hanging from its corners,
-// a velocity Verlet step of 1 ms without limits and with a strain limit it never reaches; printed:
-// the check's ns a spring.
+// a velocity Verlet step of half its stability limit without limits and with a strain limit it
+// never reaches; printed: the check's ns a spring.
 // --smoke: N = 1000, token timings.
 
 #include <benchmark/benchmark.h>
@@ -32,10 +33,11 @@ using Set = pointmass::TZbiorPunktowMaterialnych<double, 3>;
 using Vec = Eigen::Vector3d;
 
 constexpr double kRadius = 0.005, kStep = 5e-4;
+constexpr std::size_t kPasses = pointmass::TZderzeniaPunktow<double>{}.iteracje;
 
 /// N balls on a jittered grid, in a box whose floor is y = 0 and whose walls hold a square
 /// column of the balls.
-Set Pile(std::size_t count) {
+Set Pile(std::size_t count, std::size_t passes) {
   const std::size_t side = std::size_t(std::ceil(std::cbrt(double(count) / 4)));  // 4 x as tall
   const double spacing = 2.05 * kRadius, width = double(side) * spacing;
   std::mt19937 random(11);
@@ -65,6 +67,7 @@ Set Pile(std::size_t count) {
   collisions.wlaczone = true;
   collisions.restytucja = 0.1;
   collisions.tarcie = 0.3;
+  collisions.iteracje = passes;
   set.UstawZderzeniaPunktow(collisions);
   for (int i = 0; i < 100; ++i) set.Krok(kStep, Algorytm::VelocityVerlet);
   return set;
@@ -84,7 +87,7 @@ std::map<std::size_t, double>& NanosecondsAPointStep() {
 
 void BM_Pile(benchmark::State& state) {
   const std::size_t count = std::size_t(state.range(0));
-  Set set = Pile(count);
+  Set set = Pile(count, std::size_t(state.range(1)));
   if (!Contained(set)) {
     state.SkipWithError("the pile left its box or went non-finite");
     return;
@@ -99,7 +102,7 @@ void BM_Pile(benchmark::State& state) {
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(count));
 }
 
-/// The cloth of the tearing runs, hung for 0.1 s; with a strain limit of 10 when tearing is on.
+/// The cloth of the tearing runs, hung for 100 steps; with a strain limit of 10 when tearing is on.
 void BM_ClothTearingCheck(benchmark::State& state) {
   pointmass::sceny::TUstawieniaTkaniny<double> cloth;
   cloth.liczbaX = cloth.liczbaZ = 100;
@@ -110,9 +113,11 @@ void BM_ClothTearingCheck(benchmark::State& state) {
     tearing.wydluzenie = 10;
     set.UstawRozrywanie(tearing);
   }
-  for (int i = 0; i < 100; ++i) set.Krok(1e-3, Algorytm::VelocityVerlet);
+  // Half velocity Verlet's stability limit.
+  const double step = set.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet) / 2;
+  for (int i = 0; i < 100; ++i) set.Krok(step, Algorytm::VelocityVerlet);
   const std::size_t springs = set.LiczbaSprezyn();
-  for (auto _ : state) set.Krok(1e-3, Algorytm::VelocityVerlet);
+  for (auto _ : state) set.Krok(step, Algorytm::VelocityVerlet);
   if (set.LiczbaSprezyn() != springs || !set.Diagnoza().stanSkonczony)
     state.SkipWithError("the cloth tore or went non-finite");
   state.counters["springs"] = double(springs);
@@ -137,7 +142,9 @@ class Summary : public benchmark::ConsoleReporter {
         ClothStepNanoseconds()[std::stoi(run.run_name.args)] = ns;
         continue;
       }
-      const std::size_t count = std::size_t(std::stoull(run.run_name.args));
+      const std::size_t slash = run.run_name.args.find('/');
+      const std::size_t count = std::size_t(std::stoull(run.run_name.args.substr(0, slash)));
+      if (std::stoull(run.run_name.args.substr(slash + 1)) != kPasses) continue;
       NanosecondsAPointStep()[count] = ns / double(count);
     }
   }
@@ -160,7 +167,8 @@ int main(int argc, char** argv) {
   auto* bench = benchmark::RegisterBenchmark("pile", BM_Pile)->Unit(benchmark::kMillisecond);
   for (const std::size_t count : smoke ? std::vector<std::size_t>{1000}
                                        : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
-    bench->Arg(std::int64_t(count));
+    bench->Args({std::int64_t(count), std::int64_t(kPasses)});
+  if (!smoke) bench->Args({10000, 1});
   benchmark::RegisterBenchmark("cloth tearing check", BM_ClothTearingCheck)
       ->Unit(benchmark::kMillisecond)
       ->Arg(0)

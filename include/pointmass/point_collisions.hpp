@@ -2,10 +2,10 @@
 /// \file
 /// Collisions between points: each point with a radius (UstawPromien) is a sphere, and two that
 /// overlap at the end of a step are pushed apart and given equal and opposite impulses, with
-/// restitution and Coulomb friction; points joined by a spring never collide, and points of one
-/// body (UstawCialo) collide only when asked (a cloth with itself). The broadphase is a uniform
-/// grid hashed into a table and sorted by counting (detail/point_collision_grid.hpp): linear in
-/// the points, allocation-free once sized.
+/// restitution and Coulomb friction, relaxed over several passes so that a pile stands; points
+/// joined by a spring never collide, and points of one body (UstawCialo) collide only when asked (a
+/// cloth with itself). The broadphase is a uniform grid hashed into a table and sorted by counting
+/// (detail/point_collision_grid.hpp): linear in the points, allocation-free once sized.
 
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
@@ -20,6 +20,12 @@ struct TZderzeniaPunktow {
   T restytucja = T(0.2);  ///< e in [0, 1]: relative normal velocity after = -e before.
   T tarcie = T(0.3);      ///< Coulomb friction mu >= 0 on the relative tangential velocity.
   bool wCiele = true;     ///< Points of one body collide too (false: only different bodies').
+  /// Relaxation passes a step, 1 to 1000: the first pushes the overlapping pairs apart and
+  /// bounces them, the others (each followed by the colliders on the points it moved) push apart
+  /// what the last one pushed together and stop what still approaches. One pass carries a load
+  /// one point a step, so a stack n points high needs about n passes to stand still in one
+  /// step; fewer hold it over several steps, deeper in each other (docs/physics.md).
+  std::size_t iteracje = 8;
 
   template <typename A, typename Ja>
   static void Pola(A& a, Ja& ja) {
@@ -27,10 +33,12 @@ struct TZderzeniaPunktow {
     a(ja.restytucja);
     a(ja.tarcie);
     a(ja.wCiele);
+    a(ja.iteracje);
   }
   bool Sprawdz(const char* gdzie) const {
     return detail::WymagajPrzedzialu(gdzie, "restytucja", restytucja, T(0), T(1)) &&
-           detail::WymagajNieujemnej(gdzie, "tarcie", tarcie);
+           detail::WymagajNieujemnej(gdzie, "tarcie", tarcie) &&
+           detail::WymagajPrzedzialu(gdzie, "iteracje", double(iteracje), 1.0, 1000.0);
   }
 };
 

@@ -626,11 +626,17 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
           z.zapisKontaktow_ || z.obslugaKontaktow_ ? &z.kontakty_ : nullptr;
       if (zapis) zapis->clear();
       std::fill(z.P().kontakt.begin(), z.P().kontakt.end(), 0);
-      // Points first, colliders last: no point is left inside a collider by a push.
-      z.liczbaKontaktow_ = z.zderzeniaPunktow_.wlaczone ? z.ZderzeniaPunktowKroku(zapis) : 0;
-      z.liczbaKontaktow_ +=
-          RozwiazKontakty(z.zderzacze_, z.promienie_, z.przypiecia_.Maska(), z.P().masa, dt,
-                          z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().kontakt, zapis);
+      // The colliders bounce what arrives at them; then each pass of collisions between points
+      // is followed by the colliders on the points it moved: no point is left inside one.
+      const bool punkty = z.zderzeniaPunktow_.wlaczone;
+      z.liczbaKontaktow_ = RozwiazKontakty(
+          z.zderzacze_, z.promienie_, z.przypiecia_.Maska(), z.P().masa, dt,
+          z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().kontakt, zapis,
+          punkty ? z.siatka_.Bliskie() : nullptr, detail::TSiatkaZderzen<T, D>::kBliskie);
+      if (punkty)
+        z.liczbaKontaktow_ += z.ZderzeniaPunktowKroku(dt, zapis);
+      else
+        z.siatka_.BezZderzen();
       if (z.niejawnyKontakt_) {
         z.niejawnyKontakt_ = false;
         const std::size_t przedNiejawnymi = zapis ? zapis->size() : 0;
@@ -649,29 +655,65 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
   };
 
-  /// Point-point collisions on the prepared state, skipping the ends of each spring, and one
-  /// body's points when they do not collide.
-  std::size_t ZderzeniaPunktowKroku(std::vector<TKontakt<T, D>>* zapis) {
+  /// The broadphase of point-point collisions on the prepared state, skipping the ends of each
+  /// spring, and one body's points when they do not collide.
+  void ZnajdzZderzeniaPunktow() {
     przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
     const std::uint32_t *pierwszy = przemiatanie_.Pierwszy(), *sasiedzi = przemiatanie_.Sasiedzi();
     const auto& lista = Sprezyny().Lista();
     const bool wCiele = zderzeniaPunktow_.wCiele;
     const auto cialo = [&](std::uint32_t i) { return i < ciala_.size() ? ciala_[i] : 0u; };
-    return siatka_.Rozwiaz(zderzeniaPunktow_, promienie_, P().odwrotnaMasa, P().nastepnePolozenie,
-                           P().nastepnaPredkosc, P().kontakt, zapis,
-                           [&](std::uint32_t i, std::uint32_t j) {
-                             if (!wCiele && cialo(i) == cialo(j)) return true;
-                             for (std::uint32_t k = pierwszy[i]; k < pierwszy[i + 1]; ++k) {
-                               const auto& e = lista[sasiedzi[k]];
-                               if (e.a == j || e.b == j) return true;
-                             }
-                             return false;
-                           });
+    siatka_.Znajdz(promienie_, P().odwrotnaMasa, P().nastepnePolozenie,
+                   [&](std::uint32_t i, std::uint32_t j) {
+                     if (!wCiele && cialo(i) == cialo(j)) return true;
+                     for (std::uint32_t k = pierwszy[i]; k < pierwszy[i + 1]; ++k) {
+                       const auto& e = lista[sasiedzi[k]];
+                       if (e.a == j || e.b == j) return true;
+                     }
+                     return false;
+                   });
   }
-  /// Orders the records by point and collider and adds up the two of one pair (the push-out's
-  /// and implicit Euler's, appended from `od`) into one. std::sort allocates nothing.
+  /// The relaxation passes of point-point collisions (TZderzeniaPunktow::iteracje), each followed
+  /// by the colliders (without bounce, speculative within a fifth of the radius) on the points it
+  /// moved, those near the point (TSiatkaZderzen::Wybor), until one moves nothing; then the pairs'
+  /// records, and the colliders' of several passes added up into one a point and collider. Returns
+  /// the points newly marked.
+  std::size_t ZderzeniaPunktowKroku(T dt, std::vector<TKontakt<T, D>>* zapis) {
+    ZnajdzZderzeniaPunktow();
+    const std::size_t poPierwszym = zapis ? zapis->size() : 0;
+    const auto& pomin = przypiecia_.Maska();
+    if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia(P().nastepnePolozenie);
+    const auto zderzacze = [&] {
+      std::size_t nowe = 0;
+      if (!zderzacze_.empty())
+        for (const std::uint32_t i : siatka_.Ruszone())
+          if (!pomin[i])
+            nowe += RozwiazKontaktyPunktu(
+                zderzacze_, Eigen::Index(i), promienie_[i], P().masa(i), dt, P().nastepnePolozenie,
+                P().nastepnaPredkosc, P().kontakt, zapis,
+                T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i],
+                siatka_.Wybor(i, P().nastepnePolozenie, promienie_[i]));
+      return nowe;
+    };
+    std::size_t liczba =
+        siatka_.Rozgrzej(zderzeniaPunktow_, P().odwrotnaMasa, P().nastepnePolozenie,
+                         P().nastepnaPredkosc, P().kontakt, zapis != nullptr);
+    liczba += zderzacze();
+    for (std::size_t k = 0; k < zderzeniaPunktow_.iteracje; ++k) {
+      liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().odwrotnaMasa, P().nastepnePolozenie,
+                                 P().nastepnaPredkosc, P().kontakt, zapis != nullptr);
+      if (siatka_.Ruszone().empty()) break;
+      liczba += zderzacze();
+    }
+    if (zapis) ScalKontakty(*zapis, poPierwszym);
+    siatka_.Zakoncz(zapis);
+    return liczba;
+  }
+  /// Orders the records by point and collider and adds up those of one pair (the first pass's
+  /// and the ones appended from `od`: later passes', implicit Euler's) into one. std::sort
+  /// allocates nothing.
   static void ScalKontakty(std::vector<TKontakt<T, D>>& zapis, std::size_t od) {
-    if (od == 0 || od == zapis.size()) return;
+    if (od == zapis.size()) return;
     std::sort(zapis.begin(), zapis.end(), [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
       return std::tie(x.punkt, x.zderzacz, x.innyPunkt) <
              std::tie(y.punkt, y.zderzacz, y.innyPunkt);
@@ -859,10 +901,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     P().sila.col(e.a) -= f;
     P().sila.col(e.b) += f;
   }
-  /// Springs or points were removed: the layout and the record of breaks no longer hold; the
-  /// state, Verlet's history and a kept force (updated by the caller) do.
+  /// Springs or points were removed: the layout, the record of breaks and the collision impulses
+  /// kept for a warm start no longer hold; the state, Verlet's history and a kept force (updated
+  /// by the caller) do.
   void PoZmianieTopologii() {
     przemiatanie_.Zmieniono();
+    siatka_.Zapomnij();
     zerwane_.clear();
     przygotowany_ = false;
   }
@@ -874,6 +918,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
       const auto& e = lista[s];
       const TMaterialSprezyny<T>& m = Sprezyny().Materialy()[e.material];
       const Wektor d = r.col(e.b) - r.col(e.a);
+      if (!rozrywanie_.MozeZerwac(d, m)) continue;
       T napiecie = T(0);
       if (rozrywanie_.Zrywa(d, Wektor(v.col(e.b) - v.col(e.a)), m, napiecie))
         zrywane_.push_back({s, Sprezyny().Opis(s), napiecie, EnergiaSprezyny(d, m)});
@@ -963,6 +1008,7 @@ void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
   // Before Verlet's history is rebuilt from F(t + dt), which loses the broken springs.
   zerwane_.swap(zrywane_);
   if (!zerwane_.empty()) Zerwij();
+  siatka_.Zatwierdz();
   if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
     kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
                                 przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {

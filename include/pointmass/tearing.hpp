@@ -44,6 +44,17 @@ struct TRozrywanie {
                                dlugosc - m.dlugoscSwobodna > wydluzenie * m.dlugoscSwobodna);
   }
 
+  /// False only when a spring of material m and axis d cannot break: without a tension limit,
+  /// when |d|^2 stays below (1 + wydluzenie)^2 L^2 with room for rounding. No square root, so
+  /// that the check costs little on the springs far from breaking.
+  template <typename Dd>
+  bool MozeZerwac(const Eigen::MatrixBase<Dd>& d, const TMaterialSprezyny<T>& m) const {
+    if (sila < std::numeric_limits<T>::infinity()) return true;
+    if (!(m.dlugoscSwobodna > T(0))) return false;
+    const T granica = m.dlugoscSwobodna * (T(1) + wydluzenie);
+    return !(d.squaredNorm() <= granica * granica * T(0.999));
+  }
+
   /// Its fields, in the order of a snapshot (detail/snapshot.hpp).
   template <typename A, typename Ja>
   static void Pola(A& a, Ja& ja) {

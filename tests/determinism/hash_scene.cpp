@@ -1,16 +1,17 @@
 // The scene of the determinism mode's promise (docs/determinism.md): the jelly cube falling onto a
 // floor, spinning, grabbed by its top corner and under drag (big enough to step on two threads),
-// and a rope hanging from its pinned first point with its last point on a path, in a wind and
-// anchored at its middle, in double and in float (implicit Euler's multigrid on the cube, block
-// Jacobi on the rope). Each algorithm runs 1000 steps (implicit Euler,
-// a linear solve a step, 100) from the built scene; the program prints the state's SkrotStanu()
-// after building and after the steps, one line each. scripts/determinism.sh builds it with several
-// flag sets and compares the lines. Exit 1 when two threads do not give one thread's hash, or a
-// state is not finite (its hash would then say little).
+// a rope hanging from its pinned first point with its last point on a path, in a wind and
+// anchored at its middle, and a pile of balls colliding in a box, in double and in float (implicit
+// Euler's multigrid on the cube, block Jacobi on the rope). Each algorithm runs 1000 steps
+// (implicit Euler, a linear solve a step, 100) from the built scene; the program prints the state's
+// SkrotStanu() after building and after the steps, one line each. scripts/determinism.sh builds it
+// with several flag sets and compares the lines. Exit 1 when two threads do not give one thread's
+// hash, or a state is not finite (its hash would then say little).
 #include <cinttypes>
 #include <cstdio>
 #include <pointmass/pointmass.hpp>
 #include <string>
+#include <utility>
 
 namespace {
 
@@ -64,10 +65,36 @@ Set<T> Rope() {
   return set;
 }
 
+/// 200 balls of 2 cm dropped in a box onto each other: collisions between points (their passes
+/// and warm start) and the box's planes, with friction.
+template <typename T>
+Set<T> Pile() {
+  Set<T> set;
+  for (int i = 0; i < 200; ++i) {
+    const int x = i % 5, z = (i / 5) % 5, y = i / 25;
+    const Vec<T> r(T(0.0205) * T(2 * x + 1) + T(0.0001) * T(y % 3), T(0.021) * T(2 * y + 1),
+                   T(0.0205) * T(2 * z + 1) - T(0.0001) * T(x % 2));
+    set.UstawPromien(set.DodajPunkt(T(0.01), r, Vec<T>(T(0.01) * T(z - 2), T(0), T(0))), T(0.02));
+  }
+  const T width = T(0.21);
+  for (const auto& [point, normal] :
+       {std::pair{Vec<T>(0, 0, 0), Vec<T>(0, 1, 0)}, std::pair{Vec<T>(0, 0, 0), Vec<T>(1, 0, 0)},
+        std::pair{Vec<T>(width, 0, 0), Vec<T>(-1, 0, 0)},
+        std::pair{Vec<T>(0, 0, 0), Vec<T>(0, 0, 1)},
+        std::pair{Vec<T>(0, 0, width), Vec<T>(0, 0, -1)}})
+    set.DodajZderzacz({pointmass::TPlaszczyzna<T, 3>{point, normal}});
+  set.UstawGrawitacje(Vec<T>(T(0), T(-9.81), T(0)));
+  pointmass::TZderzeniaPunktow<T> collisions;
+  collisions.wlaczone = true;
+  set.UstawZderzeniaPunktow(collisions);
+  return set;
+}
+
 /// Euler gains energy at every dt: it runs at a fiftieth of the Gershgorin limit (where the
 /// springs' damping still wins), the others at a quarter.
 template <typename T>
 T TimeStep(const Set<T>& set, Algorytm algorithm) {
+  if (set.LiczbaSprezyn() == 0) return T(5e-4);  // the pile: no spring, the collisions' step
   return set.MaksymalnyStabilnyKrokBezTlumienia() *
          (algorithm == Algorytm::Euler ? T(0.02) : T(0.25));
 }
@@ -118,5 +145,7 @@ int main() {
   ok = Run("cube", Cube<float>()) && ok;
   ok = Run("rope", Rope<double>()) && ok;
   ok = Run("rope", Rope<float>()) && ok;
+  ok = Run("pile", Pile<double>()) && ok;
+  ok = Run("pile", Pile<float>()) && ok;
   return ok ? 0 : 1;
 }

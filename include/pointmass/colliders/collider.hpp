@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <variant>
 #include <vector>
@@ -113,49 +114,97 @@ TWektor<T, D> PoUderzeniu(const TWektor<T, D>& vWzgledna, const TWektor<T, D>& n
 /// Resolves a point of radius `promien` at r, moving at v, against collider z displaced by
 /// `przesuniecie` (its motion over the step). Position: a point whose sphere overlaps the shape
 /// is moved out along the normal, onto the surface to rounding. Velocity: PoUderzeniu relative to
-/// the collider's. Returns the distance query; the point touched when its odleglosc < promien.
+/// the collider's. With `zasieg` = 0 (the first pass of a step) only an overlapping point is
+/// resolved, with the collider's restitution. With `zasieg` > 0 (a relaxation pass after it,
+/// which follows a push or an impulse of collisions between points) there is no bounce, and a
+/// point apart from the surface by a gap g < zasieg may approach it at no more than g / dt: what
+/// approaches faster is slowed to that (an inelastic speculative contact), so that a point a pass
+/// left on the surface is not pressed into it by the next. Returns the distance query.
 template <typename T, int D>
 TOdleglosc<T, D> RozwiazKontakt(const TZderzacz<T, D>& z, const TWektor<T, D>& przesuniecie,
-                                T promien, TWektor<T, D>& r, TWektor<T, D>& v) {
+                                T promien, TWektor<T, D>& r, TWektor<T, D>& v, T dt = T(0),
+                                T zasieg = T(0)) {
   const TOdleglosc<T, D> styk = z.Odleglosc(r - przesuniecie);
-  if (!(styk.odleglosc < promien)) return styk;
-  r += (promien - styk.odleglosc) * styk.normalna;
-  v = z.predkosc + PoUderzeniu<T, D>(v - z.predkosc, styk.normalna, z.restytucja, z.tarcie);
+  const T szczelina = styk.odleglosc - promien;
+  if (!(szczelina < zasieg)) return styk;
+  if (szczelina < T(0)) r -= szczelina * styk.normalna;
+  const bool pierwszy = !(zasieg > T(0));
+  // The closing speed allowed, as a shift of the relative velocity's frame.
+  const TWektor<T, D> zblizenie =
+      szczelina > T(0) ? TWektor<T, D>(styk.normalna * (szczelina / dt)) : TWektor<T, D>::Zero();
+  v = z.predkosc - zblizenie +
+      PoUderzeniu<T, D>(TWektor<T, D>(v - z.predkosc + zblizenie), styk.normalna,
+                        pierwszy ? z.restytucja : T(0), z.tarcie);
   return styk;
 }
 
-/// Resolves every point not marked in `pomin` (the kinematic points, which their path moves)
-/// against every collider, moved by its velocity over the step dt: sets kontakt[i] for the points
-/// that touched and returns how many it newly marked; appends a record of each contact to
-/// `zapis` when given. promienie: the points' radii [m], 0 past its end.
+/// Which colliders a call of RozwiazKontaktyPunktu resolves a point against, and what it notes.
+struct TWyborZderzaczy {
+  /// Bit k: collider k is resolved (colliders from the 64th on always are).
+  std::uint64_t sprawdzane = ~std::uint64_t(0);
+  /// When given: bit k set for each collider k whose surface is nearer the point's sphere than
+  /// `zasiegBliskich` radii (colliders from the 64th on are not noted).
+  std::uint64_t* bliskie = nullptr;
+  double zasiegBliskich = 0;
+};
+
+/// Resolves point i (of mass `masa`, radius `promien`) against every collider, moved by its
+/// velocity over the step dt (RozwiazKontakt, `zasieg` as there), or those `wybor` names: sets
+/// kontakt[i] when it touched (overlapped, or its velocity changed), and returns whether that
+/// newly marked it; appends a record of each contact to `zapis` when given.
+template <typename T, int D>
+bool RozwiazKontaktyPunktu(const std::vector<TZderzacz<T, D>>& zderzacze, Eigen::Index i, T promien,
+                           T masa, T dt, TMacierz<T, D>& r, TMacierz<T, D>& v,
+                           std::vector<unsigned char>& kontakt, std::vector<TKontakt<T, D>>* zapis,
+                           T zasieg = T(0), const TWyborZderzaczy& wybor = {}) {
+  const std::size_t punkt = std::size_t(i);
+  const bool byl = kontakt[punkt];
+  for (std::size_t k = 0; k < zderzacze.size(); ++k) {
+    if (k < 64 && !((wybor.sprawdzane >> k) & 1u)) continue;
+    const TWektor<T, D> rPrzed = r.col(i), vPrzed = v.col(i);
+    TWektor<T, D> ri = rPrzed, vi = vPrzed;
+    const TOdleglosc<T, D> styk = RozwiazKontakt(
+        zderzacze[k], TWektor<T, D>(zderzacze[k].predkosc * dt), promien, ri, vi, dt, zasieg);
+    if (wybor.bliskie && k < 64 && !(styk.odleglosc - promien >= T(wybor.zasiegBliskich) * promien))
+      *wybor.bliskie |= std::uint64_t(1) << k;
+    if (!(styk.odleglosc < promien) && vi == vPrzed) continue;
+    kontakt[punkt] = 1;
+    r.col(i) = ri;
+    v.col(i) = vi;
+    if (zapis)
+      zapis->push_back({punkt, k, styk.normalna, (std::max)(T(0), promien - styk.odleglosc),
+                        TWektor<T, D>(masa * (vi - vPrzed)), TWektor<T, D>(ri - rPrzed),
+                        TWektor<T, D>(vi - vPrzed)});
+  }
+  return !byl && kontakt[punkt];
+}
+
+/// RozwiazKontaktyPunktu for every point not marked in `pomin` (the kinematic points, which their
+/// path moves); returns how many it newly marked. promienie: the points' radii [m], 0 past its
+/// end. With `bliskie` given, each point's TWyborZderzaczy::bliskie mask (within
+/// `zasiegBliskich` radii) goes to bliskie[i].
 template <typename T, int D>
 std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
                             const std::vector<T>& promienie,
                             const std::vector<unsigned char>& pomin, const TWiersz<T>& masa, T dt,
                             TMacierz<T, D>& r, TMacierz<T, D>& v,
-                            std::vector<unsigned char>& kontakt,
-                            std::vector<TKontakt<T, D>>* zapis) {
+                            std::vector<unsigned char>& kontakt, std::vector<TKontakt<T, D>>* zapis,
+                            std::vector<std::uint64_t>* bliskie = nullptr,
+                            double zasiegBliskich = 0) {
   if (zderzacze.empty()) return 0;
+  if (bliskie) bliskie->assign(std::size_t(r.cols()), 0);
   std::size_t liczba = 0;
   for (Eigen::Index i = 0; i < r.cols(); ++i) {
     const std::size_t punkt = std::size_t(i);
     if (pomin[punkt]) continue;
     const T promien = punkt < promienie.size() ? promienie[punkt] : T(0);
-    for (std::size_t k = 0; k < zderzacze.size(); ++k) {
-      const TWektor<T, D> rPrzed = r.col(i), vPrzed = v.col(i);
-      TWektor<T, D> ri = rPrzed, vi = vPrzed;
-      const TOdleglosc<T, D> styk =
-          RozwiazKontakt(zderzacze[k], TWektor<T, D>(zderzacze[k].predkosc * dt), promien, ri, vi);
-      if (!(styk.odleglosc < promien)) continue;
-      if (!kontakt[punkt]) ++liczba;
-      kontakt[punkt] = 1;
-      r.col(i) = ri;
-      v.col(i) = vi;
-      if (zapis)
-        zapis->push_back({punkt, k, styk.normalna, promien - styk.odleglosc,
-                          TWektor<T, D>(masa(i) * (vi - vPrzed)), TWektor<T, D>(ri - rPrzed),
-                          TWektor<T, D>(vi - vPrzed)});
+    TWyborZderzaczy wybor;
+    if (bliskie) {
+      wybor.bliskie = &(*bliskie)[punkt];
+      wybor.zasiegBliskich = zasiegBliskich;
     }
+    liczba += RozwiazKontaktyPunktu(zderzacze, i, promien, masa(i), dt, r, v, kontakt, zapis, T(0),
+                                    wybor);
   }
   return liczba;
 }

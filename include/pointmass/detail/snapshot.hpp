@@ -50,7 +50,7 @@ struct TTypStanu {};
 /// "PMSS", the format version, sizeof(T), D, then the payload's length and its FNV-1a checksum.
 struct TNaglowekStanu {
   static constexpr std::uint8_t kZnak[4] = {'P', 'M', 'S', 'S'};
-  static constexpr std::uint32_t kWersja = 5;
+  static constexpr std::uint32_t kWersja = 6;
   static constexpr std::size_t kRozmiar = 4 + 4 + 1 + 1 + 2 + 8 + 8;
 };
 
@@ -334,10 +334,11 @@ struct TMigawka {
   /// force and implicit Euler's last dv only when the set holds them), every registered force, the
   /// one-step forces, the pins, the colliders, the points' radii.
   template <typename A, typename Punkty, typename Sily, typename Zewnetrzna, typename Przypiecia,
-            typename Zderzacze, typename Promienie, typename Zderzenia, typename Ciala>
+            typename Zderzacze, typename Promienie, typename Zderzenia, typename Ciala,
+            typename Impulsy>
   static void Pola(A& a, TSkalary& skalary, Punkty& p, Sily& sily, Zewnetrzna& zewnetrzna,
                    Przypiecia& przypiecia, Zderzacze& zderzacze, Promienie& promienie,
-                   Zderzenia& zderzenia, Ciala& ciala) {
+                   Zderzenia& zderzenia, Ciala& ciala, Impulsy& impulsy) {
     TSkalary::Pola(a, skalary);
     a(p.masa);
     a(p.polozenie);
@@ -353,6 +354,7 @@ struct TMigawka {
     a(promienie);
     TZderzeniaPunktow<T>::Pola(a, zderzenia);
     a(ciala);
+    a(impulsy);
   }
 
   static std::vector<std::uint8_t> Zapisz(const Zbior& z) {
@@ -382,7 +384,7 @@ struct TMigawka {
     const auto& zewnetrzna = z.zewnetrzna_;
     TPisarzStanu a;
     Pola(a, s, p, z.sily_, zewnetrzna, przypiecia, z.zderzacze_, z.promienie_, z.zderzeniaPunktow_,
-         z.ciala_);
+         z.ciala_, z.siatka_.Pamiec());
     return a.template Zamknij<T, D>();
   }
 
@@ -399,8 +401,10 @@ struct TMigawka {
     decltype(z.promienie_) promienie;
     decltype(z.zderzeniaPunktow_) zderzenia;
     decltype(z.ciala_) ciala;
+    std::decay_t<decltype(z.siatka_.Pamiec())> impulsy;
     if (a.Dobry())
-      Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, zderzacze, promienie, zderzenia, ciala);
+      Pola(a, s, p, sily, zewnetrzna, zapisPrzypiec, zderzacze, promienie, zderzenia, ciala,
+           impulsy);
     if (!a.Zakoncz()) {
       Odrzuc(std::string("pointmass: ") + gdzie + ": the snapshot is rejected: " + a.Blad());
       return false;
@@ -420,6 +424,14 @@ struct TMigawka {
       return Odrzucono(gdzie, "radii", promienie.size(), "exceed the points");
     if (ciala.size() > n) return Odrzucono(gdzie, "bodies", ciala.size(), "exceed the points");
     if (!zderzenia.Sprawdz(gdzie)) return false;
+    for (const auto& impuls : impulsy)
+      if (!(impuls.i < impuls.j && impuls.j < n))
+        return Odrzucono(gdzie, "collision impulse's pair", impuls.j,
+                         "is not two points i < j of the set");
+      else if (!WymagajSkonczonej(gdzie, "impuls.normalny", impuls.normalny) ||
+               !WymagajNieujemnej(gdzie, "impuls.normalny", impuls.normalny) ||
+               !WymagajSkonczonej(gdzie, "impuls.styczny", impuls.styczny))
+        return false;
     for (const T promien : promienie)
       if (!WymagajSkonczonej(gdzie, "promien", promien) ||
           !WymagajNieujemnej(gdzie, "promien", promien))
@@ -441,6 +453,7 @@ struct TMigawka {
     z.promienie_ = std::move(promienie);
     z.zderzeniaPunktow_ = zderzenia;
     z.ciala_ = std::move(ciala);
+    z.siatka_.UstawPamiec(std::move(impulsy));
     z.czas_ = s.czas;
     z.krokPoprzedni_ = s.krokPoprzedni;
     z.krokHistorii_ = s.krokHistorii;
