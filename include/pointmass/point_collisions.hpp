@@ -20,11 +20,11 @@ struct TZderzeniaPunktow {
   T restytucja = T(0.2);  ///< e in [0, 1]: relative normal velocity after = -e before.
   T tarcie = T(0.3);      ///< Coulomb friction mu >= 0 on the relative tangential velocity.
   bool wCiele = true;     ///< Points of one body collide too (false: only different bodies').
-  /// Relaxation passes a step, 1 to 1000: the first pushes the overlapping pairs apart and
-  /// bounces them, the others (each followed by the colliders on the points it moved) push apart
-  /// what the last one pushed together and stop what still approaches. One pass carries a load
-  /// one point a step, so a stack n points high needs about n passes to stand still in one
-  /// step; fewer hold it over several steps, deeper in each other (docs/physics.md).
+  /// Relaxation passes a step, 1 to 1000: each pushes the overlapping pairs apart and brings
+  /// their impulses (warm-started from the last step's) nearer the bounce and friction they
+  /// need, and is followed by the colliders on the points it moved. A pass carries a push one
+  /// point further, so fewer passes let a tall stack sink a little into itself; more cost more
+  /// (docs/physics.md, docs/performance.md).
   std::size_t iteracje = 8;
 
   template <typename A, typename Ja>
