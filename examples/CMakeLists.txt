@@ -5,6 +5,7 @@ pointmass_strict_warnings(hello)
 
 add_subdirectory(render)      # pointmass_render: scene in, image out (OSMesa, libpng)
 add_subdirectory(jelly_cube)  # jelly_cube: cube, rope and cloth to PNG, PNG sequence, MP4, GIF
+add_subdirectory(viewer)      # viewer: the same scenes live in a window (GLFW, Dear ImGui)
 
 # The frame loop of docs/game_loop.md; run as a test: it checks what it prints.
 add_executable(game_loop game_loop.cpp)

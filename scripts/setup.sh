@@ -10,6 +10,8 @@ packages=(
   libbenchmark-dev                 # speed benchmarks
   libcli11-dev                     # example command lines
   libosmesa6-dev libpng-dev        # off-screen rendering of the examples to PNG
+  libglfw3-dev libimgui-dev        # the interactive viewer: its window and its panel
+  xvfb xauth xdotool               # the viewer's test: a virtual display, a mouse driven by script
   libboost-dev libbullet-dev       # peers measured by the speed benchmark
   python3-matplotlib               # plots of the benchmarks (runs with /usr/bin/python3)
   clang-format                     # the format check of CI (scripts/check_format.sh)

@@ -134,6 +134,54 @@ TYPED_TEST(FixedStepTest, AZeroFrameIsANoOpAndBadFramesAndSettingsAreNamed) {
   EXPECT_REJECTED(TStalyKrok<T>(T(0.01), Algorytm::Verlet, 0), "najwiecejKrokow = 0");
 }
 
+TYPED_TEST(FixedStepTest, TheCallbackSeesEveryStepAsALedgerSteppedByHandDoes) {
+  // Oracle: a twin stepped by hand, its ledger updated after each step.
+  using T = typename TestFixture::Real;
+  const T step = T(1) / T(240);
+  auto set = this->Rope(), twin = this->Rope();
+  TBilansEnergii<T, TestFixture::D> ledger(set), twinLedger(twin);
+  TStalyKrok<T, TestFixture::D> driver(step, Algorytm::VelocityVerlet, 16);
+  std::size_t calls = 0, taken = 0;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> frames(0.0, 3.0);
+  for (int frame = 0; frame < 120; ++frame) {
+    const std::size_t now = driver.Klatka(set, T(frames(random) / 60), [&](const auto& stepped) {
+      ++calls;
+      ASSERT_EQ(stepped.NumerKroku(), calls);  // called after each step, once
+      ledger.Aktualizuj(stepped);
+    });
+    for (std::size_t k = 0; k < now; ++k) {
+      twin.Krok(step, Algorytm::VelocityVerlet);
+      twinLedger.Aktualizuj(twin);
+    }
+    taken += now;
+    ASSERT_EQ(calls, taken);
+  }
+  EXPECT_GT(taken, 100u);
+  EXPECT_TRUE(ledger.CzyCiagly());
+  EXPECT_EQ(ledger.Niedomkniecie(), twinLedger.Niedomkniecie());
+  EXPECT_EQ(set.Polozenia(), twin.Polozenia());
+}
+
+#if POINTMASS_HAS_EXCEPTIONS
+TYPED_TEST(FixedStepTest, AThrowingCallbackKeepsItsStepTakenAndTheRestDue) {
+  using T = typename TestFixture::Real;
+  const T step = T(0.01);
+  auto set = this->Rope(), twin = this->Rope();
+  TStalyKrok<T, TestFixture::D> driver(step, Algorytm::EulerCromer), twinDriver = driver;
+  int calls = 0;
+  const auto failOnThird = [&](const auto&) {
+    if (++calls == 3) throw std::runtime_error("the game's script failed");
+  };
+  EXPECT_THROW(driver.Klatka(set, T(0.055), failOnThird), std::runtime_error);
+  EXPECT_EQ(set.NumerKroku(), 3u);  // the third step happened; the callback failed after it
+  EXPECT_EQ(driver.Klatka(set, T(0.001)), 2u);  // the two steps still due
+  EXPECT_EQ(twinDriver.Klatka(twin, T(0.056)), 5u);
+  EXPECT_EQ(set.Polozenia(), twin.Polozenia());
+  EXPECT_NEAR(driver.Alfa(), twinDriver.Alfa(), T(1e-4));
+}
+#endif
+
 #if POINTMASS_HAS_EXCEPTIONS
 TYPED_TEST(FixedStepTest, AThrowingStepLeavesTheDriverAsItWasAndItsTimeDue) {
   using T = typename TestFixture::Real;

@@ -1,11 +1,15 @@
 # jelly_cube: the article's demo (and its rope and cloth) rendered off-screen to PNG.
 find_package(CLI11 CONFIG REQUIRED)
 
+# The scenes and their frames, shared with the viewer (which draws them in a window, not OSMesa).
+add_library(jelly_scene STATIC scene.cpp picture.cpp)
+target_include_directories(jelly_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(jelly_scene PUBLIC pointmass::pointmass pointmass_render_gl)
+pointmass_strict_warnings(jelly_scene)
+
 # Everything but main(), so that the tests run the program's own code path.
-add_library(jelly_cube_core STATIC scene.cpp picture.cpp program.cpp)
-target_include_directories(jelly_cube_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(jelly_cube_core PUBLIC pointmass::pointmass pointmass_render
-                                      PRIVATE CLI11::CLI11)
+add_library(jelly_cube_core STATIC program.cpp)
+target_link_libraries(jelly_cube_core PUBLIC jelly_scene pointmass_render PRIVATE CLI11::CLI11)
 pointmass_strict_warnings(jelly_cube_core)
 
 add_executable(jelly_cube main.cpp)

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <variant>
 
 namespace jelly {
@@ -15,6 +16,7 @@ const Eigen::Vector3f kPinned(0.10f, 0.10f, 0.11f);
 const Eigen::Vector3f kGrab(1.00f, 0.62f, 0.05f);  // the hand and its spring
 const Eigen::Vector3f kBall(0.55f, 0.58f, 0.62f);  // a collider
 const Eigen::Vector3f kCrate(0.45f, 0.26f, 0.08f);
+const Eigen::Vector3f kCherry(0.65f, 0.06f, 0.12f);  // the second of the two cubes
 
 Eigen::Vector3f ToFloat(const Vec& v) { return v.cast<float>(); }
 
@@ -66,6 +68,62 @@ void AddColliders(const Set& set, render::Scene& frame) {
   }
 }
 
+// The rope as a tube of radius r along its points (0, 1, ... in order): a ring of kSides
+// vertices at each point, turned by parallel transport so that the tube does not twist.
+render::Mesh Tube(const Set& set, float r, const Eigen::Vector3f& color) {
+  constexpr std::uint32_t kSides = 12;
+  render::Mesh tube;
+  tube.color = color;
+  const std::size_t n = set.LiczbaPunktow();
+  if (n < 2) return tube;
+  Eigen::Vector3f normal = Eigen::Vector3f::UnitX();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3f p = ToFloat(set.Polozenie(i));
+    const Eigen::Vector3f tangent = (ToFloat(set.Polozenie(std::min(i + 1, n - 1))) -
+                                     ToFloat(set.Polozenie(i == 0 ? 0 : i - 1)))
+                                        .normalized();
+    normal = (normal - normal.dot(tangent) * tangent);
+    normal = normal.norm() > 1e-6f ? normal.normalized() : tangent.unitOrthogonal();
+    const Eigen::Vector3f binormal = tangent.cross(normal);
+    for (std::uint32_t k = 0; k < kSides; ++k) {
+      const float angle = 6.2831853f * static_cast<float>(k) / kSides;
+      tube.positions.push_back(p + r * (std::cos(angle) * normal + std::sin(angle) * binormal));
+    }
+  }
+  for (std::uint32_t i = 0; i + 1 < n; ++i)
+    for (std::uint32_t k = 0; k < kSides; ++k) {
+      const std::uint32_t a = i * kSides + k, b = i * kSides + (k + 1) % kSides;
+      tube.triangles.insert(tube.triangles.end(), {a, b + kSides, b, a, a + kSides, b + kSides});
+    }
+  return tube;
+}
+
+// Look::Skin: the skin of each body, a mesh a body (the two cubes have two colours).
+void AddSkin(const Simulation& simulation, render::Scene& frame) {
+  const Set& set = simulation.Points();
+  const SceneKind scene = simulation.Used().scene;
+  if (scene == SceneKind::Rope) {
+    frame.meshes.push_back(
+        Tube(set, 0.8f * static_cast<float>(simulation.PointRadius()), PointColor(scene)));
+    return;
+  }
+  std::vector<Eigen::Vector3f> positions(set.LiczbaPunktow());
+  for (std::size_t i = 0; i < positions.size(); ++i) positions[i] = ToFloat(set.Polozenie(i));
+  const std::vector<std::uint32_t> triangles = simulation.SkinTriangles();
+  for (std::size_t body : {0, 1}) {
+    render::Mesh mesh;
+    mesh.color = body == 0 ? PointColor(scene) : kCherry;
+    mesh.opacity = simulation.SkinIsClosed() ? 0.55f : 1.f;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+      if (set.Cialo(triangles[t]) == body)
+        mesh.triangles.insert(mesh.triangles.end(), triangles.begin() + std::ptrdiff_t(t),
+                              triangles.begin() + std::ptrdiff_t(t + 3));
+    if (mesh.triangles.empty()) continue;
+    mesh.positions = positions;
+    frame.meshes.push_back(std::move(mesh));
+  }
+}
+
 }  // namespace
 
 const std::vector<CameraPreset>& CameraPresets() {
@@ -103,24 +161,40 @@ render::Scene MakeFrame(const Simulation& simulation, const View& view) {
   for (std::size_t i : simulation.PinnedPoints()) frame.spheres[i].color = kPinned;
   if (simulation.Used().scene == SceneKind::Cubes)
     for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i)
-      if (set.Cialo(i) == 1) frame.spheres[i].color = Eigen::Vector3f(0.65f, 0.06f, 0.12f);
+      if (set.Cialo(i) == 1) frame.spheres[i].color = kCherry;
 
+  // A state that stopped being finite (an unstable step the user chose) shows what is left
+  // (in float: a double of 1e300 is finite, its float is not).
+  const bool finite = set.Polozenia().cast<float>().allFinite();
+  for (render::Sphere& sphere : frame.spheres)
+    if (!sphere.center.allFinite()) sphere.radius = 0.f;
   std::vector<std::size_t> springs;
-  if (view.springs == Springs::Main) springs = simulation.MainSprings();
-  if (view.springs == Springs::All)
+  if (view.look == Look::Skin) {
+    if (finite) AddSkin(simulation, frame);
+    // Of the points only those held: pinned here, grabbed below (a radius of 0 is not drawn).
+    for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) frame.spheres[i].radius = 0.f;
+    for (std::size_t i : simulation.PinnedPoints())
+      if (frame.spheres[i].center.allFinite()) frame.spheres[i].radius = radius;
+  } else if (view.springs == Springs::Main) {
+    springs = simulation.MainSprings();
+  } else if (view.springs == Springs::All) {
     for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) springs.push_back(s);
+  }
   frame.lines.reserve(springs.size() + 1);
   for (std::size_t s : springs) {
     const pointmass::TOpisSprezyny<double> spring = set.Sprezyna(s);
     const double rest = spring.material.dlugoscSwobodna;
     const double strain = rest > 0 ? set.DlugoscSprezyny(s) / rest - 1.0 : 0.0;
     const Eigen::Vector3f c = StrainColor(strain, view.strainScale);
-    frame.lines.push_back(
-        {ToFloat(set.Polozenie(spring.a)), ToFloat(set.Polozenie(spring.b)), c, c});
+    const Eigen::Vector3f a = ToFloat(set.Polozenie(spring.a)),
+                          b = ToFloat(set.Polozenie(spring.b));
+    if (a.allFinite() && b.allFinite()) frame.lines.push_back({a, b, c, c});
   }
-  if (const auto grabbed = simulation.GrabbedPoint()) {
+  const auto grabbed = simulation.GrabbedPoint();
+  if (grabbed && frame.spheres[*grabbed].center.allFinite()) {
     const Eigen::Vector3f target = ToFloat(*simulation.GrabTarget());
     frame.spheres[*grabbed].color = kGrab;
+    frame.spheres[*grabbed].radius = radius;
     frame.spheres.push_back({target, 0.6f * radius, kGrab});
     frame.lines.push_back({ToFloat(set.Polozenie(*grabbed)), target, kGrab, kGrab});
   }

@@ -19,13 +19,19 @@ enum class Framing { Stage, Box, Points };
 /// Which springs a frame draws: Simulation::MainSprings(), every spring, or none.
 enum class Springs { Main, All, None };
 
+/// What a frame draws of the bodies: the article's points and springs, or their skin (a cube's
+/// outer faces as translucent jelly, a cloth as a shaded sheet, the rope as a tube), with only
+/// the pinned and grabbed points shown.
+enum class Look { Points, Skin };
+
 /// How a frame is looked at and coloured.
 struct View {
   Framing frame = Framing::Points;
   Vec lo = Vec::Zero(), hi = Vec::Ones();  ///< The box of Framing::Box [m].
   float azimuthDeg = 30;                   ///< Around +y; 0 looks from +z, 90 from +x.
   float elevationDeg = 15;                 ///< Above the horizon, in [-90, 90].
-  Springs springs = Springs::All;
+  Look look = Look::Points;
+  Springs springs = Springs::All;  ///< Of Look::Points.
   double strainScale = 0.15;       ///< Strain (|d| - L)/L drawn fully red (+) or fully blue (-).
   int width = 1280, height = 720;  ///< Of the image, for the aspect ratio and line width [px].
 };

@@ -335,11 +335,16 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
                      "Camera elevation [deg] above the horizon; overrides --camera")
           ->check(kFinite)
           ->check(CLI::Range(-90.0, 90.0));
-  std::string springs = "all";
+  std::string springs = "all", look = "points";
   app.add_option("--springs", springs,
                  "Springs drawn: main (the cube's faces, the rope's and "
                  "cloth's structural springs), all, none")
       ->check(CLI::IsMember({"main", "all", "none"}))
+      ->capture_default_str();
+  app.add_option("--look", look,
+                 "points: the article's points and springs; skin: the bodies' surfaces (the "
+                 "cube as translucent jelly, the cloth as a shaded sheet, the rope as a tube)")
+      ->check(CLI::IsMember({"points", "skin"}))
       ->capture_default_str();
   app.add_option("--strain-scale", strainScale,
                  "Spring strain drawn fully red (stretched) or "
@@ -375,6 +380,7 @@ Request Parse(CLI::App& app, int argc, const char* const* argv) {
   if (azimuthOption->count()) r.view.azimuthDeg = azimuth;
   if (elevationOption->count()) r.view.elevationDeg = elevation;
   r.view.strainScale = strainScale;
+  r.view.look = look == "skin" ? Look::Skin : Look::Points;
   r.view.springs = springs == "all"    ? Springs::All
                    : springs == "none" ? Springs::None
                                        : Springs::Main;

@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 #include <stdexcept>
+#include <unordered_set>
 
 POINTMASS_INSTANTIATE(double, 3);
 
@@ -46,6 +47,42 @@ std::optional<pointmass::TZderzacz<double, 3>> Floor(bool wanted) {
   floor.restytucja = 0.3;
   floor.tarcie = 0.6;
   return floor;
+}
+
+// The outer faces of the n^3 lattice of points first, first + 1, ... (sceny::IndeksKostki: i
+// along x, j along y, k along z), two triangles a cell, counter-clockwise seen from outside.
+void AddCubeSkin(std::size_t n, std::size_t first, std::vector<std::uint32_t>& triangles) {
+  for (int axis = 0; axis < 3; ++axis) {
+    // (u, v, axis) is right-handed, so a cell (u, v) counter-clockwise faces +axis.
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    for (std::size_t side : {std::size_t(0), n - 1})
+      for (std::size_t a = 0; a + 1 < n; ++a)
+        for (std::size_t b = 0; b + 1 < n; ++b) {
+          const auto at = [&](std::size_t du, std::size_t dv) {
+            std::size_t ijk[3];
+            ijk[axis] = side, ijk[u] = a + du, ijk[v] = b + dv;
+            return static_cast<std::uint32_t>(
+                first + pointmass::sceny::IndeksKostki(n, ijk[0], ijk[1], ijk[2]));
+          };
+          const std::uint32_t p00 = at(0, 0), p10 = at(1, 0), p11 = at(1, 1), p01 = at(0, 1);
+          if (side == 0)  // faces -axis: the other way round
+            triangles.insert(triangles.end(), {p00, p11, p10, p00, p01, p11});
+          else
+            triangles.insert(triangles.end(), {p00, p10, p11, p00, p11, p01});
+        }
+  }
+}
+
+// A cloth's cells (sceny::IndeksTkaniny), two triangles a cell, split along (i, j)-(i+1, j+1).
+void AddClothSkin(std::size_t nx, std::size_t nz, std::vector<std::uint32_t>& triangles) {
+  for (std::size_t j = 0; j + 1 < nz; ++j)
+    for (std::size_t i = 0; i + 1 < nx; ++i) {
+      const auto at = [&](std::size_t di, std::size_t dj) {
+        return static_cast<std::uint32_t>(pointmass::sceny::IndeksTkaniny(nx, i + di, j + dj));
+      };
+      triangles.insert(triangles.end(),
+                       {at(0, 0), at(1, 0), at(1, 1), at(0, 0), at(1, 1), at(0, 1)});
+    }
 }
 
 void Extend(Vec& lo, Vec& hi, const Vec& p, double margin) {
@@ -221,6 +258,12 @@ Simulation::Simulation(const Settings& settings) : settings_(settings) {
     frameLoop_.emplace(settings_.timeStep, s.algorithm,
                        std::size_t(std::ceil(kGameFrame / settings_.timeStep)) + 1);
   springsAtStart_ = set_.LiczbaSprezyn();
+  const std::size_t n = s.points;
+  if (s.scene == SceneKind::Cube) AddCubeSkin(n, 0, skin_);
+  if (s.scene == SceneKind::Cubes) AddCubeSkin(n, 0, skin_), AddCubeSkin(n, n * n * n, skin_);
+  if (s.scene == SceneKind::Cloth || s.scene == SceneKind::Tear) AddClothSkin(n, n, skin_);
+  // A scene without a scripted grab gets one as strong relative to its weight as the cloth's.
+  if (grabStiffness_ == 0) grabStiffness_ = 10 * TotalMass() * kGravity / size_;
 }
 
 void Simulation::Build() {
@@ -253,6 +296,7 @@ void Simulation::Build() {
       // grabbed point alone, the article's "strongly damped" spring.
       g.stiffness = 12 * u.masaCalkowita * kGravity / u.bok;
       g.damping = pointmass::TlumienieWzgledne(g.stiffness, set_.Masa(g.point), 1.0);
+      grabStiffness_ = g.stiffness;
       if (s.script) grab_ = g;
       stageLo_ = Vec(-0.5, 0, -0.5);
       stageHi_ = Vec(0.5, 1.7, 0.5);
@@ -307,6 +351,7 @@ void Simulation::Build() {
       g.offset = Vec(0.35, 0.55, 0.75);
       g.stiffness = 10 * u.masaCalkowita * kGravity / u.szerokosc;
       g.damping = pointmass::TlumienieWzgledne(g.stiffness, set_.Masa(g.point), 1.0);
+      grabStiffness_ = g.stiffness;
       if (s.script) grab_ = g;
       stageLo_ = Vec(-0.6, 0, -0.6);
       stageHi_ = Vec(0.6, 1.5, 0.6);
@@ -446,16 +491,61 @@ void Simulation::ApplyScript(double t) {
   dragDone_ = s >= 1.0;
 }
 
+void Simulation::AfterStep() {
+  if (ledger_) ledger_->Aktualizuj(set_);
+  ApplyScript(set_.Czas());
+}
+
 void Simulation::Step() {
   if (blownUpAt_) return;
   ApplyScript(set_.Czas());
   if (frameLoop_) {
-    frameLoop_->Klatka(set_, kGameFrame);
+    frameLoop_->Klatka(set_, kGameFrame, [this](const Set&) { AfterStep(); });
   } else {
     set_.Krok(settings_.timeStep, settings_.algorithm);
+    AfterStep();
   }
   if (!set_.Polozenia().allFinite() || !set_.Predkosci().allFinite()) blownUpAt_ = set_.Czas();
 }
+
+std::size_t Simulation::AdvanceFrame(double seconds) {
+  if (blownUpAt_) return 0;
+  if (!realTime_) {
+    const auto cap = std::size_t(std::max(1.0, std::floor(kMaxFrame / settings_.timeStep)));
+    realTime_.emplace(settings_.timeStep, settings_.algorithm, cap);
+  }
+  ApplyScript(set_.Czas());
+  const std::size_t steps = realTime_->Klatka(set_, seconds, [this](const Set&) { AfterStep(); });
+  if (!set_.Polozenia().allFinite() || !set_.Predkosci().allFinite()) blownUpAt_ = set_.Czas();
+  return steps;
+}
+
+void Simulation::GrabPoint(std::size_t point, const Vec& target) {
+  Require(point < set_.LiczbaPunktow(), "grab: point " + std::to_string(point) +
+                                            " is out of range (the scene has " +
+                                            std::to_string(set_.LiczbaPunktow()) + " points)");
+  Require(target.allFinite(), "grab: the target is not finite");
+  grabbed_ = false, released_ = true;  // the script's grab never comes (back)
+  const double damping = pointmass::TlumienieWzgledne(grabStiffness_, set_.Masa(point), 1.0);
+  set_.ChwycPunkt(point, target, grabStiffness_, damping);
+  handPoint_ = point;
+  handTarget_ = target;
+}
+
+void Simulation::MoveGrab(const Vec& target, const Vec& velocity) {
+  if (!handPoint_) return;
+  Require(target.allFinite() && velocity.allFinite(), "grab: the target is not finite");
+  set_.PrzesunCelChwytu(target, velocity);
+  handTarget_ = target;
+}
+
+void Simulation::ReleaseGrab() {
+  if (!handPoint_) return;
+  set_.PuscPunkt();
+  handPoint_.reset();
+}
+
+void Simulation::KeepLedger() { ledger_.emplace(set_); }
 
 bool Simulation::AdvanceTo(double t) {
   const double step = frameLoop_ ? kGameFrame : settings_.timeStep;
@@ -464,15 +554,37 @@ bool Simulation::AdvanceTo(double t) {
 }
 
 std::optional<std::size_t> Simulation::GrabbedPoint() const {
+  if (handPoint_) return handPoint_;
   if (!grabbed_) return std::nullopt;
   return grab_->point;
 }
 
 std::optional<Vec> Simulation::GrabTarget() const {
+  if (handPoint_) return handTarget_;
   if (!grabbed_) return std::nullopt;
   const Grab& g = *grab_;
   const double s = (set_.Czas() - g.grabAt) / (g.dragUntil - g.grabAt);
   return Vec(grabStart_ + g.offset * Ease(s));
+}
+
+std::vector<std::uint32_t> Simulation::SkinTriangles() const {
+  if (BrokenSprings() == 0) return skin_;
+  // Torn: a triangle stays while the springs along its three edges all hold.
+  std::unordered_set<std::uint64_t> joined;
+  const auto key = [](std::size_t a, std::size_t b) {
+    return (std::uint64_t(std::min(a, b)) << 32) | std::uint64_t(std::max(a, b));
+  };
+  for (std::size_t k = 0; k < set_.LiczbaSprezyn(); ++k) {
+    const pointmass::TOpisSprezyny<double> spring = set_.Sprezyna(k);
+    joined.insert(key(spring.a, spring.b));
+  }
+  std::vector<std::uint32_t> kept;
+  for (std::size_t t = 0; t + 2 < skin_.size(); t += 3) {
+    const std::uint32_t a = skin_[t], b = skin_[t + 1], c = skin_[t + 2];
+    if (joined.count(key(a, b)) && joined.count(key(b, c)) && joined.count(key(c, a)))
+      kept.insert(kept.end(), {a, b, c});
+  }
+  return kept;
 }
 
 std::string Simulation::Describe() const {

@@ -5,6 +5,7 @@
 /// is grabbed or moved, when and where. Physics only; picture.hpp turns a scene into a frame.
 
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <pointmass/pointmass.hpp>
 #include <string>
@@ -93,6 +94,34 @@ class Simulation {
   /// Steps while the next step ends no later than t (within half a step). Returns false when the
   /// state stopped being finite (BlownUpAt() says when).
   bool AdvanceTo(double t);
+  /// Real time (the viewer): adds `seconds` of wall time to a frame loop (pointmass::TStalyKrok)
+  /// of the scene's fixed step, which takes the whole steps due, at most kMaxFrame's worth (a
+  /// slower machine sees slow motion, not a spiral of death); the script and the ledger see
+  /// every step. Returns the steps taken.
+  std::size_t AdvanceFrame(double seconds);
+  /// The most simulated time one AdvanceFrame takes [s].
+  static constexpr double kMaxFrame = 0.1;
+  /// The simulated time AdvanceFrame dropped so far, over kMaxFrame [s].
+  double DroppedTime() const { return realTime_ ? realTime_->Porzucone() : 0.0; }
+
+  /// The user's hand (the viewer): grabs `point` with the scene's grab spring (the article's
+  /// strongly damped one: critically damped for the point alone), its target at `target` [m].
+  /// Replaces a grab held, and ends the script's grab for good. Throws std::invalid_argument for
+  /// a point out of range or a non-finite target.
+  void GrabPoint(std::size_t point, const Vec& target);
+  /// Moves the hand's target to `target`, moving at `velocity` [m, m/s].
+  void MoveGrab(const Vec& target, const Vec& velocity);
+  /// Lets go of the point the hand holds (nothing if it holds none).
+  void ReleaseGrab();
+  /// Stiffness of the grab spring [N/m].
+  double GrabStiffness() const { return grabStiffness_; }
+
+  /// Starts an energy ledger (pointmass::TBilansEnergii) at the current state, updated after
+  /// every step from now on; Ledger() is null until then.
+  void KeepLedger();
+  const pointmass::TBilansEnergii<double, 3>* Ledger() const {
+    return ledger_ ? &*ledger_ : nullptr;
+  }
 
   const Set& Points() const { return set_; }
   const Settings& Used() const { return settings_; }  ///< With the time step filled in.
@@ -109,6 +138,14 @@ class Simulation {
   /// would hide them), the structural springs of the rope and cloth (not the bending ones).
   /// Of the springs there are now (the tear scene's break).
   std::vector<std::size_t> MainSprings() const;
+  /// The skin (picture.hpp's Look::Skin): three point indices a triangle, counter-clockwise seen
+  /// from outside. The cubes' outer faces, the cloths' cells (those of the tear scene whose
+  /// springs all still hold); empty for the rope, which is drawn as a tube along its points.
+  std::vector<std::uint32_t> SkinTriangles() const;
+  /// Whether the skin closes a body (a cube: translucent jelly) or is a sheet (a cloth).
+  bool SkinIsClosed() const {
+    return settings_.scene == SceneKind::Cube || settings_.scene == SceneKind::Cubes;
+  }
   /// The springs broken so far (the tear scene).
   std::size_t BrokenSprings() const { return springsAtStart_ - set_.LiczbaSprezyn(); }
   /// Radius a point is drawn with [m]: about a quarter of the lattice spacing.
@@ -136,6 +173,7 @@ class Simulation {
   void BuildCubes();
   void BuildTear();
   void ApplyScript(double t);
+  void AfterStep();  // the ledger, then the script for the next step
 
   Settings settings_;
   Set set_;
@@ -145,7 +183,13 @@ class Simulation {
   bool grabbed_ = false, released_ = false, dragDone_ = false;
   std::vector<std::size_t> pinned_;
   std::optional<pointmass::TStalyKrok<double, 3>> frameLoop_;  ///< Of a game scene.
+  std::optional<pointmass::TStalyKrok<double, 3>> realTime_;   ///< Of AdvanceFrame.
+  std::optional<pointmass::TBilansEnergii<double, 3>> ledger_;
+  double grabStiffness_ = 0;
+  std::optional<std::size_t> handPoint_;  ///< Held by the user's hand, not the script.
+  Vec handTarget_ = Vec::Zero();
   std::size_t springsAtStart_ = 0;
+  std::vector<std::uint32_t> skin_;  ///< SkinTriangles() of the scene as built
   double pointRadius_ = 0.05, size_ = 1;
   Vec stageLo_ = Vec::Zero(), stageHi_ = Vec::Ones();
   std::optional<double> blownUpAt_;

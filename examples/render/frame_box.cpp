@@ -5,12 +5,12 @@
 #include <stdexcept>
 #include <string>
 
+#include "detail/view_math.hpp"
 #include "renderer.hpp"
 
 namespace render {
 namespace {
 
-constexpr float kDegrees = 3.14159265358979f / 180.f;
 constexpr float kMargin = 1.1f;  // The box fills at most 1 / 1.1 of the view each way.
 
 void Require(bool ok, const char* parameter, float value) {
@@ -28,14 +28,14 @@ Camera FrameBox(const Eigen::Vector3f& lo, const Eigen::Vector3f& hi, float azim
   Require(fovYDegrees > 0.f && fovYDegrees < 180.f, "fovYDegrees", fovYDegrees);
   Require(std::isfinite(azimuthDeg), "azimuthDeg", azimuthDeg);
   Require(std::abs(elevationDeg) <= 90.f, "elevationDeg", elevationDeg);
-  const float az = azimuthDeg * kDegrees, el = elevationDeg * kDegrees;
+  const float az = azimuthDeg * detail::kDegrees, el = elevationDeg * detail::kDegrees;
   // Camera basis: back points from the box towards the eye; right stays horizontal, which also
   // holds when looking straight down, where up x back would vanish.
   const Eigen::Vector3f back(std::cos(el) * std::sin(az), std::sin(el),
                              std::cos(el) * std::cos(az));
   const Eigen::Vector3f right(std::cos(az), 0.f, -std::sin(az));
   const Eigen::Vector3f up = back.cross(right);
-  const float tanY = std::tan(0.5f * fovYDegrees * kDegrees) / kMargin;
+  const float tanY = std::tan(0.5f * fovYDegrees * detail::kDegrees) / kMargin;
   const float tanX = aspect * tanY;
   const Eigen::Vector3f center = 0.5f * (lo + hi);
   // A corner at (x, y, z) in this basis fits when |x| <= tanX (d - z) and |y| <= tanY (d - z).

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <set>
 #include <sstream>
@@ -22,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "detail/mesh_pass.hpp"
 #include "png_writer.hpp"
 #include "renderer.hpp"
 
@@ -77,21 +79,35 @@ std::vector<bool> RedMask(const render::Image& image) {
   return mask;
 }
 
-// The oracle: each sphere projected as a disc of radius r f / depth around its projected centre,
-// computed here from the camera alone (pin-hole model, rows top-down), not with renderer code.
+// The oracle's pin-hole camera, from the camera alone (rows top-down), not with renderer code:
+// a point's pixel (x, y) and its depth along the view direction.
+struct Pinhole {
+  Pinhole(const render::Camera& c, int width, int height)
+      : eye(c.eye),
+        forward((c.target - c.eye).normalized()),
+        side(forward.cross(c.up).normalized()),
+        up(side.cross(forward)),
+        focal(0.5f * height / std::tan(0.5f * c.fovYDegrees * 3.14159265f / 180.f)),
+        w(width),
+        h(height) {}
+  Eigen::Vector3f Project(const Eigen::Vector3f& p) const {
+    const Eigen::Vector3f d = p - eye;
+    const float depth = d.dot(forward);
+    return {0.5f * w + focal * d.dot(side) / depth, 0.5f * h - focal * d.dot(up) / depth, depth};
+  }
+  Eigen::Vector3f eye, forward, side, up;
+  float focal;
+  int w, h;
+};
+
+// The oracle: each sphere projected as a disc of radius r f / depth around its projected centre.
 std::vector<bool> ProjectedDiscMask(const render::Scene& scene, int width, int height) {
-  const render::Camera& c = scene.camera;
-  const Eigen::Vector3f forward = (c.target - c.eye).normalized();
-  const Eigen::Vector3f side = forward.cross(c.up).normalized();
-  const Eigen::Vector3f up = side.cross(forward);
-  const float focal = 0.5f * height / std::tan(0.5f * c.fovYDegrees * 3.14159265f / 180.f);
+  const Pinhole pinhole(scene.camera, width, height);
   std::vector<bool> mask(static_cast<std::size_t>(width) * height, false);
   for (const render::Sphere& s : scene.spheres) {
-    const Eigen::Vector3f d = s.center - c.eye;
-    const float depth = d.dot(forward);
-    const float cx = 0.5f * width + focal * d.dot(side) / depth;
-    const float cy = 0.5f * height - focal * d.dot(up) / depth;
-    const float r = focal * s.radius / depth;
+    const Eigen::Vector3f c = pinhole.Project(s.center);
+    const float cx = c.x(), cy = c.y(), depth = c.z();
+    const float r = pinhole.focal * s.radius / depth;
     for (int y = 0; y < height; ++y)
       for (int x = 0; x < width; ++x) {
         const float dx = x + 0.5f - cx, dy = y + 0.5f - cy;
@@ -338,6 +354,120 @@ TEST(Render, WritePngToAnUnwritablePathThrowsAndLeavesNoFile) {
     EXPECT_FALSE(name != stem && name.rfind(stem, 0) == 0) << "left behind: " << name;
   }
   std::filesystem::remove(directory);
+}
+
+// ViewRay and ProjectToImage against the oracle's pin-hole camera: the pixel of each sphere's
+// centre, and the ray through that pixel passing through the centre.
+TEST(Render, ViewRayAndProjectToImageAgreeWithThePinholeModel) {
+  const render::Scene scene = GridScene();
+  const Pinhole pinhole(scene.camera, kWidth, kHeight);
+  for (const render::Sphere& s : scene.spheres) {
+    Eigen::Vector2f pixel;
+    ASSERT_TRUE(render::ProjectToImage(scene.camera, s.center, kWidth, kHeight, pixel));
+    const Eigen::Vector3f expected = pinhole.Project(s.center);
+    EXPECT_LT((pixel - expected.head<2>()).norm(), 1e-3f);
+    const Eigen::Vector3f ray =
+        render::ViewRay(scene.camera, pixel.x(), pixel.y(), kWidth, kHeight);
+    EXPECT_NEAR(ray.norm(), 1.f, 1e-5f);
+    const Eigen::Vector3f toCenter = s.center - scene.camera.eye;
+    EXPECT_LT((toCenter - toCenter.dot(ray) * ray).norm(), 1e-5f * toCenter.norm());
+  }
+  Eigen::Vector2f untouched(-7.f, -7.f);
+  const Eigen::Vector3f behind = 2.f * scene.camera.eye - scene.camera.target;
+  EXPECT_FALSE(render::ProjectToImage(scene.camera, behind, kWidth, kHeight, untouched));
+  EXPECT_EQ(untouched, Eigen::Vector2f(-7.f, -7.f));
+}
+
+// A red quad of two triangles, opaque: it covers the polygon its corners project to.
+render::Scene QuadScene(float opacity) {
+  render::Scene scene = GridScene();
+  scene.spheres.clear(), scene.lines.clear();
+  render::Mesh quad;
+  quad.positions = {
+      {-0.4f, 0.1f, 0.3f}, {0.4f, 0.1f, 0.3f}, {0.4f, 0.6f, 0.3f}, {-0.4f, 0.6f, 0.3f}};
+  quad.triangles = {0, 1, 2, 0, 2, 3};
+  quad.color = kSphereRed;
+  quad.opacity = opacity;
+  scene.meshes.push_back(quad);
+  return scene;
+}
+
+TEST(Render, AMeshCoversWhereItsTrianglesProject) {
+  const render::Scene scene = QuadScene(1.f);
+  const Pinhole pinhole(scene.camera, kWidth, kHeight);
+  std::vector<Eigen::Vector2f> corner;
+  for (const Eigen::Vector3f& p : scene.meshes[0].positions)
+    corner.push_back(pinhole.Project(p).head<2>());
+  // Inside the convex projected quad: on the same side of each of its four edges.
+  std::vector<bool> oracle(static_cast<std::size_t>(kWidth) * kHeight);
+  for (int y = 0; y < kHeight; ++y)
+    for (int x = 0; x < kWidth; ++x) {
+      const Eigen::Vector2f q(x + 0.5f, y + 0.5f);
+      int positive = 0;
+      for (int e = 0; e < 4; ++e) {
+        const Eigen::Vector2f a = corner[e], b = corner[(e + 1) % 4];
+        positive += (b - a).x() * (q - a).y() - (b - a).y() * (q - a).x() > 0;
+      }
+      oracle[y * kWidth + x] = positive == 0 || positive == 4;
+    }
+  const std::vector<bool> red = RedMask(SharedRenderer().Render(scene));
+  EXPECT_GT(Share(oracle), 0.05);
+  EXPECT_GT(IntersectionOverUnion(red, oracle), 0.95);
+}
+
+// Half translucent over the floor and sky: redder than the floor, less red than the opaque quad,
+// and what is behind it still shows (the floor's checker varies across the quad).
+TEST(Render, ATranslucentMeshLetsWhatIsBehindItShow) {
+  const render::Image opaque = SharedRenderer().Render(QuadScene(1.f));
+  const render::Image translucent = SharedRenderer().Render(QuadScene(0.4f));
+  render::Scene none = QuadScene(1.f);
+  none.meshes.clear();
+  const render::Image bare = SharedRenderer().Render(none);
+  Eigen::Vector2f center;
+  ASSERT_TRUE(render::ProjectToImage(none.camera, {0.f, 0.35f, 0.3f}, kWidth, kHeight, center));
+  const int x = static_cast<int>(center.x()), y = static_cast<int>(center.y());
+  const auto redness = [&](const render::Image& image) {
+    const std::uint8_t* p = Pixel(image, x, y);
+    return int(p[0]) - (int(p[1]) + int(p[2])) / 2;
+  };
+  EXPECT_GT(redness(translucent), redness(bare) + 30);
+  EXPECT_LT(redness(translucent), redness(opaque) - 30);
+}
+
+// Smooth normals of an octahedron: by symmetry each is its vertex's own direction.
+TEST(Render, SmoothNormalsOfAnOctahedronPointAwayFromItsCentre) {
+  render::Mesh octahedron;
+  octahedron.positions = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+  for (std::uint32_t x : {0u, 1u})
+    for (std::uint32_t y : {2u, 3u})
+      for (std::uint32_t z : {4u, 5u}) {
+        // Counter-clockwise seen from outside: the sign of the octant decides the order.
+        const bool flip = ((x == 1) + (y == 3) + (z == 5)) % 2 == 1;
+        octahedron.triangles.insert(octahedron.triangles.end(), {x, flip ? z : y, flip ? y : z});
+      }
+  const std::vector<Eigen::Vector3f> normals = render::detail::SmoothNormals(octahedron);
+  for (std::size_t i = 0; i < normals.size(); ++i)
+    EXPECT_LT((normals[i] - octahedron.positions[i]).norm(), 1e-6f) << "vertex " << i;
+}
+
+TEST(Render, BadMeshesAreRefusedByName) {
+  const auto refused = [](const std::function<void(render::Mesh&)>& spoil, const char* what) {
+    render::Scene scene = QuadScene(1.f);
+    spoil(scene.meshes[0]);
+    try {
+      SharedRenderer().Render(scene);
+      ADD_FAILURE() << "accepted: " << what;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("meshes[0]"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  refused([](render::Mesh& m) { m.triangles.push_back(0); }, "multiple of 3");
+  refused([](render::Mesh& m) { m.triangles[4] = 9; }, "triangle index 9");
+  refused([](render::Mesh& m) { m.normals.resize(3); }, "3 normals for 4 positions");
+  refused([](render::Mesh& m) { m.opacity = 0.f; }, "opacity");
+  refused([](render::Mesh& m) { m.opacity = std::nanf(""); }, "opacity");
+  refused([](render::Mesh& m) { m.positions[1].x() = std::nanf(""); }, "not finite");
 }
 
 TEST(Render, RejectsBadArguments) {

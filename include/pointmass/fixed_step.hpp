@@ -43,8 +43,11 @@ class TStalyKrok {
   /// taken. The remainder waits for the next frame (never a short step). Before the frame's last
   /// step the positions are kept for Interpoluj. A step that throws (a user force) leaves the
   /// driver as it was before that step and reaches the caller; its time stays due.
-  template <typename Zbior>
-  std::size_t Klatka(Zbior& zbior, T czasKlatki) {
+  /// poKroku(zbior), if given, runs after each step the frame takes (an energy ledger's
+  /// Aktualizuj, a script that must see every step); if it throws, that step stays taken and
+  /// paid for, and the exception reaches the caller.
+  template <typename Zbior, typename PoKroku = void (*)(const Zbior&)>
+  std::size_t Klatka(Zbior& zbior, T czasKlatki, PoKroku&& poKroku = nullptr) {
     constexpr const char* gdzie = "TStalyKrok::Klatka";
     if (!(krok_ > T(0))) {
       detail::Odrzuc("pointmass: TStalyKrok::Klatka: the driver's settings were rejected");
@@ -66,6 +69,11 @@ class TStalyKrok {
       if (zbior.NumerKroku() == numer) break;  // rejected (a -fno-exceptions handler returned)
       akumulator_ -= krok_;
       if (wykonane + 1 == due) poprzednie_.swap(schowek_);
+      if constexpr (std::is_pointer_v<std::decay_t<PoKroku>>) {
+        if (poKroku != nullptr) poKroku(zbior);
+      } else {
+        poKroku(zbior);
+      }
     }
     if (wykonane == due && akumulator_ >= krok_) {
       // Over the cap: keep the fraction of a step, drop the whole steps left.

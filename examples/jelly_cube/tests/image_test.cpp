@@ -131,6 +131,37 @@ TEST_F(Picture, SmallFrameShowsTheCube) {
   EXPECT_FALSE(fs::exists(png.string() + ".tmp"));
 }
 
+// The skin fills the gaps between the points: more of the frame is jelly than with the points.
+TEST_F(Picture, TheSkinLookShowsTheJellyWhereThePointsLeaveGaps) {
+  const fs::path points = dir_ / "points.png", skin = dir_ / "skin.png";
+  ASSERT_EQ(Run({"-W", "320", "-H", "180", "-o", points.string()}), 0) << err_.str();
+  ASSERT_EQ(Run({"-W", "320", "-H", "180", "--look", "skin", "-o", skin.string()}), 0)
+      << err_.str();
+  const double pointsShare = CubeShare(ReadPng(points)), skinShare = CubeShare(ReadPng(skin));
+  EXPECT_GT(skinShare, 1.3 * pointsShare) << pointsShare;
+  EXPECT_LT(skinShare, 0.4);
+}
+
+// The viewer keeps drawing a run the user made blow up: what is left of it, in either look.
+TEST(Frame, ABlownUpStateDrawsWhatIsLeftOfItInEitherLook) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  s.algorithm = pointmass::Algorytm::Euler, s.zeta = 0.05, s.timeStep = 0.004;
+  Simulation simulation(s);
+  EXPECT_FALSE(simulation.AdvanceTo(5.0));
+  ASSERT_TRUE(simulation.BlownUpAt().has_value());
+  render::Renderer renderer(64, 36, 0);
+  for (Look look : {Look::Points, Look::Skin}) {
+    View view;
+    view.look = look, view.width = 64, view.height = 36;
+    const render::Scene frame = MakeFrame(simulation, view);
+    for (const render::Sphere& sphere : frame.spheres)
+      EXPECT_TRUE(!(sphere.radius > 0.f) || sphere.center.allFinite());
+    for (const render::Line& line : frame.lines)
+      EXPECT_TRUE(line.a.allFinite() && line.b.allFinite());
+    EXPECT_NO_THROW(renderer.Render(frame));
+  }
+}
+
 TEST_F(Picture, FramesAtDifferentTimesDiffer) {
   ASSERT_EQ(Run({"-W", "160", "-H", "90", "--time", "3", "--frames", "3", "--no-video", "-o",
                  (dir_ / "seq.png").string()}),

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <limits>
+#include <map>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "scene.hpp"
 
@@ -291,5 +293,128 @@ TEST(GameScenes, TheFallingCrateTearsTheClothDrapedOverTheBall) {
   EXPECT_GT(simulation.BrokenSprings(), 10u);
 }
 
+// The skin of Look::Skin, checked against the divergence theorem: a closed surface whose
+// triangles all turn counter-clockwise outwards encloses V = sum (a x b) . c / 6 > 0, and every
+// edge is walked once each way.
+double EnclosedVolume(const Set& set, const std::vector<std::uint32_t>& triangles) {
+  double volume = 0;
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+    volume += set.Polozenie(triangles[t])
+                  .cross(set.Polozenie(triangles[t + 1]))
+                  .dot(set.Polozenie(triangles[t + 2])) /
+              6;
+  return volume;
+}
+
+bool EveryEdgeWalkedOnceEachWay(const std::vector<std::uint32_t>& triangles) {
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> walked;
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3)
+    for (int e = 0; e < 3; ++e) ++walked[{triangles[t + e], triangles[t + (e + 1) % 3]}];
+  for (const auto& [edge, times] : walked)
+    if (times != 1 || walked.count({edge.second, edge.first}) == 0) return false;
+  return true;
+}
+
+TEST(Skin, TheCubesSkinIsClosedFacesOutwardsAndEnclosesItsVolume) {
+  for (std::size_t n : {2, 3, 5}) {
+    Settings s = DefaultSettings(SceneKind::Cube);
+    s.points = n;
+    const Simulation simulation(s);
+    const std::vector<std::uint32_t> skin = simulation.SkinTriangles();
+    EXPECT_EQ(skin.size(), 3 * 12 * (n - 1) * (n - 1));
+    EXPECT_TRUE(EveryEdgeWalkedOnceEachWay(skin));
+    EXPECT_NEAR(EnclosedVolume(simulation.Points(), skin), 1.0, 1e-12);  // the 1 m cube
+    EXPECT_TRUE(simulation.SkinIsClosed());
+  }
+  const Simulation cubes(DefaultSettings(SceneKind::Cubes));  // two cubes of 0.5 m
+  EXPECT_TRUE(EveryEdgeWalkedOnceEachWay(cubes.SkinTriangles()));
+  EXPECT_NEAR(EnclosedVolume(cubes.Points(), cubes.SkinTriangles()), 2 * 0.125, 1e-12);
+}
+
+TEST(Skin, TheClothIsASheetAndTheTornClothLosesTheCellsOfItsBrokenSprings) {
+  const Simulation cloth(DefaultSettings(SceneKind::Cloth));
+  const std::size_t n = cloth.Used().points;
+  EXPECT_EQ(cloth.SkinTriangles().size(), 3 * 2 * (n - 1) * (n - 1));
+  EXPECT_FALSE(cloth.SkinIsClosed());
+  Simulation tear(DefaultSettings(SceneKind::Tear));
+  const std::size_t whole = tear.SkinTriangles().size();
+  tear.AdvanceTo(2.2);
+  ASSERT_GT(tear.BrokenSprings(), 10u);
+  const std::vector<std::uint32_t> torn = tear.SkinTriangles();
+  EXPECT_LT(torn.size(), whole);
+  // What is kept is not stretched past the tearing limit (1.25) along an edge of its cell.
+  const double cell = 1.4 / double(tear.Used().points - 1);
+  for (std::size_t t = 0; t + 2 < torn.size(); t += 3)
+    for (int e = 0; e < 3; ++e) {
+      const double d =
+          (tear.Points().Polozenie(torn[t + e]) - tear.Points().Polozenie(torn[t + (e + 1) % 3]))
+              .norm();
+      EXPECT_LT(d, 1.25 * std::sqrt(2.0) * cell);
+    }
+}
+
+// The viewer's hand: held by the scene's grab spring, the cube hangs from its corner and swings.
+// Oracle, the momentum theorem: over a long hold the mean of the hand's force k (target - r)
+// equals the weight M g, to within the change of momentum over the hold (the cube keeps
+// swinging: the spring is damped for one point only). Released, the cube falls freely: its
+// momentum gains M g t exactly (less the air drag).
+TEST(Hand, HoldsTheCubesWeightAndLetsGo) {
+  Settings s = DefaultSettings(SceneKind::Cube);
+  Simulation simulation(s);
+  const std::size_t corner = pointmass::sceny::NaroznikGornyKostki(s.points);
+  EXPECT_THROW(simulation.GrabPoint(simulation.Points().LiczbaPunktow(), Vec::Zero()),
+               std::invalid_argument);
+  EXPECT_THROW(simulation.GrabPoint(corner, Vec::Constant(std::nan(""))), std::invalid_argument);
+  simulation.AdvanceTo(1.0);  // the script would grab at 1.5 s: the hand comes first
+  const Vec start = simulation.Points().Polozenie(corner), lift(0, 2.0, 0);
+  simulation.GrabPoint(corner, start);
+  for (int i = 1; i <= 100; ++i) {  // 2 m up in 2 s, clear of the floor
+    simulation.MoveGrab(start + lift * (i / 100.0), lift / 2.0);
+    simulation.AdvanceTo(1.0 + 0.02 * i);
+  }
+  simulation.MoveGrab(start + lift, Vec::Zero());
+  const auto momentum = [&] {
+    const Set& set = simulation.Points();
+    return Vec(set.Predkosci() * set.Masy().matrix().transpose());
+  };
+  const double k = simulation.GrabStiffness(), dt = simulation.TimeStep();
+  const Vec p0 = momentum();
+  Vec impulse = Vec::Zero();
+  const double hold = 10.0;
+  while (simulation.Points().Czas() < 3.0 + hold - 0.5 * dt) {
+    simulation.Step();
+    impulse += k * (*simulation.GrabTarget() - simulation.Points().Polozenie(corner)) * dt;
+  }
+  ASSERT_EQ(simulation.GrabbedPoint(), corner);  // the script's grab never came
+  const Vec weight(0, simulation.TotalMass() * kG, 0);
+  const double slack = (momentum() - p0).norm() / hold + 0.02 * weight.norm();  // + drag, damping
+  EXPECT_LT((impulse / hold - weight).norm(), slack);
+  EXPECT_LT(slack, 0.1 * weight.norm());  // the bound says something
+  simulation.ReleaseGrab();
+  EXPECT_FALSE(simulation.GrabbedPoint().has_value());
+  const Vec before = momentum();
+  simulation.AdvanceTo(simulation.Points().Czas() + 0.1);
+  EXPECT_NEAR((momentum() - before).y(), -weight.y() * 0.1, 0.03 * weight.y() * 0.1);
+}
+
+// Real time: frames of wall time become whole steps, at most kMaxFrame of them a frame, and the
+// ledger and the script see every step: the very bits of the same steps taken one by one.
+TEST(RealTime, FramesBecomeStepsCappedAndTheLedgerSeesEveryOne) {
+  Simulation framed(DefaultSettings(SceneKind::Cube)), stepped(DefaultSettings(SceneKind::Cube));
+  framed.KeepLedger(), stepped.KeepLedger();
+  const double dt = framed.TimeStep();
+  std::size_t steps = 0;
+  for (int frame = 0; frame < 180; ++frame) steps += framed.AdvanceFrame(1.0 / 60);  // the grab too
+  EXPECT_NEAR(double(steps) * dt, 3.0, dt);
+  const std::size_t capped = framed.AdvanceFrame(1.0);  // a one-second hitch
+  EXPECT_EQ(capped, std::size_t(std::floor(Simulation::kMaxFrame / dt)));
+  EXPECT_NEAR(framed.DroppedTime(), 1.0 - double(capped) * dt, dt);
+  steps += capped;
+  EXPECT_EQ(framed.Points().NumerKroku(), steps);
+  for (std::size_t k = 0; k < steps; ++k) stepped.Step();
+  EXPECT_EQ(framed.Points().Polozenia(), stepped.Points().Polozenia());
+  EXPECT_TRUE(framed.Ledger()->CzyCiagly());
+  EXPECT_EQ(framed.Ledger()->Niedomkniecie(), stepped.Ledger()->Niedomkniecie());
+}
 }  // namespace
 }  // namespace jelly

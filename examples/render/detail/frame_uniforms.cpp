@@ -8,7 +8,6 @@
 namespace render::detail {
 namespace {
 
-constexpr float kDegrees = 3.14159265358979f / 180.f;
 // The floor fades out between these multiples of the eye-target distance: far enough to
 // ground the scene, near enough that the horizon stays a soft blend rather than a line.
 constexpr float kFadeStart = 2.5f, kFadeEnd = 8.f;
@@ -23,6 +22,8 @@ Eigen::AlignedBox3f ContentBox(const Scene& scene) {
     box.extend(s.center + Eigen::Vector3f::Constant(s.radius));
   }
   for (const Line& l : scene.lines) box.extend(l.a).extend(l.b);
+  for (const Mesh& mesh : scene.meshes)
+    for (const Eigen::Vector3f& p : mesh.positions) box.extend(p);
   return box;
 }
 

@@ -16,7 +16,7 @@ template <typename Pointer>
 void LoadOne(ProcLoader loader, const char* name, Pointer& pointer) {
   pointer = reinterpret_cast<Pointer>(loader(name));
   if (pointer == nullptr) {
-    throw std::runtime_error(std::string("render: OSMesa does not provide ") + name);
+    throw std::runtime_error(std::string("render: the OpenGL driver does not provide ") + name);
   }
 }
 
@@ -40,14 +40,17 @@ const char* ErrorName(GLenum error) {
 }  // namespace
 
 void Load(ProcLoader loader) {
-  // A failed load must be retried by the next renderer, so the flag is set only on success.
+  // A failed load must be retried by the next renderer, so the loader is kept only on success.
+  // The pointers are global: a second loader (OSMesa's beside a window's) would swap them under
+  // the first one's renderers, so it is refused.
   static std::mutex mutex;
-  static bool loaded = false;
+  static ProcLoader loaded = nullptr;
   std::lock_guard<std::mutex> lock(mutex);
-  if (!loaded) {
-    LoadAll(loader);
-    loaded = true;
-  }
+  if (loaded == loader) return;
+  if (loaded != nullptr)
+    throw std::runtime_error("render: this process already draws through another OpenGL loader");
+  LoadAll(loader);
+  loaded = loader;
 }
 
 void ThrowOnError(const char* where) {

@@ -1,6 +1,6 @@
 #pragma once
-// Internal: not for users of the renderer. The OpenGL 3.3 core entry points the renderer uses,
-// as function pointers taken from OSMesaGetProcAddress.
+// Internal: not for users of the renderer. The OpenGL 3.3 core entry points the renderers use,
+// as function pointers taken from the context's GetProcAddress (OSMesa's, or a window's).
 //
 // Why pointers rather than calling the exported gl* symbols: if anything in the process also
 // links libGL (GLVND), the dynamic linker may bind gl* to its dispatcher, which has no current
@@ -18,6 +18,7 @@
   X(PFNGLBINDSAMPLERPROC, BindSampler)                                       \
   X(PFNGLBINDTEXTUREPROC, BindTexture)                                       \
   X(PFNGLBINDVERTEXARRAYPROC, BindVertexArray)                               \
+  X(PFNGLBLENDFUNCPROC, BlendFunc)                                           \
   X(PFNGLBLITFRAMEBUFFERPROC, BlitFramebuffer)                               \
   X(PFNGLBUFFERDATAPROC, BufferData)                                         \
   X(PFNGLCHECKFRAMEBUFFERSTATUSPROC, CheckFramebufferStatus)                 \
@@ -26,6 +27,7 @@
   X(PFNGLCOMPILESHADERPROC, CompileShader)                                   \
   X(PFNGLCREATEPROGRAMPROC, CreateProgram)                                   \
   X(PFNGLCREATESHADERPROC, CreateShader)                                     \
+  X(PFNGLCULLFACEPROC, CullFace)                                             \
   X(PFNGLDELETEBUFFERSPROC, DeleteBuffers)                                   \
   X(PFNGLDELETEFRAMEBUFFERSPROC, DeleteFramebuffers)                         \
   X(PFNGLDELETEPROGRAMPROC, DeleteProgram)                                   \
@@ -40,6 +42,7 @@
   X(PFNGLDRAWARRAYSPROC, DrawArrays)                                         \
   X(PFNGLDRAWARRAYSINSTANCEDPROC, DrawArraysInstanced)                       \
   X(PFNGLDRAWBUFFERPROC, DrawBuffer)                                         \
+  X(PFNGLDRAWELEMENTSPROC, DrawElements)                                     \
   X(PFNGLENABLEPROC, Enable)                                                 \
   X(PFNGLENABLEVERTEXATTRIBARRAYPROC, EnableVertexAttribArray)               \
   X(PFNGLFRAMEBUFFERRENDERBUFFERPROC, FramebufferRenderbuffer)               \
@@ -80,11 +83,13 @@ namespace render::detail::gl {
 POINTMASS_RENDER_GL_FUNCTIONS(POINTMASS_RENDER_DECLARE_GL)
 #undef POINTMASS_RENDER_DECLARE_GL
 
-/// Signature of OSMesaGetProcAddress, passed in so this file needs no OSMesa header.
+/// Signature of OSMesaGetProcAddress and glfwGetProcAddress, passed in so this file needs
+/// neither header.
 using ProcLoader = void (*(*)(const char*))();
 
-/// Fills every pointer above; idempotent, since the pointers do not depend on the context.
-/// Throws std::runtime_error naming the first entry point the driver lacks.
+/// Fills every pointer above; idempotent for one loader, since its pointers do not depend on
+/// the context. Throws std::runtime_error naming the first entry point the driver lacks, or when
+/// a different loader already filled them.
 void Load(ProcLoader loader);
 
 /// Throws std::runtime_error "OpenGL error <name> after <where>" if GL has recorded an error.

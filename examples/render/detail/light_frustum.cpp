@@ -13,13 +13,15 @@ constexpr float kMinLightHeight = 0.15f;
 // Pad the box by the widest penumbra (24 texels in glsl_common.cpp) plus the 2x2 filter.
 constexpr float kPadTexels = 26.f;
 
-Eigen::AlignedBox3f CasterBox(const std::vector<Sphere>& spheres) {
+Eigen::AlignedBox3f CasterBox(const Scene& scene) {
   Eigen::AlignedBox3f box;
-  for (const Sphere& sphere : spheres) {
+  for (const Sphere& sphere : scene.spheres) {
     if (!(sphere.radius > 0.f)) continue;
     box.extend(sphere.center - Eigen::Vector3f::Constant(sphere.radius));
     box.extend(sphere.center + Eigen::Vector3f::Constant(sphere.radius));
   }
+  for (const Mesh& mesh : scene.meshes)
+    for (const Eigen::Vector3f& p : mesh.positions) box.extend(p);
   return box;
 }
 
@@ -41,7 +43,7 @@ std::vector<Eigen::Vector3f> ShadowVolumeCorners(const Eigen::AlignedBox3f& box,
 
 LightFrustum FitLightFrustum(const Scene& scene, int mapSize) {
   LightFrustum frustum;
-  const Eigen::AlignedBox3f casters = CasterBox(scene.spheres);
+  const Eigen::AlignedBox3f casters = CasterBox(scene);
   if (casters.isEmpty() || !(scene.lightDirection.norm() > 0.f)) return frustum;
   const Eigen::Vector3f toLight = scene.lightDirection.normalized();
   // Light basis: z towards the light, so the light looks down -z like a camera.

@@ -15,7 +15,7 @@ struct LightFrustum {
   bool valid = false;        ///< False when nothing casts a shadow; then no map is drawn.
 };
 
-/// The tightest light-aligned box holding every sphere and the spheres' shadow on the floor,
+/// The tightest light-aligned box holding every sphere and mesh and their shadow on the floor,
 /// padded by the penumbra, so the map's texels are spent only where a shadow can fall.
 LightFrustum FitLightFrustum(const Scene& scene, int mapSize);
 

@@ -70,17 +70,31 @@ void RenderTargets::BindForDrawing() const {
   gl::Viewport(0, 0, width_, height_);
 }
 
-void RenderTargets::ResolveAndRead(std::vector<std::uint8_t>& rgba) const {
+void RenderTargets::Resolve() const {
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, drawFramebuffer_.Get());
   gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, readFramebuffer_.Get());
   gl::BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
                       GL_NEAREST);
+}
+
+void RenderTargets::ResolveAndRead(std::vector<std::uint8_t>& rgba) const {
+  Resolve();
   gl::BindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer_.Get());
   gl::ReadBuffer(GL_COLOR_ATTACHMENT0);
   gl::PixelStorei(GL_PACK_ALIGNMENT, 1);
   rgba.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 4u);
   gl::ReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   gl::BindFramebuffer(GL_FRAMEBUFFER, 0);
+}
+
+void RenderTargets::ResolveInto(GLuint framebuffer) const {
+  Resolve();
+  gl::Disable(GL_FRAMEBUFFER_SRGB);  // A plain copy of the encoded bytes.
+  gl::BindFramebuffer(GL_READ_FRAMEBUFFER, readFramebuffer_.Get());
+  gl::BindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
+  gl::BlitFramebuffer(0, 0, width_, height_, 0, 0, width_, height_, GL_COLOR_BUFFER_BIT,
+                      GL_NEAREST);
+  gl::BindFramebuffer(GL_FRAMEBUFFER, framebuffer);
 }
 
 }  // namespace render::detail

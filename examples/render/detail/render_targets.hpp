@@ -20,8 +20,13 @@ class RenderTargets {
   void BindForDrawing() const;
   /// Resolves the samples and reads the pixels: RGBA8, sRGB, rows bottom-up as GL stores them.
   void ResolveAndRead(std::vector<std::uint8_t>& rgba) const;
+  /// Resolves the samples and copies them, bytes as they are (sRGB-encoded), to the lower left
+  /// corner of `framebuffer` (0: the default framebuffer of a window), then binds it.
+  void ResolveInto(GLuint framebuffer) const;
 
  private:
+  void Resolve() const;  // Multisampled into single-sample, in linear light.
+
   int width_, height_;
   GlObject drawColor_, drawDepth_, drawFramebuffer_, readColor_, readFramebuffer_;
 };

@@ -7,6 +7,8 @@
 
 namespace render::detail {
 
+constexpr float kDegrees = 3.14159265358979f / 180.f;  ///< Radians in a degree.
+
 /// A unit vector perpendicular to unit v, chosen stably whatever v's direction.
 Eigen::Vector3f AnyPerpendicular(const Eigen::Vector3f& v);
 
