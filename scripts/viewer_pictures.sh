@@ -9,7 +9,7 @@ viewer=$build/examples/viewer/viewer probe=$build/examples/viewer/viewer_probe
 images=$root/docs/images
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-shot() {  # NAME, then viewer options: 30 frames, the last one kept
+shot() {  # NAME, then viewer options: the 30th frame kept
   xvfb-run -a -s "-screen 0 1280x800x24" "$viewer" --exit-after-frames 30 \
     --screenshot "$images/viewer_$1.png" "${@:2}" >/dev/null
   echo "wrote docs/images/viewer_$1.png"
@@ -17,7 +17,7 @@ shot() {  # NAME, then viewer options: 30 frames, the last one kept
 shot cube_points --settle 2
 shot cube_skin --settle 2 --look skin
 shot cloth_skin --scene cloth --settle 3 --look skin
-shot cubes_skin --scene cubes --settle 0.25 --look skin
+shot cubes_skin --scene cubes --settle 0.3 --paused --look skin  # as they collide
 mkdir "$work/frames"
 # The drag slowed down for the recording: a frame takes ~0.2 s of wall time there, 1/30 s of physics.
 HOLD=8 PAUSE=0.5 xvfb-run -a -s "-screen 0 1280x800x24" bash "$root/examples/viewer/tests/drag_test.sh" \

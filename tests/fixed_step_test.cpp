@@ -163,6 +163,30 @@ TYPED_TEST(FixedStepTest, TheCallbackSeesEveryStepAsALedgerSteppedByHandDoes) {
   EXPECT_EQ(set.Polozenia(), twin.Polozenia());
 }
 
+// From its own callback: the set may be edited (a push between two steps), the driver may not be
+// re-entered. Oracle: a twin stepped by hand with the same push.
+TYPED_TEST(FixedStepTest, ACallbackMayEditTheSetButNotReenterTheFrame) {
+  using T = typename TestFixture::Real;
+  using V = typename TestFixture::Vector;
+  const T step = T(0.01);
+  auto set = this->Rope(), twin = this->Rope();
+  TStalyKrok<T, TestFixture::D> driver(step, Algorytm::EulerCromer);
+  int calls = 0;
+  const V push = V::UnitX() * T(0.5);
+  const std::size_t taken = driver.Klatka(set, T(0.035), [&](auto& stepped) {
+    EXPECT_REJECTED(driver.Klatka(stepped, T(1)), "TStalyKrok::Klatka", "poKroku");
+    if (++calls == 2) stepped.UstawPredkosc(0, stepped.Predkosc(0) + push);
+  });
+  EXPECT_EQ(taken, 3u);
+  for (int k = 1; k <= 3; ++k) {
+    twin.Krok(step, Algorytm::EulerCromer);
+    if (k == 2) twin.UstawPredkosc(0, twin.Predkosc(0) + push);
+  }
+  EXPECT_EQ(set.Polozenia(), twin.Polozenia());
+  EXPECT_EQ(set.Predkosci(), twin.Predkosci());
+  EXPECT_EQ(driver.Klatka(set, T(0.006)), 1u);  // the frame is over: Klatka works again
+}
+
 #if POINTMASS_HAS_EXCEPTIONS
 TYPED_TEST(FixedStepTest, AThrowingCallbackKeepsItsStepTakenAndTheRestDue) {
   using T = typename TestFixture::Real;

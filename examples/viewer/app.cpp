@@ -46,6 +46,7 @@ App::App(const Options& options, std::ostream& log)
   Rebuild();
   if (!simulation_) throw std::invalid_argument(error_);
   if (options_.settle > 0) simulation_->AdvanceTo(options_.settle);
+  paused_ = options_.paused;
   simulation_->KeepLedger();
 }
 

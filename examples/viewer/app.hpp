@@ -21,6 +21,7 @@ namespace viewer {
 struct Options {
   jelly::Settings settings = jelly::DefaultSettings(jelly::SceneKind::Cube);
   jelly::Look look = jelly::Look::Points;
+  bool paused = false;        ///< Starts paused (Space runs it).
   double settle = 0;          ///< Simulated time stepped before the first frame [s].
   std::string screenshot;     ///< PNG written on F2 and at exit; empty: viewer.png.
   long exitAfterFrames = -1;  ///< Closes after this many frames (tests); -1: never.

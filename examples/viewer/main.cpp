@@ -64,6 +64,7 @@ viewer::Options Parse(int argc, char** argv) {
                  "Simulated time stepped before the window shows [s], e.g. for the cube to "
                  "come to rest on the floor")
       ->check(CLI::Range(0.0, 60.0));
+  cli.add_flag("--paused", options.paused, "Start paused (Space runs it)");
   cli.add_option("--screenshot", options.screenshot, "PNG written on F2 and at exit")
       ->capture_default_str();
   cli.add_option("--exit-after-frames", options.exitAfterFrames,

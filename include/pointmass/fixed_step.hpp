@@ -45,12 +45,18 @@ class TStalyKrok {
   /// driver as it was before that step and reaches the caller; its time stays due.
   /// poKroku(zbior), if given, runs after each step the frame takes (an energy ledger's
   /// Aktualizuj, a script that must see every step); if it throws, that step stays taken and
-  /// paid for, and the exception reaches the caller.
+  /// paid for, and the exception reaches the caller. It may edit the set as between frames; a
+  /// call of this driver's Klatka from it is rejected (the frame's steps are not done).
   template <typename Zbior, typename PoKroku = void (*)(const Zbior&)>
   std::size_t Klatka(Zbior& zbior, T czasKlatki, PoKroku&& poKroku = nullptr) {
     constexpr const char* gdzie = "TStalyKrok::Klatka";
     if (!(krok_ > T(0))) {
       detail::Odrzuc("pointmass: TStalyKrok::Klatka: the driver's settings were rejected");
+      return 0;
+    }
+    if (wKlatce_.tak) {
+      detail::Odrzuc(
+          "pointmass: TStalyKrok::Klatka: called from its own poKroku, in the middle of a frame");
       return 0;
     }
     if (!detail::WymagajSkonczonej(gdzie, "czasKlatki", czasKlatki) ||
@@ -62,6 +68,8 @@ class TStalyKrok {
     std::size_t due = 0;
     for (T reszta = akumulator_; reszta >= krok_ && due < najwiecejKrokow_; reszta -= krok_) ++due;
     std::size_t wykonane = 0;
+    wKlatce_.tak = true;
+    const Odblokuj odblokuj{wKlatce_.tak};
     for (; wykonane < due; ++wykonane) {
       if (wykonane + 1 == due) schowek_ = zbior.Polozenia();
       const std::size_t numer = zbior.NumerKroku();
@@ -113,10 +121,25 @@ class TStalyKrok {
   T Krok() const { return krok_; }
 
  private:
+  /// A frame is taking its steps (Klatka refuses a call from poKroku). Never copied: a copy is
+  /// not in a frame.
+  struct TWKlatce {
+    bool tak = false;
+    TWKlatce() = default;
+    TWKlatce(const TWKlatce&) noexcept {}
+    TWKlatce& operator=(const TWKlatce&) noexcept { return *this; }
+  };
+  /// Ends the frame (wKlatce_) however Klatka leaves, also by a throw.
+  struct Odblokuj {
+    bool& wKlatce;
+    ~Odblokuj() { wKlatce = false; }
+  };
+
   T krok_ = T(0), akumulator_ = T(0), porzucone_ = T(0), porzuconeWKlatce_ = T(0);
   Algorytm algorytm_ = Algorytm::VelocityVerlet;
   std::size_t najwiecejKrokow_ = 1;
   Macierz poprzednie_, schowek_;
+  TWKlatce wKlatce_;
 };
 
 }  // namespace pointmass
