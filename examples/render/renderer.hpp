@@ -70,6 +70,12 @@ struct Image {
   std::vector<std::uint8_t> rgba;  ///< width * height * 4 bytes; alpha is always 255.
 };
 
+/// A camera at `distance` [m] from `target`, azimuthDeg around the y axis (0 looks from +z, 90
+/// from +x) and elevationDeg above the horizon; its image's right stays horizontal, also when
+/// looking straight down. FrameBox's camera, and the viewer's orbit.
+Camera OrbitCamera(const Eigen::Vector3f& target, float azimuthDeg, float elevationDeg,
+                   float distance, float fovYDegrees = 40.f);
+
 /// A camera looking at the box [lo, hi] from azimuthDeg around the y axis (0 looks from +z,
 /// 90 from +x) and elevationDeg above the horizon, at the distance that fits all eight corners
 /// of the box in view with a 10 % margin, for an image of the given aspect ratio (width / height).

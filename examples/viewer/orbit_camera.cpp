@@ -35,16 +35,7 @@ OrbitCamera OrbitCamera::Around(const render::Camera& camera) {
 }
 
 render::Camera OrbitCamera::ToCamera() const {
-  const float az = azimuthDeg * kDegrees, el = elevationDeg * kDegrees;
-  const Eigen::Vector3f back(std::cos(el) * std::sin(az), std::sin(el),
-                             std::cos(el) * std::cos(az));
-  const Eigen::Vector3f right(std::cos(az), 0.f, -std::sin(az));
-  render::Camera camera;
-  camera.target = target;
-  camera.eye = target + distance * back;
-  camera.up = back.cross(right);
-  camera.fovYDegrees = fovYDegrees;
-  return camera;
+  return render::OrbitCamera(target, azimuthDeg, elevationDeg, distance, fovYDegrees);
 }
 
 void OrbitCamera::Orbit(float dxPixels, float dyPixels) {
