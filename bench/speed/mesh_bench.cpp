@@ -3,7 +3,7 @@
 //   pointmass_mesh_speed [--smoke] [--markdown=FILE] [benchmark flags]
 //
 // The meshes, each at n = 10, 22, 46 (n^3 points for the solids, about n^3 for the cloth), double
-// precision, Euler-Cromer, dt = MaksymalnyStabilnyKrokBezTlumienia() / 4, loaded by the velocity
+// precision, Euler-Cromer, dt = MaksymalnyStabilnyKrokBezTlumienia() / 8, loaded by the velocity
 // field of the speed benchmark:
 //   lattice   - sceny::Kostka, the library's own numbering and 3 materials;
 //   coords    - the same points added with DodajPunkty and the springs with DodajSprezyne(a, b, k,
@@ -11,7 +11,9 @@
 //               rest lengths from the coordinates, as a mesh loader computes them;
 //   shuffled  - coords with its points and springs in a random order;
 //   tets      - a jittered grid split into 6 tetrahedra a cell (Kuhn), springs on the tets' edges;
-//   cloth     - a jittered sheet from a triangle list, springs on the triangles' edges.
+//   cloth     - a jittered sheet from a triangle list, springs on the triangles' edges;
+//   cloud     - n^3 random points kept apart, in no order, springs to every point within a radius
+//               (about 26 neighbours each): an unstructured solid.
 // Before timing, each mesh's fast sweep must reproduce the reference loop after 20 steps (1e-9 of
 // the spread) and two threads the bits of one; otherwise the run fails (exit 1). Also timed:
 // adding points one by one with DodajPunkt. --smoke: n = 4, 10, the same checks, token timings.
@@ -156,7 +158,61 @@ Set Cloth(std::size_t n, double damping) {
   return FromEdges(points, 1.0 / double(points.size()), edges, damping, n);
 }
 
-const std::vector<std::string> kMeshes = {"lattice", "coords", "shuffled", "tets", "cloth"};
+/// Neighbours of point i among `points` within `radius`, found through a grid of cells of that
+/// size over the unit cube: f(j) for each j of the 27 cells around p.
+template <typename F>
+void Near(const std::vector<std::vector<std::size_t>>& grid, std::size_t cells, const Vec& p,
+          F&& f) {
+  const auto cell = [cells](double x) {
+    return (std::min)(cells - 1, std::size_t((std::max)(0.0, x) * double(cells)));
+  };
+  const std::size_t cx = cell(p.x()), cy = cell(p.y()), cz = cell(p.z());
+  for (std::size_t x = cx ? cx - 1 : 0; x <= (std::min)(cells - 1, cx + 1); ++x)
+    for (std::size_t y = cy ? cy - 1 : 0; y <= (std::min)(cells - 1, cy + 1); ++y)
+      for (std::size_t z = cz ? cz - 1 : 0; z <= (std::min)(cells - 1, cz + 1); ++z)
+        for (std::size_t j : grid[(x * cells + y) * cells + z]) f(j);
+}
+
+/// An unstructured solid: n^3 points at random in the unit cube around (1, 2, 3), none closer
+/// than 0.6 of the mean spacing to another (random sequential addition, as a mesher's sampling
+/// keeps points apart), in the order they were drawn (no spatial order at all), each joined to
+/// every point within the radius that holds 26 neighbours on average: a point-cloud or
+/// peridynamics loader's mesh.
+Set Cloud(std::size_t n, double damping) {
+  const std::size_t count = n * n * n;
+  const double spacing = 1.0 / double(n), separation = 0.6 * spacing;
+  const double radius = std::cbrt(26.0 * 3.0 / (4.0 * 3.14159265358979323846 * double(count)));
+  const std::size_t cells = (std::max)(std::size_t(1), std::size_t(1.0 / radius));
+  const auto index = [cells](const Vec& p) {
+    const auto cell = [cells](double x) {
+      return (std::min)(cells - 1, std::size_t(x * double(cells)));
+    };
+    return (cell(p.x()) * cells + cell(p.y())) * cells + cell(p.z());
+  };
+  std::mt19937 random(13);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec> points;
+  std::vector<std::vector<std::size_t>> grid(cells * cells * cells);
+  while (points.size() < count) {
+    const Vec p(unit(random), unit(random), unit(random));
+    bool apart = true;
+    Near(grid, cells, p,
+         [&](std::size_t j) { apart = apart && (points[j] - p).norm() >= separation; });
+    if (!apart) continue;
+    grid[index(p)].push_back(points.size());
+    points.push_back(p);
+  }
+  std::vector<std::pair<std::size_t, std::size_t>> edges;
+  for (std::size_t i = 0; i < count; ++i)
+    Near(grid, cells, points[i], [&](std::size_t j) {
+      if (j > i && (points[j] - points[i]).norm() < radius) edges.push_back({i, j});
+    });
+  for (Vec& p : points) p += Vec(1, 2, 3) - Vec::Constant(0.5);
+  return FromEdges(points, 1.0 / double(count), edges, damping, n);
+}
+
+const std::vector<std::string> kMeshes = {"lattice", "coords", "shuffled",
+                                          "tets",    "cloth",  "cloud"};
 
 Set Build(const std::string& mesh, std::size_t n) {
   Set lattice = speed::Cube<double>(n);
@@ -169,10 +225,14 @@ Set Build(const std::string& mesh, std::size_t n) {
     return FromCoordinates(lattice, Shuffled(lattice.LiczbaPunktow(), 3),
                            Shuffled(lattice.LiczbaSprezyn(), 5));
   if (mesh == "tets") return Tetrahedra(n, damping);
+  if (mesh == "cloud") return Cloud(n, damping);
   return Cloth(n, damping);
 }
 
-double TimeStepOf(const Set& set) { return set.MaksymalnyStabilnyKrokBezTlumienia() / 4; }
+/// An eighth of the undamped bound: at a quarter the cloud at n = 46 turns to NaN within 400
+/// steps under the velocity field (the reference loop too); the bound is the linearisation's,
+/// and the field compresses some of its springs far (stability.hpp).
+double TimeStepOf(const Set& set) { return set.MaksymalnyStabilnyKrokBezTlumienia() / 8; }
 
 // ---- Verification ----------------------------------------------------------------------------
 
@@ -356,6 +416,13 @@ int main(int argc, char** argv) {
   benchmark::Initialize(&restCount, rest.data());
   speed::Capture reporter(g_seconds);
   benchmark::RunSpecifiedBenchmarks(&reporter);
+  bool finite = true;
+  for (std::size_t n : sizes)
+    for (const std::string& mesh : kMeshes)
+      if (!Shared(mesh, n)->Diagnoza().stanSkonczony) {
+        std::printf("NOT FINITE: %s at n = %zu after its timed steps\n", mesh.c_str(), n);
+        finite = false;
+      }
   std::vector<std::pair<std::size_t, double>> building;
   for (std::size_t count : smoke ? std::vector<std::size_t>{1000}
                                  : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
@@ -404,5 +471,5 @@ int main(int argc, char** argv) {
               edits.c_str(), build.c_str());
   if (!markdownPath.empty()) std::ofstream(markdownPath) << table << "\n" << edits << "\n" << build;
   benchmark::Shutdown();
-  return 0;
+  return finite ? 0 : 1;
 }

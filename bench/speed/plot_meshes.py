@@ -21,6 +21,7 @@ MESHES = [
     ("shuffled", "lattice, points in a random order", "C3"),
     ("tets", "tetrahedral mesh (6 a cell, jittered)", "C2"),
     ("cloth", "cloth from a triangle list (jittered)", "C4"),
+    ("cloud", "unstructured: random points, no order", "C5"),
 ]
 
 

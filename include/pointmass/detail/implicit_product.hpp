@@ -209,6 +209,7 @@ class TBlokiPasmowe {
   }
 
   using Pakiet = TPakiet<T>;
+  static constexpr int kTory = TPasmaSprezyn<T>::kTory;
   using Mapa = Eigen::Map<Pakiet>;
   using StalaMapa = Eigen::Map<const Pakiet>;
   using TPasmo = typename TPasmaSprezyn<T>::TPasmo;

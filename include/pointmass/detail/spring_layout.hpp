@@ -12,10 +12,10 @@
 /// the last bit), the band also has a lane per lower end of the block with its spring's k L, read
 /// as packets: 64 sizeof(T) bytes more. A lattice numbered row by row (rope, cloth, jelly cube) is
 /// almost all bands: the cube has 13 a block, a third of a byte a spring. The springs that form
-/// no band (fewer than kTory alike in a block, duplicates, packets that would reach past the last
-/// point) stay in a list by lower end (CSR: a 32-bit higher end and an 8-bit material while there
-/// are at most 256 materials, else 32 bits). zasieg = max(b - a) is how far behind its front the
-/// sweep touches points.
+/// no band (fewer than kNajmniejWPasmie alike in a block, duplicates, packets that would reach past
+/// the last point) stay in a list by lower end (CSR: a 32-bit higher end and an 8-bit material
+/// while there are at most 256 materials, else 32 bits). zasieg = max(b - a) is how far behind its
+/// front the sweep touches points.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
@@ -44,8 +44,13 @@ void Rezerwuj(W& v, std::size_t n) {
 template <typename T>
 class TPasmaSprezyn {
  public:
-  static constexpr std::size_t kPunktyBloku = 64;       ///< Lower ends finished together.
-  static constexpr int kTory = 16;                      ///< Lanes of a SIMD packet of a band.
+  static constexpr std::size_t kPunktyBloku = 64;  ///< Lower ends finished together.
+  /// Lanes of a band's SIMD packet: 128 bytes, two AVX-512 registers (16 doubles, 32 floats), so
+  /// that float runs the instructions of double on twice the springs.
+  static constexpr int kTory = int(128 / sizeof(T));
+  static_assert(kTory >= 16 && kTory <= 64 && 64 % kTory == 0, "a packet divides a block");
+  /// Springs of one offset and (k, c) a block needs to form a band, whatever the packet's width.
+  static constexpr int kNajmniejWPasmie = 16;
   static constexpr std::size_t kMaterialyWaskie = 256;  ///< Up to this many: 8-bit indices.
   static constexpr int kKandydaci = 32;  ///< Distinct (offset, k and c) a block may band.
 
@@ -81,9 +86,9 @@ class TPasmaSprezyn {
     const std::size_t bloki = (punkty + kPunktyBloku - 1) / kPunktyBloku;
     detail::Rezerwuj(pierwsza_, punkty + 1);
     detail::Rezerwuj(drugiKoniec_, sprezyny);
-    detail::Rezerwuj(pasma_, sprezyny / std::size_t(kTory) + 1);
-    // A band of lanes holds at least kTory springs: at most kPunktyBloku / kTory lanes a spring.
-    detail::Rezerwuj(kLTorow_, sprezyny / std::size_t(kTory) * kPunktyBloku);
+    detail::Rezerwuj(pasma_, sprezyny / std::size_t(kNajmniejWPasmie) + 1);
+    // A band of lanes holds at least kNajmniejWPasmie springs: at most 64 / 16 lanes a spring.
+    detail::Rezerwuj(kLTorow_, sprezyny / std::size_t(kNajmniejWPasmie) * kPunktyBloku);
     detail::Rezerwuj(klasa_, materialy);
     detail::Rezerwuj(pasmoBloku_, bloki + 1);
     detail::Rezerwuj(sprezynyPrzedBlokiem_, bloki + 1);
@@ -116,7 +121,7 @@ class TPasmaSprezyn {
     } else {
       materialSzeroki_.resize(sprezyny.size());
     }
-    pasma_.resize(sprezyny.size() / std::size_t(kTory) + 1);
+    pasma_.resize(sprezyny.size() / std::size_t(kNajmniejWPasmie) + 1);
     pasmoBloku_.resize(LiczbaBlokow() + 1);
     sprezynyPrzedBlokiem_.resize(LiczbaBlokow() + 1);
     sprezynyPrzezGranice_.assign(LiczbaBlokow() + 2, 0);
@@ -143,6 +148,7 @@ class TPasmaSprezyn {
     for (std::size_t k = 1; k < sprezynyPrzezGranice_.size(); ++k)
       sprezynyPrzezGranice_[k] += sprezynyPrzezGranice_[k - 1];
     std::size_t liczbaPasm = 0, zapis = 0;
+    zaKoncem_ = 0;
     for (std::size_t blok = 0, bloki = LiczbaBlokow(); blok <= bloki; ++blok) {
       pasmoBloku_[blok] = std::uint32_t(liczbaPasm);
       sprezynyPrzedBlokiem_[blok] = pierwsza[(std::min)(n_, blok * kPunktyBloku)];
@@ -155,6 +161,8 @@ class TPasmaSprezyn {
   std::size_t LiczbaPunktow() const { return n_; }
   std::size_t LiczbaBlokow() const { return (n_ + kPunktyBloku - 1) / kPunktyBloku; }
   std::size_t Zasieg() const { return zasieg_; }
+  /// Listed springs whose band's packet would read past the last point: no numbering bands them.
+  std::size_t SprezynyZaKoncem() const { return zaKoncem_; }
   bool Waskie() const { return waskie_; }
   /// The bands of block `blok`: [Pasma(blok), Pasma(blok + 1)).
   const TPasmo* Pasma(std::size_t blok) const { return pasma_.data() + pasmoBloku_[blok]; }
@@ -186,6 +194,7 @@ class TPasmaSprezyn {
  private:
   void Kopiuj(const TPasmaSprezyn& inny) {
     n_ = inny.n_, zasieg_ = inny.zasieg_, liczbaSprezyn_ = inny.liczbaSprezyn_;
+    zaKoncem_ = inny.zaKoncem_;
     waskie_ = inny.waskie_;
     pierwsza_.assign(inny.pierwsza_.begin(), inny.pierwsza_.end());
     drugiKoniec_.assign(inny.drugiKoniec_.begin(), inny.drugiKoniec_.end());
@@ -218,8 +227,8 @@ class TPasmaSprezyn {
     return liczba;
   }
 
-  /// One block of Zbuduj: finds its bands (at least kTory springs of one offset and (k, c) whose
-  /// packets stay inside the set) and moves its other springs down to zapis in the list.
+  /// One block of Zbuduj: finds its bands (at least kNajmniejWPasmie springs of one offset and (k,
+  /// c) whose packets stay inside the set) and moves its other springs down to zapis in the list.
   void UlozBlok(std::size_t blok, const TMaterialSprezyny<T>* materialy, std::size_t& liczbaPasm,
                 std::size_t& zapis) {
     struct Kandydat {
@@ -258,8 +267,11 @@ class TPasmaSprezyn {
     for (int i = 0; i < liczba; ++i) {
       Kandydat& k = kandydaci[std::size_t(i)];
       for (std::size_t c = 0; c < kPunktyBloku; c += std::size_t(kTory))
-        if (q0 + c + std::size_t(kTory) + k.przesuniecie > n_) k.maska &= ~(kBityPakietu << c);
-      if (Bity(k.maska) < kTory) k.maska = 0;
+        if (q0 + c + std::size_t(kTory) + k.przesuniecie > n_) {
+          zaKoncem_ += std::size_t(Bity(k.maska & (kBityPakietu << c)));
+          k.maska &= ~(kBityPakietu << c);
+        }
+      if (Bity(k.maska) < kNajmniejWPasmie) k.maska = 0;
       k.wolne = k.maska;
       if (!k.maska) continue;
       k.tory = k.jednolity ? kJednolite : std::uint32_t(kLTorow_.size());
@@ -287,12 +299,12 @@ class TPasmaSprezyn {
   }
 
   std::array<std::size_t, 3> rezerwa_{};  ///< Springs, points, materials reserved for.
-  std::size_t n_ = 0, zasieg_ = 0, liczbaSprezyn_ = 0;
+  std::size_t n_ = 0, zasieg_ = 0, liczbaSprezyn_ = 0, zaKoncem_ = 0;
   bool waskie_ = true;
   std::vector<std::uint32_t> pierwsza_{0}, drugiKoniec_, materialSzeroki_;
   std::vector<std::uint8_t> materialWaski_;
-  std::vector<TPasmo> pasma_;  ///< Capacity springs / kTory + 1: a band holds at least kTory.
-  std::vector<T> kLTorow_;     ///< kPunktyBloku lanes for each band of differing L.
+  std::vector<TPasmo> pasma_;         ///< Capacity springs / 16 + 1: a band holds at least 16.
+  std::vector<T> kLTorow_;            ///< kPunktyBloku lanes for each band of differing L.
   std::vector<std::uint32_t> klasa_;  ///< The (k, c) class of each material.
   std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
   std::vector<std::uint32_t> sprezynyPrzezGranice_{0, 0};  ///< Per block, + 2 (a difference

@@ -31,14 +31,11 @@
 
 namespace pointmass::detail {
 
-constexpr int kTory = TPasmaSprezyn<double>::kTory;
 constexpr std::size_t kPunktyBloku = TPasmaSprezyn<double>::kPunktyBloku;
 
-/// kTory lanes of one coordinate of a packet.
+/// The lanes of one coordinate of a band's packet (TPasmaSprezyn<T>::kTory of them).
 template <typename T>
-using TPakiet = Eigen::Array<T, kTory, 1>;
-template <typename T>
-using TOsiemTorow = Eigen::Array<T, 8, 1>;
+using TPakiet = Eigen::Array<T, TPasmaSprezyn<T>::kTory, 1>;
 
 /// Row m of the table is 1 in the lanes whose bit is set in m: which of 8 lanes hold a spring.
 template <typename T>
@@ -50,6 +47,35 @@ const std::array<std::array<T, 8>, 256>& TablicaTorow() {
     return t;
   }();
   return tabela;
+}
+
+/// 1 in the lanes whose bit is set in bity, 0 elsewhere. Where a SIMD register holds at most 8
+/// lanes (double on AVX-512, anything on AVX2 or SSE) each register is one row of TablicaTorow.
+/// A wider register (float on AVX-512: 16 lanes) would be assembled from two rows through the
+/// stack, whose load then stalls (store-to-load forwarding fails: 27 % of a float sweep's time),
+/// so it is computed: bit j of a 16-bit chunk h is floor(h 2^-j) mod 2, exact in float.
+template <typename T>
+TPakiet<T> TorySprezyn(std::uint64_t bity) {
+  constexpr int kTory = TPasmaSprezyn<T>::kTory;
+  TPakiet<T> tory;
+  if constexpr (EIGEN_IDEAL_MAX_ALIGN_BYTES / int(sizeof(T)) <= 8) {
+    const auto& tabela = TablicaTorow<T>();
+    for (int g = 0; g < kTory / 8; ++g)
+      tory.template segment<8>(8 * g) =
+          Eigen::Map<const Eigen::Array<T, 8, 1>>(tabela[(bity >> (8 * g)) & 0xffu].data());
+  } else {
+    using Szesnascie = Eigen::Array<T, 16, 1>;
+    alignas(64) static constexpr T kWagi[16] = {T(1),       T(0x1p-1),  T(0x1p-2),  T(0x1p-3),
+                                                T(0x1p-4),  T(0x1p-5),  T(0x1p-6),  T(0x1p-7),
+                                                T(0x1p-8),  T(0x1p-9),  T(0x1p-10), T(0x1p-11),
+                                                T(0x1p-12), T(0x1p-13), T(0x1p-14), T(0x1p-15)};
+    const Eigen::Map<const Szesnascie, Eigen::Aligned64> wagi(kWagi);
+    for (int g = 0; g < kTory / 16; ++g)
+      tory.template segment<16>(16 * g) =
+          (Szesnascie::Constant(T((bity >> (16 * g)) & 0xffffu)) * wagi).floor();
+    tory -= T(2) * (tory * T(0.5)).floor();
+  }
+  return tory;
 }
 
 /// One pointer a coordinate row (the size as std::size_t: D is an int, as in Eigen).
@@ -75,14 +101,15 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn<T>& uklad, const TMaterial
   using Pakiet = TPakiet<T>;
   using Mapa = Eigen::Map<Pakiet>;
   using StalaMapa = Eigen::Map<const Pakiet>;
+  constexpr int kTory = TPasmaSprezyn<T>::kTory;
   constexpr std::uint64_t kBityPakietu =
       kTory == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << kTory) - 1;
-  const auto& tory = TablicaTorow<T>();
   const std::size_t blok = q0 / kPunktyBloku;
   using TPasmo = typename TPasmaSprezyn<T>::TPasmo;
   const TPasmo* pierwszePasmo = uklad.Pasma(blok);
   const TPasmo* ostatniePasmo = uklad.Pasma(blok + 1);
   if (pierwszePasmo == ostatniePasmo) return;
+  alignas(64) T kopia[std::size_t(D)][std::size_t(kTory)];  // a partly owned packet's higher ends
   for (std::size_t c = 0; c < kPunktyBloku; c += std::size_t(kTory)) {
     const std::size_t a = q0 + c;
     Pakiet sumaDolnych[std::size_t(D)];
@@ -107,34 +134,28 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn<T>& uklad, const TMaterial
                                            StalaMapa(uklad.KLTorow() + e->tory + c), m.tlumienie));
       // Lanes without a spring get s = 0 by a product (Eigen 3.4's select is not vectorised):
       // exact, as s is finite for every finite state.
-      if (bity != kBityPakietu) {
-        Pakiet maska;
-        for (int g = 0; g < kTory / 8; ++g)
-          maska.template segment<8>(8 * g) =
-              Eigen::Map<const TOsiemTorow<T>>(tory[(bity >> (8 * g)) & 0xffu].data());
-        s *= maska;
-      }
-      // Higher ends: a partly owned packet goes through a copy. The products and their two sums
-      // sit in one basic block on both paths, so that a compiler contracting them into FMAs
-      // (GCC's default) does so on both alike: the same bits on any number of threads.
+      if (bity != kBityPakietu) s *= TorySprezyn<T>(bity);
+      // Higher ends: a partly owned packet goes through a copy, and one arithmetic path serves
+      // both (so a compiler contracting the products and their sums into FMAs, GCC's default,
+      // does so alike: the same bits on any number of threads). Branch-free, the coordinate loop
+      // unrolls and d, s and the lower ends' sums stay in registers.
       const bool cale = b >= p0 && b + std::size_t(kTory) <= p1;
-      for (std::size_t w = 0; w < std::size_t(D); ++w) {
-        Pakiet wyzsze;
-        if (cale) {
-          wyzsze = StalaMapa(fw[w] + b);
-        } else {
+      T* cel[std::size_t(D)];
+      for (std::size_t w = 0; w < std::size_t(D); ++w) cel[w] = cale ? fw[w] + b : kopia[w];
+      if (!cale) {
+        for (std::size_t w = 0; w < std::size_t(D); ++w)
           for (std::size_t j = 0; j < std::size_t(kTory); ++j)
-            wyzsze(Eigen::Index(j)) = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
-        }
+            kopia[w][j] = b + j >= p0 && b + j < p1 ? fw[w][b + j] : T(0);
+      }
+      for (std::size_t w = 0; w < std::size_t(D); ++w) {
         const Pakiet f = s * d[w];
         sumaDolnych[w] += f;
-        wyzsze -= f;
-        if (cale) {
-          Mapa(fw[w] + b) = wyzsze;
-        } else {
+        Mapa(cel[w]) -= f;
+      }
+      if (!cale) {
+        for (std::size_t w = 0; w < std::size_t(D); ++w)
           for (std::size_t j = 0; j < std::size_t(kTory); ++j)
-            if (b + j >= p0 && b + j < p1) fw[w][b + j] = wyzsze(Eigen::Index(j));
-        }
+            if (b + j >= p0 && b + j < p1) fw[w][b + j] = kopia[w][j];
       }
       sa = true;
     }

@@ -137,22 +137,24 @@ class TPrzemiatanie {
   }
 
   /// The layout in the user's numbering; when that leaves at least a tenth of the springs (and
-  /// kTory) out of the bands, also in the grid's numbering (NumeracjaSiatki), which is kept if
-  /// it halves the springs left out, or, for sets beyond a core's cache (2^15 points, 3 MB of r,
-  /// v and F in double), quarters the index distance of the springs (Zasieg).
+  /// kNajmniejWPasmie) out of the bands (not counting those a packet past the last point leaves
+  /// out: no numbering bands them), also in the grid's numbering (NumeracjaSiatki), which is
+  /// kept if it halves the springs left out, or, for sets beyond a core's cache (2^15 points, 3 MB
+  /// of r, v and F in double), quarters the index distance of the springs (Zasieg).
   static void Zbuduj(TPasmaSprezyn<T>& uklad, TNumeracja& numeracja,
                      const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) {
     const std::size_t n = std::size_t(polozenia.cols());
     const auto klasy = [&](std::vector<std::uint32_t>& klasa) { sprezyny.Klasy(klasa); };
     numeracja.Wylacz();
     uklad.Zbuduj(sprezyny.Lista(), sprezyny.Materialy(), klasy, n);
-    const std::size_t poza = uklad.Opis().sprezynyPozostale;
-    if (poza < std::size_t(TPasmaSprezyn<T>::kTory) || 10 * poza < sprezyny.Liczba()) return;
+    const std::size_t poza = uklad.Opis().sprezynyPozostale - uklad.SprezynyZaKoncem();
+    if (poza < std::size_t(TPasmaSprezyn<T>::kNajmniejWPasmie) || 10 * poza < sprezyny.Liczba())
+      return;
     TNumeracja siatka = NumeracjaSiatki<T, D>(polozenia, sprezyny.Lista());
     if (!siatka.Aktywna()) return;
     TPasmaSprezyn<T> wSiatce;
     wSiatce.Zbuduj(siatka.Przenumeruj(sprezyny.Lista()), sprezyny.Materialy(), klasy, n);
-    const bool pasma = 2 * wSiatce.Opis().sprezynyPozostale <= poza;
+    const bool pasma = 2 * (wSiatce.Opis().sprezynyPozostale - wSiatce.SprezynyZaKoncem()) <= poza;
     const bool blizej = n >= (std::size_t(1) << 15) && 4 * wSiatce.Zasieg() <= uklad.Zasieg();
     if (!pasma && !blizej) return;
     uklad = std::move(wSiatce);
