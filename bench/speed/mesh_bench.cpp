@@ -158,15 +158,17 @@ Set Cloth(std::size_t n, double damping) {
   return FromEdges(points, 1.0 / double(points.size()), edges, damping, n);
 }
 
-/// Neighbours of point i among `points` within `radius`, found through a grid of cells of that
-/// size over the unit cube: f(j) for each j of the 27 cells around p.
+/// The cell of coordinate x in [0, 1] on a grid of `cells` a side.
+std::size_t CellOf(double x, std::size_t cells) {
+  return (std::min)(cells - 1, std::size_t((std::max)(0.0, x) * double(cells)));
+}
+
+/// f(j) for each point j listed in the 27 cells of `grid` (cells^3 of them over the unit cube,
+/// row by row) around p: the candidates within one cell's size of p.
 template <typename F>
 void Near(const std::vector<std::vector<std::size_t>>& grid, std::size_t cells, const Vec& p,
           F&& f) {
-  const auto cell = [cells](double x) {
-    return (std::min)(cells - 1, std::size_t((std::max)(0.0, x) * double(cells)));
-  };
-  const std::size_t cx = cell(p.x()), cy = cell(p.y()), cz = cell(p.z());
+  const std::size_t cx = CellOf(p.x(), cells), cy = CellOf(p.y(), cells), cz = CellOf(p.z(), cells);
   for (std::size_t x = cx ? cx - 1 : 0; x <= (std::min)(cells - 1, cx + 1); ++x)
     for (std::size_t y = cy ? cy - 1 : 0; y <= (std::min)(cells - 1, cy + 1); ++y)
       for (std::size_t z = cz ? cz - 1 : 0; z <= (std::min)(cells - 1, cz + 1); ++z)
@@ -184,10 +186,7 @@ Set Cloud(std::size_t n, double damping) {
   const double radius = std::cbrt(26.0 * 3.0 / (4.0 * 3.14159265358979323846 * double(count)));
   const std::size_t cells = (std::max)(std::size_t(1), std::size_t(1.0 / radius));
   const auto index = [cells](const Vec& p) {
-    const auto cell = [cells](double x) {
-      return (std::min)(cells - 1, std::size_t(x * double(cells)));
-    };
-    return (cell(p.x()) * cells + cell(p.y())) * cells + cell(p.z());
+    return (CellOf(p.x(), cells) * cells + CellOf(p.y(), cells)) * cells + CellOf(p.z(), cells);
   };
   std::mt19937 random(13);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
