@@ -52,8 +52,9 @@ const std::array<std::array<T, 8>, 256>& TablicaTorow() {
 /// 1 in the lanes whose bit is set in bity, 0 elsewhere. Where a SIMD register holds at most 8
 /// lanes (double on AVX-512, anything on AVX2 or SSE) each register is one row of TablicaTorow.
 /// A wider register (float on AVX-512: 16 lanes) would be assembled from two rows through the
-/// stack, whose load then stalls (store-to-load forwarding fails: 27 % of a float sweep's time),
-/// so it is computed: bit j of a 16-bit chunk h is floor(h 2^-j) mod 2, exact in float.
+/// stack, whose load then stalls (store-to-load forwarding fails: 27 % of a float n = 10 cube's
+/// profile samples sat after it), so it is computed: bit j of a 16-bit chunk h is floor(h 2^-j) mod
+/// 2, exact in float.
 template <typename T>
 TPakiet<T> TorySprezyn(std::uint64_t bity) {
   constexpr int kTory = TPasmaSprezyn<T>::kTory;
@@ -138,7 +139,8 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn<T>& uklad, const TMaterial
       // Higher ends: a partly owned packet goes through a copy, and one arithmetic path serves
       // both (so a compiler contracting the products and their sums into FMAs, GCC's default,
       // does so alike: the same bits on any number of threads). Branch-free, the coordinate loop
-      // unrolls and d, s and the lower ends' sums stay in registers.
+      // unrolls and d and s stay in registers (GCC 12 still keeps the lower ends' sums on the
+      // stack, a forwarded load and store a band).
       const bool cale = b >= p0 && b + std::size_t(kTory) <= p1;
       T* cel[std::size_t(D)];
       for (std::size_t w = 0; w < std::size_t(D); ++w) cel[w] = cale ? fw[w] + b : kopia[w];
