@@ -237,7 +237,7 @@ TYPED_TEST(AllocationTest, AddingPointsOneByOneAllocatesLogarithmicallyAndAfterR
     if (i > 0) grown.DodajSprezyne(i - 1, i, T(10), T(0), T(1));
   }
   const long growing = pointmass_test::AllocationCount().load() - before;
-  EXPECT_LE(growing, 15 * 14) << "about 15 growing arrays, each doubling 14 times at most";
+  EXPECT_LE(growing, 20 * 14) << "about 20 growing arrays, each doubling 14 times at most";
   Set<T> reserved;
   reserved.Rezerwuj(kPoints, kPoints);
   // The first springs allocate their material and the room the material tables keep for one

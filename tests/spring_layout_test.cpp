@@ -124,6 +124,15 @@ TYPED_TEST(SpringLayoutTest, AnIrregularNetworkIsGatheredAndAgrees) {
   ExpectPlainForces(network);
 }
 
+TYPED_TEST(SpringLayoutTest, AHubsSpringsAreSplitIntoRunsAndAgree) {
+  // Point 3 is the lower end of 70 springs more: runs of at most 16 (detail/spring_columns.hpp),
+  // several of them in one packet of columns.
+  Set<TypeParam> network = RandomNetwork<TypeParam>(500, 4, 7);
+  for (std::size_t j = 0; j < 70; ++j)
+    network.DodajSprezyne(3, 100 + 5 * j, TypeParam(50 + j), TypeParam(0.2));
+  ExpectPlainForces(network);
+}
+
 TYPED_TEST(SpringLayoutTest, AShuffledLatticeIsNumberedRowByRowAndMovesAsTheLattice) {
   using T = TypeParam;
   Set<T> lattice = Cube<T>(10);

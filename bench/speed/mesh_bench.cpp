@@ -360,6 +360,9 @@ std::string Fixed(double x, int digits) {
   return buffer;
 }
 
+/// A peer's ratio, empty where the peer did not run (n = 46).
+std::string Ratio(double x) { return std::isnan(x) ? "" : Fixed(x, 1) + "x"; }
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -450,8 +453,8 @@ int main(int argc, char** argv) {
                Fixed(one, 2) + " | " + Fixed(two, 2) + " | " +
                Fixed(one / ns("pointmass_1t", "lattice", n), 2) + "x | " +
                Fixed(two / ns("pointmass_2t", "lattice", n), 2) + "x | " + Fixed(one / two, 2) +
-               "x | " + Fixed(ns("article", mesh, n) / one, 1) + "x | " +
-               Fixed(ns("odeint", mesh, n) / one, 1) + "x |\n";
+               "x | " + Ratio(ns("article", mesh, n) / one) + " | " +
+               Ratio(ns("odeint", mesh, n) / one) + " |\n";
     }
   std::string edits =
       "| n | velocity Verlet step [us] | one-point edit and the step [us] | edit's cost |\n"

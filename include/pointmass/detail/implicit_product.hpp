@@ -249,9 +249,8 @@ class TBlokiPasmowe {
   template <typename M>
   void PrzygotujListe(const M* material, const TMaterialSprezyny<T>* tabela,
                       const TWiersze<const T*, D>& rw, T wK, T wC) {
-    using Zebrane = TZebraneSprezyny<T, D>;
-    using Tablica = typename Zebrane::Tablica;
-    constexpr int kZebrane = Zebrane::kZebrane;
+    constexpr int kZebrane = 64;
+    using Tablica = Eigen::Array<T, kZebrane, 1>;
     Tablica d[std::size_t(D)], os[std::size_t(D)], k, kL, c, izotropowy, osiowy;
     std::uint32_t pierwszy = 0;
     int liczba = 0;

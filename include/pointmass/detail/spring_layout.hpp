@@ -14,8 +14,9 @@
 /// almost all bands: the cube has 13 a block, a third of a byte a spring. The springs that form
 /// no band (fewer than kNajmniejWPasmie alike in a block, duplicates, packets that would reach past
 /// the last point) stay in a list by lower end (CSR: a 32-bit higher end and an 8-bit material
-/// while there are at most 256 materials, else 32 bits). zasieg = max(b - a) is how far behind its
-/// front the sweep touches points.
+/// while there are at most 256 materials, else 32 bits), which the sweep reads as packets of
+/// columns (spring_columns.hpp). zasieg = max(b - a) is how far behind its front the sweep
+/// touches points.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
@@ -31,15 +32,10 @@
 
 #include "../forces/spring.hpp"
 #include "../spring_layout_report.hpp"
+#include "spring_columns.hpp"
 
 namespace pointmass {
 namespace detail {
-
-/// Grows v's capacity to at least n, geometrically (so that repeated calls cost O(1) amortised).
-template <typename W>
-void Rezerwuj(W& v, std::size_t n) {
-  if (v.capacity() < n) v.reserve((std::max)(n, 2 * v.capacity()));
-}
 
 template <typename T>
 class TPasmaSprezyn {
@@ -93,6 +89,7 @@ class TPasmaSprezyn {
     detail::Rezerwuj(pasmoBloku_, bloki + 1);
     detail::Rezerwuj(sprezynyPrzedBlokiem_, bloki + 1);
     detail::Rezerwuj(sprezynyPrzezGranice_, bloki + 2);
+    kolumny_.Rezerwuj(sprezyny, punkty);
     if (materialy <= kMaterialyWaskie) {
       detail::Rezerwuj(materialWaski_, sprezyny);
     } else {
@@ -156,6 +153,9 @@ class TPasmaSprezyn {
     }
     pierwsza[n_] = std::uint32_t(zapis);
     liczbaSprezyn_ = sprezyny.size();
+    kolumny_.Zbuduj(
+        pierwsza, drugiKoniec_.data(), [this](std::size_t s) { return Material(s); }, materialy,
+        n_);
   }
 
   std::size_t LiczbaPunktow() const { return n_; }
@@ -174,6 +174,8 @@ class TPasmaSprezyn {
   /// k L [N] of each lane of the bands whose springs differ in L (TPasmo::tory).
   const T* KLTorow() const { return kLTorow_.data(); }
   const std::uint32_t* MaterialySzerokie() const { return materialSzeroki_.data(); }
+  /// The listed springs as packets of columns, for the sweep (spring_columns.hpp).
+  const TKolumnySprezyn<T>& Kolumny() const { return kolumny_; }
   /// Springs whose lower end lies before block `blok` (the thread partition's work measure).
   std::size_t SprezynyPrzedBlokiem(std::size_t blok) const { return sprezynyPrzedBlokiem_[blok]; }
   /// Springs from before block `blok` to it or beyond: those a part starting there recomputes.
@@ -187,7 +189,8 @@ class TPasmaSprezyn {
     u.sprezynyWPasmach = liczbaSprezyn_ - u.sprezynyPozostale;
     const std::size_t materialu = waskie_ ? 1 : 4;
     u.bajtySprezyn = u.pasma * sizeof(TPasmo) + kLTorow_.size() * sizeof(T) +
-                     u.sprezynyPozostale * (4 + materialu) + (n_ + 1) * 4 + (bloki + 1) * 4;
+                     u.sprezynyPozostale * (4 + materialu) + (n_ + 1) * 4 + (bloki + 1) * 4 +
+                     kolumny_.Bajty();
     return u;
   }
 
@@ -208,6 +211,7 @@ class TPasmaSprezyn {
                                  inny.sprezynyPrzedBlokiem_.end());
     sprezynyPrzezGranice_.assign(inny.sprezynyPrzezGranice_.begin(),
                                  inny.sprezynyPrzezGranice_.end());
+    kolumny_ = inny.kolumny_;  // into the room Rezerwuj made: vector assignment keeps it
   }
 
   void UstawMaterial(std::size_t pozycja, std::uint32_t material) {
@@ -309,6 +313,7 @@ class TPasmaSprezyn {
   std::vector<std::uint32_t> pasmoBloku_{0}, sprezynyPrzedBlokiem_{0};  ///< Per block, + 1.
   std::vector<std::uint32_t> sprezynyPrzezGranice_{0, 0};  ///< Per block, + 2 (a difference
                                                            ///< array while building).
+  TKolumnySprezyn<T> kolumny_;
 };
 
 }  // namespace detail

@@ -1,11 +1,12 @@
 #pragma once
 /// \file
 /// The fast force sweep of a set: the springs of a TPasmaSprezyn layout as SIMD packets (bands)
-/// and gathered packets (the list), fused with the point forces, block by block. Its plain twin,
-/// which the tests hold it to, is reference_sweep.hpp.
+/// and packets of gathered columns (the listed springs), fused with the point forces, block by
+/// block. Its plain twin, which the tests hold it to, is reference_sweep.hpp.
 ///
 /// A band is evaluated kTory lower ends at a time straight from the rows of r and v (the state is
-/// row-major): no gather, no index. Listed springs are gathered kZebrane at a time.
+/// row-major): no gather, no index. A packet of listed springs (spring_columns.hpp) gathers its
+/// 16 lower ends once and then the higher ends of one column at a time.
 ///
 /// Determinism. A part of the work is a contiguous range of points [p0, p1) on the block grid. It
 /// starts the forces of its points, then walks the blocks of lower ends from p0 - zasieg to p1 in
@@ -27,6 +28,7 @@
 #include "../forces/force.hpp"
 #include "../forces/spring.hpp"
 #include "point_numbering.hpp"
+#include "spring_columns.hpp"
 #include "spring_layout.hpp"
 
 namespace pointmass::detail {
@@ -166,80 +168,80 @@ EIGEN_DONT_INLINE void PasmaBloku(const TPasmaSprezyn<T>& uklad, const TMaterial
   }
 }
 
-/// Listed springs gathered for one SIMD evaluation: end indices, d = r_b - r_a, dv = v_b - v_a
-/// and the material of each lane; after Oblicz(), d holds the force f on the lower end.
+/// The listed springs' packets (spring_columns.hpp) of the block at q0 on the force rows fw: per
+/// packet the lower ends gathered once and their forces summed in the lanes, per column the
+/// higher ends gathered and their forces added lane by lane (onto those in [p0, p1) when
+/// sprawdzaj). wlasny: the lower ends are this part's; otherwise their sums are dropped and a
+/// packet whose springs all end before p0 skipped. One compiled copy, as PasmaBloku.
 template <typename T, int D>
-struct TZebraneSprezyny {
-  static constexpr int kZebrane = 64;
-  using Tablica = Eigen::Array<T, kZebrane, 1>;
-  std::array<std::uint32_t, kZebrane> dolny, gorny;
-  Tablica d[std::size_t(D)], dv[std::size_t(D)], k, kL, c;
-  int liczba = 0;
-
-  /// spring.hpp's MnoznikSilySprezyny on all lanes at once (unused lanes are padded so that every
-  /// spring takes the same vector path, whatever its lane: part of the determinism).
-  void Oblicz() {
-    for (int j = liczba; j < kZebrane; ++j) {
-      for (int w = 0; w < D; ++w) d[w](j) = dv[w](j) = T(w == 0);
-      k(j) = kL(j) = c(j) = T(0);
+EIGEN_DONT_INLINE void KolumnyBloku(const TKolumnySprezyn<T>& kolumny,
+                                    const TWiersze<const T*, D>& rw,
+                                    const TWiersze<const T*, D>& vw, const TWiersze<T*, D>& fw,
+                                    std::size_t q0, std::size_t p0, std::size_t p1, bool wlasny,
+                                    bool sprawdzaj) {
+  constexpr std::size_t kTory = std::size_t(TKolumnySprezyn<T>::kTory);
+  using Pakiet = Eigen::Array<T, int(kTory), 1>;
+  using StalaMapa = Eigen::Map<const Pakiet>;
+  using TPakietKolumn = typename TKolumnySprezyn<T>::TPakietKolumn;
+  const std::size_t blok = q0 / kPunktyBloku;
+  const TWiersze<T*, D> wiersze = fw;  // a copy the compiler need not reload after each store
+  for (const TPakietKolumn* p = kolumny.Pakiety(blok); p != kolumny.Pakiety(blok + 1); ++p) {
+    if (!wlasny && p->najdalszy < p0) continue;
+    const std::uint32_t* dolne = kolumny.Dolne(p);
+    Pakiet ra[std::size_t(D)], va[std::size_t(D)], sumaDolnych[std::size_t(D)];
+    for (std::size_t w = 0; w < std::size_t(D); ++w) {
+      for (std::size_t j = 0; j < kTory; ++j) {
+        ra[w](Eigen::Index(j)) = rw[w][dolne[j]];
+        va[w](Eigen::Index(j)) = vw[w][dolne[j]];
+      }
+      sumaDolnych[w].setZero();
     }
-    const Tablica s = MnoznikSilySprezyny(d, dv, k, kL, c);
-    for (int w = 0; w < D; ++w) d[w] *= s;
+    for (std::size_t k = p->pierwszaKolumna; k < p->pierwszaKolumna + p->kolumny; ++k) {
+      const std::uint32_t* gorne = kolumny.Gorne(k);
+      Pakiet d[std::size_t(D)], dv[std::size_t(D)];
+      for (std::size_t w = 0; w < std::size_t(D); ++w) {
+        for (std::size_t j = 0; j < kTory; ++j) {
+          d[w](Eigen::Index(j)) = rw[w][gorne[j]];
+          dv[w](Eigen::Index(j)) = vw[w][gorne[j]];
+        }
+        d[w] -= ra[w];
+        dv[w] -= va[w];
+      }
+      const Pakiet s = MnoznikSilySprezyny(d, dv, StalaMapa(kolumny.Sztywnosci(k)),
+                                           StalaMapa(kolumny.SztywnosciRazyDlugosci(k)),
+                                           StalaMapa(kolumny.Tlumienia(k)));
+      for (std::size_t w = 0; w < std::size_t(D); ++w) {
+        d[w] *= s;  // now the force on the lower end
+        sumaDolnych[w] += d[w];
+      }
+      for (std::size_t j = 0; j < p->tory; ++j) {
+        const std::size_t b = gorne[j];
+        if (b == dolne[j] || (sprawdzaj && (b < p0 || b >= p1))) continue;  // padding, not ours
+        for (std::size_t w = 0; w < std::size_t(D); ++w) wiersze[w][b] -= d[w](Eigen::Index(j));
+      }
+    }
+    if (wlasny)
+      for (std::size_t j = 0; j < p->tory; ++j)
+        for (std::size_t w = 0; w < std::size_t(D); ++w)
+          wiersze[w][dolne[j]] += sumaDolnych[w](Eigen::Index(j));
   }
-};
+}
 
-/// The sweep over points [p0, p1) with the list's materials of type M (8 or 32 bits).
-template <typename M, typename T, int D, typename Sily, typename Koniec>
-void PrzemiatajZ(const M* material, const TPasmaSprezyn<T>& uklad, const Sily& sily,
-                 const TChwila<T, D>& chwila, TMacierz<T, D>& sila, std::size_t p0, std::size_t p1,
-                 Koniec& koniec) {
+/// The sweep over points [p0, p1): per block of lower ends its bands, then its listed springs'
+/// packets, onto the forces of the ends this part owns.
+template <typename T, int D, typename Sily, typename Koniec>
+void Przemiataj(const TPasmaSprezyn<T>& uklad, const Sily& sily, const TChwila<T, D>& chwila,
+                TMacierz<T, D>& sila, std::size_t p0, std::size_t p1, Koniec&& koniec) {
   if (p0 >= p1) return;
   using Sprezyny = TSprezyny<T, D>;
-  const std::uint32_t* pierwsza = uklad.Pierwsza();
-  const std::uint32_t* drugi = uklad.DrugiKoniec();
   const TMaterialSprezyny<T>* tabela = sily.template Pobierz<Sprezyny>().Materialy().data();
+  const TKolumnySprezyn<T>& kolumny = uklad.Kolumny();
   const TWiersze<const T*, D> rw = Wiersze<const T*, D>(chwila.polozenie);
   const TWiersze<const T*, D> vw = Wiersze<const T*, D>(chwila.predkosc);
   const TWiersze<T*, D> fw = Wiersze<T*, D>(sila);
   const std::size_t zasieg = uklad.Zasieg(), n = uklad.LiczbaPunktow();
   std::size_t zaczete = p0;  // the forces of [p0, zaczete) are started
-  TZebraneSprezyny<T, D> zebrane;
 
-  // Adds the evaluated listed springs onto the ends this part owns (all of them for one part).
-  const auto dodaj = [&](bool sprawdzaj) {
-    zebrane.Oblicz();
-    for (int j = 0; j < zebrane.liczba; ++j) {
-      const std::size_t a = zebrane.dolny[std::size_t(j)], b = zebrane.gorny[std::size_t(j)];
-      if (!sprawdzaj || a >= p0) {
-        for (int w = 0; w < D; ++w) fw[std::size_t(w)][a] += zebrane.d[w](j);
-      }
-      if (!sprawdzaj || (b >= p0 && b < p1)) {
-        for (int w = 0; w < D; ++w) fw[std::size_t(w)][b] -= zebrane.d[w](j);
-      }
-    }
-    zebrane.liczba = 0;
-  };
-  // Gathers the listed springs of lower ends [q0, q1) (only those reaching p0 or beyond).
-  const auto zbierz = [&](std::size_t q0, std::size_t q1, bool sprawdzaj) {
-    for (std::size_t a = q0; a < q1; ++a) {
-      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
-        const std::uint32_t b = drugi[s];
-        if (sprawdzaj && b < p0) continue;
-        const int j = zebrane.liczba++;
-        zebrane.dolny[std::size_t(j)] = std::uint32_t(a);
-        zebrane.gorny[std::size_t(j)] = b;
-        for (std::size_t w = 0; w < std::size_t(D); ++w) {
-          zebrane.d[w](j) = rw[w][b] - rw[w][a];
-          zebrane.dv[w](j) = vw[w][b] - vw[w][a];
-        }
-        const TMaterialSprezyny<T>& m = tabela[material[s]];
-        zebrane.k(j) = m.sztywnosc;
-        zebrane.kL(j) = m.sztywnosc * m.dlugoscSwobodna;
-        zebrane.c(j) = m.tlumienie;
-        if (zebrane.liczba == TZebraneSprezyny<T, D>::kZebrane) dodaj(sprawdzaj);
-      }
-    }
-  };
   // Starts the forces of points up to q1: zero, then the point forces before the springs.
   const auto zacznij = [&](std::size_t q1) {
     if (q1 <= zaczete) return;
@@ -256,17 +258,14 @@ void PrzemiatajZ(const M* material, const TPasmaSprezyn<T>& uklad, const Sily& s
   zacznij((std::min)(p1, p0 + zasieg));
   for (std::size_t q0 = poczatek / kPunktyBloku * kPunktyBloku; q0 < p0; q0 += kPunktyBloku) {
     PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, false);
-    zbierz((std::max)(q0, poczatek), q0 + kPunktyBloku, true);
-    dodaj(true);
+    KolumnyBloku<T, D>(kolumny, rw, vw, fw, q0, p0, p1, false, true);
   }
   for (std::size_t q0 = p0; q0 < p1; q0 += kPunktyBloku) {
     const std::size_t q1 = (std::min)(p1, q0 + kPunktyBloku);
     zacznij((std::min)(p1, q1 + zasieg));
     PasmaBloku<T, D>(uklad, tabela, rw, vw, fw, q0, p0, p1, true);
     // Here a >= p0 and b > a: only a b beyond a part's end needs a check.
-    const bool sprawdzaj = p1 < n && q1 + zasieg > p1;
-    zbierz(q0, q1, sprawdzaj);
-    dodaj(sprawdzaj);
+    KolumnyBloku<T, D>(kolumny, rw, vw, fw, q0, p0, p1, true, p1 < n && q1 + zasieg > p1);
     // The point forces after the springs; then the block is final.
     sily.template DlaPo<Sprezyny>([&](const auto& s) {
       if (s.Aktywna()) s.DodajSily(chwila, Eigen::Index(q0), Eigen::Index(q1 - q0), sila);
@@ -309,18 +308,6 @@ void DokonczWNumeracji(const std::uint32_t* nowy, const TMacierz<T, D>& silaSpre
     sily.template DlaPrzed<TSprezyny<T, D>>(dodaj);
     sily.template DlaPo<TSprezyny<T, D>>(dodaj);
     koniec(od, liczba);
-  }
-}
-
-/// Every force of `sily` at `chwila` on points [p0, p1) into sila, with the springs laid out by
-/// `uklad`; koniec(q0, n) is called on each block [q0, q0 + n) as soon as its forces are final.
-template <typename T, int D, typename Sily, typename Koniec>
-void Przemiataj(const TPasmaSprezyn<T>& uklad, const Sily& sily, const TChwila<T, D>& chwila,
-                TMacierz<T, D>& sila, std::size_t p0, std::size_t p1, Koniec&& koniec) {
-  if (uklad.Waskie()) {
-    PrzemiatajZ(uklad.MaterialyWaskie(), uklad, sily, chwila, sila, p0, p1, koniec);
-  } else {
-    PrzemiatajZ(uklad.MaterialySzerokie(), uklad, sily, chwila, sila, p0, p1, koniec);
   }
 }
 

@@ -139,8 +139,10 @@ class TPrzemiatanie {
   /// The layout in the user's numbering; when that leaves at least a tenth of the springs (and
   /// kNajmniejWPasmie) out of the bands (not counting those a packet past the last point leaves
   /// out: no numbering bands them), also in the grid's numbering (NumeracjaSiatki), which is
-  /// kept if it halves the springs left out, or, for sets beyond a core's cache (2^15 points, 3 MB
-  /// of r, v and F in double), quarters the index distance of the springs (Zasieg).
+  /// kept if it halves the springs left out, or, for sets that step on threads (kProgWatkow
+  /// springs plus points), quarters the index distance of the springs (Zasieg): a part computes
+  /// again the springs that reach into it from below (a random-order cloud of 10^4 points stepped
+  /// 2.3x faster on two threads in the grid's numbering, and 1.1x on one, its gathers nearer).
   static void Zbuduj(TPasmaSprezyn<T>& uklad, TNumeracja& numeracja,
                      const TSprezyny<T, D>& sprezyny, const TMacierz<T, D>& polozenia) {
     const std::size_t n = std::size_t(polozenia.cols());
@@ -155,7 +157,8 @@ class TPrzemiatanie {
     TPasmaSprezyn<T> wSiatce;
     wSiatce.Zbuduj(siatka.Przenumeruj(sprezyny.Lista()), sprezyny.Materialy(), klasy, n);
     const bool pasma = 2 * (wSiatce.Opis().sprezynyPozostale - wSiatce.SprezynyZaKoncem()) <= poza;
-    const bool blizej = n >= (std::size_t(1) << 15) && 4 * wSiatce.Zasieg() <= uklad.Zasieg();
+    const bool blizej =
+        sprezyny.Liczba() + n >= kProgWatkow && 4 * wSiatce.Zasieg() <= uklad.Zasieg();
     if (!pasma && !blizej) return;
     uklad = std::move(wSiatce);
     numeracja = std::move(siatka);
