@@ -46,7 +46,9 @@ class TKolumnySprezyn {
  public:
   /// Lanes of a packet: one AVX-512 register of float, two of double.
   static constexpr int kTory = 16;
-  static constexpr std::size_t kPunktyBloku = 64;  ///< Lower ends whose runs are sorted together.
+  /// Lower ends whose runs are sorted together: the layout's block (TPasmaSprezyn::kPunktyBloku
+  /// is this one), which the sweep walks.
+  static constexpr std::size_t kPunktyBloku = 64;
 
   struct TPakietKolumn {
     std::uint32_t pierwszaKolumna;  ///< Column k's lanes: from kTory k.

@@ -40,7 +40,8 @@ namespace detail {
 template <typename T>
 class TPasmaSprezyn {
  public:
-  static constexpr std::size_t kPunktyBloku = 64;  ///< Lower ends finished together.
+  /// Lower ends finished together: the block its listed springs' packets are sorted in too.
+  static constexpr std::size_t kPunktyBloku = TKolumnySprezyn<T>::kPunktyBloku;
   /// Lanes of a band's SIMD packet: 128 bytes, two AVX-512 registers (16 doubles, 32 floats), so
   /// that float runs the instructions of double on twice the springs.
   static constexpr int kTory = int(128 / sizeof(T));
