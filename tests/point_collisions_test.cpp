@@ -1,9 +1,11 @@
 // Collisions between points (point_collisions.hpp): two balls against the closed form of a
 // collision with restitution; momentum kept to rounding and energy never rising when two jelly
 // cubes collide; spring ends and one body's points excluded; no tunnelling below a speed of
-// (r_i + r_j) / step; a cloth over a ball; a pile of a thousand balls at rest.
+// (r_i + r_j) / step; a cloth over a ball; a pile of a thousand balls at rest; the broadphase
+// against a brute-force check.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 #include <utility>
@@ -295,6 +297,71 @@ TEST(PointCollisionsPile, ComesToRestWhateverTheOrderTheBallsWereAddedIn) {
   std::iota(shuffled.begin(), shuffled.end(), 0);
   std::shuffle(shuffled.begin(), shuffled.end(), std::mt19937(11));
   ExpectAPileToComeToRest(shuffled);
+}
+
+// The broadphase against a brute-force check: isolated pairs of balls of random radii, in random
+// orientations (so that a pair straddles every kind of cell boundary) and numbered in random
+// order, some overlapping; one relaxation pass without restitution or friction pushes apart
+// exactly the pairs that overlap, so the step's contact records must name exactly those. Spread
+// over a few metres the grid's cells pack into a 64-bit key; spread over 10^9 m they do not, and
+// the grid sorts them by comparison: both must find the same pairs.
+void ExpectTheOverlappingPairsFound(double spread) {
+  using Set = TZbiorPunktowMaterialnych<double, 3>;
+  using V = TWektor<double, 3>;
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> unit(0, 1), radii(0.01, 0.05), axis(-1, 1);
+  const int pairs = 300;
+  std::vector<int> order(2 * pairs);
+  std::iota(order.begin(), order.end(), 0);
+  std::shuffle(order.begin(), order.end(), random);
+  std::vector<V> r(2 * pairs);
+  std::vector<double> radius(2 * pairs);
+  std::vector<std::pair<std::size_t, std::size_t>> overlapping;
+  for (int p = 0; p < pairs; ++p) {
+    // Centres on a grid of 1 m (far from the other pairs), the grid scaled to the spread.
+    const V centre = V(p % 7, p / 7 % 7, p / 49) * (spread / 7) + V(unit(random), 0, 0) * 0.3;
+    V direction(axis(random), axis(random), axis(random));
+    direction.normalize();
+    const std::size_t a = std::size_t(order[std::size_t(2 * p)]),
+                      b = std::size_t(order[std::size_t(2 * p + 1)]);
+    radius[a] = radii(random);
+    radius[b] = radii(random);
+    // Half overlap by up to 20 % of the sum, half are apart by up to 20 %.
+    const double gap = (radius[a] + radius[b]) * (p % 2 == 0 ? -0.2 : 0.2) * unit(random);
+    r[a] = centre;
+    r[b] = centre + direction * (radius[a] + radius[b] + gap);
+    if (gap < 0) overlapping.emplace_back(std::min(a, b), std::max(a, b));
+  }
+  Set set;
+  for (std::size_t i = 0; i < r.size(); ++i) set.UstawPromien(set.DodajPunkt(1, r[i]), radius[i]);
+  TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0;
+  collisions.tarcie = 0;
+  collisions.iteracje = 1;
+  set.UstawZderzeniaPunktow(collisions);
+  set.UstawZapisKontaktow(true);
+  set.Krok(1e-3, Algorytm::VelocityVerlet);
+  std::vector<std::pair<std::size_t, std::size_t>> found;
+  for (const auto& contact : set.Kontakty())
+    if (contact.innyPunkt != TKontakt<double, 3>::kZadnego && contact.punkt < contact.innyPunkt)
+      found.emplace_back(contact.punkt, contact.innyPunkt);
+  std::sort(found.begin(), found.end());
+  std::sort(overlapping.begin(), overlapping.end());
+  ASSERT_GT(overlapping.size(), std::size_t(pairs / 3));
+  EXPECT_EQ(found, overlapping);
+  // And pushed apart: each overlapping pair now touches to rounding (at 10^9 m, its ulp).
+  const double ulp = spread * std::numeric_limits<double>::epsilon() * 8;
+  for (const auto& [a, b] : overlapping)
+    EXPECT_GE((set.Polozenie(a) - set.Polozenie(b)).norm(), radius[a] + radius[b] - ulp);
+}
+
+TEST(PointCollisionsBroadphase, FindsExactlyTheOverlappingPairsABruteForceCheckFinds) {
+  ExpectTheOverlappingPairsFound(7);
+}
+
+TEST(PointCollisionsBroadphase, FindsThemToOverASpreadTooWideToPackItsCellsIn64Bits) {
+  ExpectTheOverlappingPairsFound(7e9);
 }
 
 }  // namespace point_collisions_test

@@ -9,7 +9,8 @@
 // passes) and the box's planes; 10^4 also with one pass, for what the passes cost.
 // Before timing, every size must keep the balls inside the box and finite, and each time counts
 // the contacts of the step (the pile really collides). Printed after the table: ns a point-step,
-// the ratio of the largest to the smallest, and the 10^5 step time against the 10 ms.
+// and a point in contact, the ratio of the largest to the smallest, and the 10^5 step time
+// against the 10 ms.
 // Then the cost of tearing's check (tearing.hpp): a 100 x 100 cloth hanging from its corners,
 // a velocity Verlet step of half its stability limit without limits and with a strain limit it
 // never reaches; printed: the check's ns a spring.
@@ -84,6 +85,11 @@ std::map<std::size_t, double>& NanosecondsAPointStep() {
   static std::map<std::size_t, double> ns;
   return ns;
 }
+/// Of each size: the points in contact a step, on average.
+std::map<std::size_t, double>& ContactsAStep() {
+  static std::map<std::size_t, double> contacts;
+  return contacts;
+}
 
 void BM_Pile(benchmark::State& state) {
   const std::size_t count = std::size_t(state.range(0));
@@ -146,6 +152,7 @@ class Summary : public benchmark::ConsoleReporter {
       const std::size_t count = std::size_t(std::stoull(run.run_name.args.substr(0, slash)));
       if (std::stoull(run.run_name.args.substr(slash + 1)) != kPasses) continue;
       NanosecondsAPointStep()[count] = ns / double(count);
+      ContactsAStep()[count] = run.counters.at("contacts a step");
     }
   }
 };
@@ -183,7 +190,12 @@ int main(int argc, char** argv) {
   for (const auto& [count, value] : ns) {
     lowest = std::min(lowest, value);
     highest = std::max(highest, value);
-    std::printf("N = %8zu: %7.1f ns a point-step\n", count, value);
+    // The piles settle differently (the taller, the smaller the part in contact): the cost a
+    // point in contact tells the method's scaling apart from that.
+    const double contacts = ContactsAStep().at(count);
+    std::printf(
+        "N = %8zu: %7.1f ns a point-step, %7.1f ns a point in contact (%.0f %% in contact)\n",
+        count, value, value * double(count) / contacts, 100 * contacts / double(count));
   }
   std::printf("largest / smallest: %.2fx (the issue's bound: 1.5x)\n", highest / lowest);
   if (ns.count(100000))

@@ -6,7 +6,7 @@
 Reads Google Benchmark's JSON files (medians when there are repetitions; a later file's run of a
 size replaces an earlier's, so that 10^6 can run on its own) and draws the cost of a
 point-step of the granular pile against the number of balls, for each number of relaxation
-passes it ran, with the issue's targets: flat within 1.5x of the smallest, and 10^5 points in
+passes it ran (and, for the default passes, a point in contact), with the issue's targets: flat within 1.5x of the smallest, and 10^5 points in
 10 ms a step (100 ns a point-step). Prints the table it drew.
 """
 
@@ -55,6 +55,11 @@ def main():
         ax.plot([n for n, _ in ns], [v for _, (v, _) in ns], marker="o",
                 label=f"{passes} relaxation pass{'es' if passes > 1 else ''}")
     main_passes = max(runs, key=lambda p: len(runs[p]))
+    # A taller pile has a smaller part of its balls in contact: the cost a ball in contact shows
+    # the method's scaling without that.
+    ns = sorted(runs[main_passes].items())
+    ax.plot([n for n, _ in ns], [v * n / c for n, (v, c) in ns], marker="s", linestyle="--",
+            color="C0", alpha=0.6, label=f"{main_passes} passes, ns a ball in contact")
     smallest = min(v for v, _ in runs[main_passes].values())
     ax.axhline(1.5 * smallest, color="gray", linestyle=":", label="1.5x the smallest (target)")
     ax.axhline(100, color="C3", linestyle="--", label="10 ms at 10^5 points (target)")

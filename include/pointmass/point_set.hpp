@@ -709,31 +709,34 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     ZnajdzZderzeniaPunktow();
     const std::size_t poPierwszym = zapis ? zapis->size() : 0;
     const auto& pomin = przypiecia_.Maska();
-    if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia(P().nastepnePolozenie);
+    if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia();
+    // On the grid's copies of the points (k), of which siatka_.Punkt(k) is the set's.
     const auto zderzacze = [&] {
       std::size_t nowe = 0;
       if (!zderzacze_.empty())
-        for (const std::uint32_t i : siatka_.Ruszone())
-          if (!pomin[i])
-            nowe += RozwiazKontaktyPunktu(
-                zderzacze_, Eigen::Index(i), promienie_[i], P().masa(i), dt, P().nastepnePolozenie,
-                P().nastepnaPredkosc, P().kontakt, zapis,
-                T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i],
-                siatka_.Wybor(i, P().nastepnePolozenie, promienie_[i]));
+        for (const std::uint32_t k : siatka_.Ruszone()) {
+          const std::uint32_t i = siatka_.Punkt(k);
+          if (pomin[i]) continue;
+          const TWyborZderzaczy wybor = siatka_.Wybor(k, promienie_[i]);
+          // Most of a pile is far from every collider.
+          if (wybor.sprawdzane == 0 && zderzacze_.size() <= 64) continue;
+          nowe += RozwiazKontaktyPunktu(
+              zderzacze_, Eigen::Index(k), i, promienie_[i], P().masa(i), dt, siatka_.Polozenia(),
+              siatka_.Predkosci(), P().kontakt, zapis,
+              T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i], wybor);
+        }
       return nowe;
     };
-    std::size_t liczba =
-        siatka_.Rozgrzej(zderzeniaPunktow_, P().odwrotnaMasa, P().nastepnePolozenie,
-                         P().nastepnaPredkosc, P().kontakt, zapis != nullptr);
+    std::size_t liczba = siatka_.Rozgrzej(zderzeniaPunktow_, P().odwrotnaMasa, P().nastepnaPredkosc,
+                                          P().kontakt, zapis != nullptr);
     liczba += zderzacze();
     for (std::size_t k = 0; k < zderzeniaPunktow_.iteracje; ++k) {
-      liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().odwrotnaMasa, P().nastepnePolozenie,
-                                 P().nastepnaPredkosc, P().kontakt, zapis != nullptr);
+      liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().kontakt);
       if (siatka_.Ruszone().empty()) break;
       liczba += zderzacze();
     }
     if (zapis) ScalKontakty(*zapis, poPierwszym);
-    siatka_.Zakoncz(zapis);
+    siatka_.Zakoncz(zapis, P().nastepnePolozenie, P().nastepnaPredkosc);
     return liczba;
   }
   /// Orders the records by point and collider and adds up those of one pair (the first pass's

@@ -148,16 +148,17 @@ struct TWyborZderzaczy {
   double zasiegBliskich = 0;
 };
 
-/// Resolves point i (of mass `masa`, radius `promien`) against every collider, moved by its
-/// velocity over the step dt (RozwiazKontakt, `zasieg` as there), or those `wybor` names: sets
-/// kontakt[i] when it touched (overlapped, or its velocity changed), and returns whether that
-/// newly marked it; appends a record of each contact to `zapis` when given.
+/// Resolves point `punkt` (of mass `masa`, radius `promien`), at column i of r and v, against
+/// every collider, moved by its velocity over the step dt (RozwiazKontakt, `zasieg` as there), or
+/// those `wybor` names: sets kontakt[punkt] when it touched (overlapped, or its velocity
+/// changed), and returns whether that newly marked it; appends a record of each contact to
+/// `zapis` when given.
 template <typename T, int D>
-bool RozwiazKontaktyPunktu(const std::vector<TZderzacz<T, D>>& zderzacze, Eigen::Index i, T promien,
-                           T masa, T dt, TMacierz<T, D>& r, TMacierz<T, D>& v,
-                           std::vector<unsigned char>& kontakt, std::vector<TKontakt<T, D>>* zapis,
-                           T zasieg = T(0), const TWyborZderzaczy& wybor = {}) {
-  const std::size_t punkt = std::size_t(i);
+bool RozwiazKontaktyPunktu(const std::vector<TZderzacz<T, D>>& zderzacze, Eigen::Index i,
+                           std::size_t punkt, T promien, T masa, T dt, TMacierz<T, D>& r,
+                           TMacierz<T, D>& v, std::vector<unsigned char>& kontakt,
+                           std::vector<TKontakt<T, D>>* zapis, T zasieg = T(0),
+                           const TWyborZderzaczy& wybor = {}) {
   const bool byl = kontakt[punkt];
   for (std::size_t k = 0; k < zderzacze.size(); ++k) {
     if (k < 64 && !((wybor.sprawdzane >> k) & 1u)) continue;
@@ -203,8 +204,8 @@ std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
       wybor.bliskie = &(*bliskie)[punkt];
       wybor.zasiegBliskich = zasiegBliskich;
     }
-    liczba += RozwiazKontaktyPunktu(zderzacze, i, promien, masa(i), dt, r, v, kontakt, zapis, T(0),
-                                    wybor);
+    liczba += RozwiazKontaktyPunktu(zderzacze, i, punkt, promien, masa(i), dt, r, v, kontakt, zapis,
+                                    T(0), wybor);
   }
   return liczba;
 }

@@ -1,21 +1,29 @@
 #pragma once
 /// \file
 /// The resolution of point-point collisions (point_collisions.hpp) on a step's prepared state.
-/// Broadphase: every point with a radius goes into the cell floor(r / h) of a uniform grid,
+/// Broadphase: a sorted uniform grid. Every point with a radius goes into the cell floor(r / h),
 /// h = 2.2 times the largest radius, so that two points within a tenth of the largest diameter
-/// of touching lie in the same or adjacent cells; the cells are hashed into a table of a power of
-/// two >= 2 N slots and the points sorted by slot with a counting sort (Teschner et al., "Optimized
-/// spatial hashing for collision detection of deformable objects", 2003). O(N) a step and no
-/// allocation once the arrays have grown to the points. Narrowphase and response: the pairs in a
-/// fixed order (the same bits on any thread count), relaxed by TZderzeniaPunktow::iteracje
-/// Gauss-Seidel passes, each followed by the colliders' (TZbiorPunktowMaterialnych's Kontakty) on
-/// the points it moved.
+/// of touching lie in the same or adjacent cells. The points are sorted by cell, lexicographically
+/// with the last axis major (a radix sort of the cells packed into 64 bits, as in Green, "Particle
+/// simulation using CUDA", NVIDIA 2010; a comparison sort when they do not fit), and their
+/// positions and radii copied in that order. A row of three cells along the first axis is then
+/// one contiguous run of the sorted points, and the run that a neighbouring row starts at only
+/// moves forward as the sweep does: one cursor a row finds it, with no hash table and no search.
+/// O(N) a step and no allocation once the arrays have grown to the points. Narrowphase and
+/// response: the pairs in a fixed order (the same bits on any thread count), relaxed by
+/// TZderzeniaPunktow::iteracje Gauss-Seidel passes, each followed by the colliders'
+/// (TZbiorPunktowMaterialnych's Kontakty) on the points it moved. The passes work on the grid's
+/// copies of the points (positions, velocities, inverse masses in its order, which Zakoncz puts
+/// back), so that they read memory in the order of space whatever the set's numbering; the pairs
+/// that only lie within the margin stay apart from the states of those taking part, which most
+/// passes only check.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
 #endif
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -51,84 +59,117 @@ class TSiatkaZderzen {
  public:
   /// The broadphase of a step: lists, in a fixed order, every pair of points whose spheres lie
   /// within a margin (a tenth of the largest diameter) of touching, unless `pomin(i, j)` (joined
-  /// by a spring, or one body's when those do not collide), each with the impulse it had at the
-  /// end of the last committed step.
+  /// by a spring, or one body's when those do not collide). A pair that touched at the end of the
+  /// last committed step starts this one's passes from the impulse it had then (Rozgrzej).
   template <typename Pomin>
   void Znajdz(const std::vector<T>& promienie, const TWiersz<T>& w, const TMacierz<T, D>& r,
               Pomin&& pomin) {
-    pary_.clear();
-    nowaPamiec_.clear();
+    BezZderzen();
     if (!Posortuj(promienie, r)) return;
-    IndeksujPamiec();
-    // In the order of the slots, so that the next point's neighbours are mostly this one's.
-    for (const std::uint32_t a : kolejnosc_) {
-      const std::uint32_t i = punkty_[a];
-      // The own cell and the half of the neighbours that follow it (offsets (kSasiednich - 1) / 2
-      // to kSasiednich - 1 in base 3, the own cell first): each pair of cells once.
-      for (int sasiad = (kSasiednich - 1) / 2; sasiad < kSasiednich; ++sasiad) {
-        Komorki c = komorka_[a];
-        for (int d = 0, reszta = sasiad; d < D; ++d, reszta /= 3) c(d) += reszta % 3 - 1;
-        const bool wlasna = sasiad == (kSasiednich - 1) / 2;
-        const std::size_t s = Slot(c);
-        // A slot holds the points of every cell hashed to it: only cell c's are its neighbours,
-        // whatever collides in the table; in the own cell, each pair from its first point.
-        for (std::uint32_t k = poczatek_[s]; k < poczatek_[s + 1]; ++k) {
-          const std::uint32_t b = kolejnosc_[k], j = punkty_[b];
-          if ((wlasna && b <= a) || komorka_[b] != c) continue;
-          const T suma = promienie[i] + promienie[j], zasieg = suma + zapas_;
-          if (!((r.col(i) - r.col(j)).squaredNorm() < zasieg * zasieg) || pomin(i, j)) continue;
-          const T W = w(i) + w(j);
-          if (!(W > T(0))) continue;  // two pinned points
-          TPara para;
-          para.i = (std::min)(i, j);
-          para.j = (std::max)(i, j);
-          para.suma = suma;
-          para.odwrotnaW = T(1) / W;
-          if (const TImpulsPary<T, D>* z = Zapamietany(para.i, para.j)) {
-            para.cieplyNormalny = z->normalny;
-            para.cieplyStyczny = z->styczny;
-          }
-          pary_.push_back(para);
-        }
+    IndeksujPamiec(std::size_t(r.cols()));
+    const std::size_t n = sKomorki_.size();
+    const auto sprawdz = [&](std::size_t a, std::size_t b) {
+      const std::uint32_t i = sPunkty_[a], j = sPunkty_[b];
+      const T suma = sPromienie_[a] + sPromienie_[b], zasieg = suma + zapas_;
+      if (!((r_.col(Eigen::Index(a)) - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) ||
+          pomin(i, j))
+        return;
+      const T W = w(i) + w(j);
+      if (!(W > T(0))) return;  // two pinned points
+      // The grid's copies, in the order of the set's indices.
+      TPara para;
+      para.i = std::uint32_t(i < j ? a : b);
+      para.j = std::uint32_t(i < j ? b : a);
+      para.suma = suma;
+      if (const TImpulsPary<T, D>* z = Zapamietany((std::min)(i, j), (std::max)(i, j))) {
+        para.stan = std::uint32_t(stany_.size());
+        TStanPary stan;
+        stan.para = std::uint32_t(pary_.size());
+        stan.odwrotnaW = T(1) / W;
+        stan.normalny = z->normalny;
+        stan.styczny = z->styczny;
+        stany_.push_back(stan);
+      }
+      pary_.push_back(para);
+    };
+    // Each pair of cells once: the own cell's later points and the next cell along the first
+    // axis (one run), then the rows of three cells that follow the own row lexicographically.
+    // The runs are found once a cell, and a row's start by a cursor that only moves forward.
+    std::array<std::size_t, kRzedow> kursor{}, koniecRzedu{};
+    for (std::size_t a = 0; a < n;) {
+      const Komorki& c = sKomorki_[a];
+      std::size_t koniecKomorki = a + 1;
+      while (koniecKomorki < n && sKomorki_[koniecKomorki] == c) ++koniecKomorki;
+      Komorki nastepna = c;
+      nastepna(0) += 1;
+      std::size_t koniecWlasnego = koniecKomorki;
+      while (koniecWlasnego < n && !Przed(nastepna, sKomorki_[koniecWlasnego])) ++koniecWlasnego;
+      for (std::size_t rzad = 0; rzad < kRzedow; ++rzad) {
+        Komorki od = c;
+        for (int d = 1, reszta = int(rzad + kRzedow + 1); d < D; ++d, reszta /= 3)
+          od(d) += reszta % 3 - 1;
+        od(0) -= 1;
+        Komorki dokad = od;
+        dokad(0) += 2;
+        std::size_t& b = kursor[rzad];
+        while (b < n && Przed(sKomorki_[b], od)) ++b;
+        std::size_t& e = koniecRzedu[rzad];
+        e = (std::max)(e, b);
+        while (e < n && !Przed(dokad, sKomorki_[e])) ++e;
+      }
+      for (; a < koniecKomorki; ++a) {
+        for (std::size_t b = a + 1; b < koniecWlasnego; ++b) sprawdz(a, b);
+        for (std::size_t rzad = 0; rzad < kRzedow; ++rzad)
+          for (std::size_t b = kursor[rzad]; b < koniecRzedu[rzad]; ++b) sprawdz(a, b);
       }
     }
+    cieplych_ = stany_.size();
   }
 
-  /// Before the passes: each listed pair that touched at the end of the last committed step and
-  /// is still within the margin of touching starts from that step's impulse (warm start), its
-  /// tangential part turned into the plane of the new normal and kept within the Coulomb cone, so
-  /// that a stack's weight is carried from the first pass. Each takes its bounce target from the
-  /// relative velocity before any of them is applied. Marks kontakt; returns the points newly
-  /// marked; Ruszone() then lists them.
-  std::size_t Rozgrzej(const TZderzeniaPunktow<T>& u, const TWiersz<T>& w, const TMacierz<T, D>& r,
-                       TMacierz<T, D>& v, std::vector<unsigned char>& kontakt, bool zapisuj) {
-    Wyczysc(std::size_t(r.cols()));
-    if (zapisuj) zapisPar_.assign(pary_.size(), TZapisPary{});
-    const auto ciepla = [&](const TPara& para, TWektor<T, D>& n) {
+  /// Before the passes: each listed pair that touched at the end of the last committed step (all
+  /// listed pairs are within the margin of touching) starts from that step's impulse (warm start),
+  /// its tangential part turned into the plane of the new normal and kept within the Coulomb
+  /// cone, so that a stack's weight is carried from the first pass. Each takes its bounce target
+  /// from the relative velocity before any of them is applied. Marks kontakt; returns the points
+  /// newly marked; Ruszone() then lists them.
+  std::size_t Rozgrzej(const TZderzeniaPunktow<T>& u, const TWiersz<T>& odwrotnaMasa,
+                       const TMacierz<T, D>& predkosc, std::vector<unsigned char>& kontakt,
+                       bool zapisuj) {
+    const std::size_t kopie = sPunkty_.size();
+    Rosnij(v_, kopie);
+    Rosnij(w_, kopie);
+    for (std::size_t k = 0; k < kopie; ++k) {
+      v_.col(Eigen::Index(k)) = predkosc.col(sPunkty_[k]);
+      w_(Eigen::Index(k)) = odwrotnaMasa(sPunkty_[k]);
+    }
+    const TMacierz<T, D>& r = r_;
+    TMacierz<T, D>& v = v_;
+    const TWiersz<T>& w = w_;
+    Wyczysc(kopie);
+    zapisuj_ = zapisuj;
+    zapisPar_.clear();
+    if (zapisuj) zapisPar_.resize(cieplych_);
+    const auto normalna = [&](const TPara& para) {
       const TWektor<T, D> d = r.col(para.i) - r.col(para.j);
-      const T odleglosc = d.norm();
-      n = Normalna(d, odleglosc);
-      return para.cieplyNormalny > T(0) && odleglosc - para.suma < zapas_;
+      return Normalna(d, d.norm());
     };
-    TWektor<T, D> n;
-    for (TPara& para : pary_)
-      if (ciepla(para, n)) para.odbicie = Odbicie(u, n, v.col(para.i) - v.col(para.j));
+    for (std::size_t s = 0; s < cieplych_; ++s) {
+      const TPara& para = pary_[stany_[s].para];
+      stany_[s].odbicie = Odbicie(u, normalna(para), v.col(para.i) - v.col(para.j));
+    }
     std::size_t liczba = 0;
-    for (std::size_t p = 0; p < pary_.size(); ++p) {
-      TPara& para = pary_[p];
-      if (!ciepla(para, n)) continue;
-      para.czynna = para.zmienil = true;
-      para.normalny = para.cieplyNormalny;
-      para.styczny = Styczna(para.cieplyStyczny, n, u.tarcie * para.normalny);
-      const TWektor<T, D> impuls = para.normalny * n + para.styczny;
+    for (std::size_t s = 0; s < cieplych_; ++s) {
+      TStanPary& stan = stany_[s];
+      const TPara& para = pary_[stan.para];
+      const TWektor<T, D> n = normalna(para);
+      stan.zmienil = true;
+      stan.styczny = Styczna(stan.styczny, n, u.tarcie * stan.normalny);
+      const TWektor<T, D> impuls = stan.normalny * n + stan.styczny;
       v.col(para.i) += w(para.i) * impuls;
       v.col(para.j) -= w(para.j) * impuls;
-      Zapisz(zapisuj ? &zapisPar_[p] : nullptr, n, T(0), impuls, TWektor<T, D>::Zero(),
+      Zapisz(zapisuj ? &zapisPar_[s] : nullptr, n, T(0), impuls, TWektor<T, D>::Zero(),
              TWektor<T, D>::Zero(), w(para.i), w(para.j));
-      Rusz(para.i);
-      Rusz(para.j);
-      liczba += std::size_t(!kontakt[para.i]) + std::size_t(!kontakt[para.j]);
-      kontakt[para.i] = kontakt[para.j] = 1;
+      liczba += Oznacz(para.i, kontakt) + Oznacz(para.j, kontakt);
     }
     return liczba;
   }
@@ -145,13 +186,26 @@ class TSiatkaZderzen {
   /// start takes part once its spheres overlap. Equal and opposite, so momentum is kept. Marks
   /// kontakt for the points it changes; returns the points newly marked. Ruszone() then lists them.
   std::size_t Przebieg(const TZderzeniaPunktow<T>& u, std::size_t przebieg, T dt,
-                       const TWiersz<T>& w, TMacierz<T, D>& r, TMacierz<T, D>& v,
-                       std::vector<unsigned char>& kontakt, bool zapisuj) {
-    Wyczysc(std::size_t(r.cols()));
+                       std::vector<unsigned char>& kontakt) {
+    const TMacierz<T, D>& r = r_;
+    Wyczysc(sPunkty_.size());
     std::size_t liczba = 0;
     for (std::size_t k = 0; k < pary_.size(); ++k) {
       const std::size_t p = przebieg % 2 == 0 ? k : pary_.size() - 1 - k;
-      liczba += Para(pary_[p], u, dt, w, r, v, kontakt, zapisuj ? &zapisPar_[p] : nullptr);
+      TPara& para = pary_[p];
+      const bool nowa = para.stan == kPusty;
+      if (nowa) {
+        // A pair takes part from the pass its spheres first overlap in.
+        if (!((r.col(para.i) - r.col(para.j)).squaredNorm() < para.suma * para.suma)) continue;
+        para.stan = std::uint32_t(stany_.size());
+        TStanPary stan;
+        stan.para = std::uint32_t(p);
+        stan.odwrotnaW = T(1) / (w_(para.i) + w_(para.j));
+        stany_.push_back(stan);
+        if (zapisuj_) zapisPar_.emplace_back();
+      }
+      liczba += Para(para, stany_[para.stan], nowa, u, dt, kontakt,
+                     zapisuj_ ? &zapisPar_[para.stan] : nullptr);
     }
     return liczba;
   }
@@ -160,17 +214,24 @@ class TSiatkaZderzen {
   /// After the step's last pass: appends, for each pair that changed its points, a record for
   /// each point (the passes' pushes and impulses added up, the deepest overlap, the last normal)
   /// when `zapis` is given, and keeps the pairs' impulses for Zatwierdz.
-  void Zakoncz(std::vector<TKontakt<T, D>>* zapis) {
-    for (std::size_t p = 0; p < pary_.size(); ++p) {
-      const TPara& para = pary_[p];
-      if (para.normalny > T(0))
-        nowaPamiec_.push_back({para.i, para.j, para.normalny, para.styczny});
-      if (!zapis || !para.zmienil) continue;
-      const TZapisPary& z = zapisPar_[p];
+  /// Then the grid's copies of the points go back to `polozenie` and `predkosc`.
+  void Zakoncz(std::vector<TKontakt<T, D>>* zapis, TMacierz<T, D>& polozenie,
+               TMacierz<T, D>& predkosc) {
+    for (std::size_t s = 0; s < stany_.size(); ++s) {
+      const TStanPary& stan = stany_[s];
+      const std::uint32_t i = sPunkty_[pary_[stan.para].i], j = sPunkty_[pary_[stan.para].j];
+      if (stan.normalny > T(0)) nowaPamiec_.push_back({i, j, stan.normalny, stan.styczny});
+      if (!zapis || !stan.zmienil) continue;
+      const TZapisPary& z = zapisPar_[s];
       zapis->push_back(
-          {para.i, kZadnego, z.normalna, z.glebokosc, z.impuls, z.skokI, z.skokPredkosciI, para.j});
-      zapis->push_back({para.j, kZadnego, TWektor<T, D>(-z.normalna), z.glebokosc,
-                        TWektor<T, D>(-z.impuls), z.skokJ, z.skokPredkosciJ, para.i});
+          {i, kZadnego, z.normalna, z.glebokosc, z.impuls, z.skokI, z.skokPredkosciI, j});
+      zapis->push_back({j, kZadnego, TWektor<T, D>(-z.normalna), z.glebokosc,
+                        TWektor<T, D>(-z.impuls), z.skokJ, z.skokPredkosciJ, i});
+    }
+    if (pary_.empty()) return;  // the copies of velocities were not taken
+    for (std::size_t k = 0; k < sPunkty_.size(); ++k) {
+      polozenie.col(sPunkty_[k]) = r_.col(Eigen::Index(k));
+      predkosc.col(sPunkty_[k]) = v_.col(Eigen::Index(k));
     }
   }
 
@@ -180,21 +241,32 @@ class TSiatkaZderzen {
   /// Each point's colliders within kBliskie radii, filled by the colliders' pass before the
   /// passes; then ZapamietajPolozenia.
   std::vector<std::uint64_t>* Bliskie() { return &bliskie_; }
-  void ZapamietajPolozenia(const TMacierz<T, D>& r) { polozenia_ = r; }
+  void ZapamietajPolozenia() {
+    Rosnij(polozenia_, sPunkty_.size());
+    polozenia_.leftCols(Eigen::Index(sPunkty_.size())) = r_.leftCols(Eigen::Index(sPunkty_.size()));
+  }
   /// The colliders point i (radius `promien`) is resolved against after a pass: those near it
   /// before the passes while it has moved less than a radius since (a collider beyond kBliskie
   /// radii is then still beyond kSpekulacja: signed distances are 1-Lipschitz), or all.
-  TWyborZderzaczy Wybor(std::uint32_t i, const TMacierz<T, D>& r, T promien) const {
+  TWyborZderzaczy Wybor(std::uint32_t k, T promien) const {
     TWyborZderzaczy wybor;
-    if (i < bliskie_.size() && Eigen::Index(i) < polozenia_.cols() &&
-        (r.col(i) - polozenia_.col(i)).squaredNorm() < promien * promien)
+    const std::uint32_t i = sPunkty_[k];
+    if (i < bliskie_.size() &&
+        (r_.col(Eigen::Index(k)) - polozenia_.col(Eigen::Index(k))).squaredNorm() <
+            promien * promien)
       wybor.sprawdzane = bliskie_[i];
     return wybor;
   }
+  /// The points of the passes: the grid's copy k is the set's point Punkt(k).
+  std::uint32_t Punkt(std::uint32_t k) const { return sPunkty_[k]; }
+  TMacierz<T, D>& Polozenia() { return r_; }
+  TMacierz<T, D>& Predkosci() { return v_; }
 
   /// A step without collisions between points: it keeps no impulse.
   void BezZderzen() {
     pary_.clear();
+    stany_.clear();
+    cieplych_ = 0;
     nowaPamiec_.clear();
   }
   /// The step is committed: its pairs' impulses warm-start the next.
@@ -214,21 +286,29 @@ class TSiatkaZderzen {
   }
 
  private:
-  static constexpr int kSasiednich = D == 1 ? 3 : D == 2 ? 9 : 27;
+  /// The rows of three cells along the first axis that follow a cell's own lexicographically:
+  /// half of the other 3^(D-1) - 1.
+  static constexpr std::size_t kRzedow = D == 1 ? 0 : D == 2 ? 1 : 4;
   using Komorki = Eigen::Matrix<std::int64_t, D, 1, Eigen::DontAlign>;
+  /// A listed pair: the grid's copies i and j of two points, the set's index of i's the lower,
+  /// and its state once it takes part in the step.
   struct TPara {
     std::uint32_t i = 0, j = 0;
-    T suma = T(0);       ///< r_i + r_j [m].
-    T odwrotnaW = T(0);  ///< The reduced mass 1 / (w_i + w_j) [kg].
-    /// The last committed step's impulse [N s], applied when the pair first takes part.
-    T cieplyNormalny = T(0);
-    TWektor<T, D> cieplyStyczny = TWektor<T, D>::Zero();
-    T normalny = T(0);  ///< Accumulated impulse on i this step [N s] (on j: minus it).
+    T suma = T(0);                ///< r_i + r_j [m].
+    std::uint32_t stan = kPusty;  ///< Into stany_; kPusty while it takes no part.
+  };
+  /// A pair taking part in the step's passes (warm-started or touched): apart from the listed
+  /// pairs, which most passes only check, so that those stay small.
+  struct TStanPary {
+    std::uint32_t para = 0;  ///< Into pary_.
+    bool dotknela = false;   ///< Its spheres overlapped in one of this step's passes.
+    bool zmienil = false;    ///< Changed a position or a velocity in this step.
+    T odwrotnaW = T(0);      ///< The reduced mass 1 / (w_i + w_j) [kg].
+    /// Accumulated impulse on i this step [N s] (on j: minus it); a warm-started pair's starts as
+    /// the last committed step's.
+    T normalny = T(0);
     TWektor<T, D> styczny = TWektor<T, D>::Zero();
-    T odbicie = T(0);       ///< Target relative normal velocity of a touching pair [m/s].
-    bool czynna = false;    ///< Takes part in this step's passes.
-    bool dotknela = false;  ///< Its spheres overlapped in one of this step's passes.
-    bool zmienil = false;   ///< Changed a position or a velocity in this step.
+    T odbicie = T(0);  ///< Target relative normal velocity of a touching pair [m/s].
   };
   /// A pair's part of the contact records, summed over the passes.
   struct TZapisPary {
@@ -239,10 +319,11 @@ class TSiatkaZderzen {
     TWektor<T, D> skokPredkosciI = TWektor<T, D>::Zero(), skokPredkosciJ = TWektor<T, D>::Zero();
   };
 
-  /// Lists the points with a radius and a finite cell, and sorts them by slot; false when fewer
-  /// than two.
+  /// Lists the points with a radius and a finite cell, and sorts them by cell into the s*_
+  /// arrays; false when fewer than two.
   bool Posortuj(const std::vector<T>& promienie, const TMacierz<T, D>& r) {
     punkty_.clear();
+    sPunkty_.clear();
     T najwiekszy = T(0);
     for (std::size_t i = 0; i < promienie.size() && i < std::size_t(r.cols()); ++i)
       if (promienie[i] > T(0) && WszystkieSkonczone(r.col(Eigen::Index(i)))) {
@@ -259,83 +340,120 @@ class TSiatkaZderzen {
       if ((r.col(i).array().abs() / bok_ < granica).all()) punkty_[zostaje++] = i;
     punkty_.resize(zostaje);
     if (punkty_.size() < 2) return false;
-    std::size_t sloty = 1;
-    while (sloty < 2 * punkty_.size()) sloty *= 2;
-    maska_ = std::uint64_t(sloty - 1);
-    poczatek_.assign(sloty + 1, 0);
-    slot_.resize(punkty_.size());
-    komorka_.resize(punkty_.size());
-    kolejnosc_.resize(punkty_.size());
-    // Counts, their running sums (the end of each slot), then a backward fill that leaves each
-    // slot's start: stable, so the pairs come in a fixed order.
-    for (std::size_t a = 0; a < punkty_.size(); ++a) {
-      komorka_[a] = Komorka(r.col(punkty_[a]));
-      slot_[a] = Slot(komorka_[a]);
-      ++poczatek_[slot_[a]];
+    const std::size_t n = punkty_.size();
+    komorka_.resize(n);
+    for (std::size_t a = 0; a < n; ++a)
+      komorka_[a] = (r.col(punkty_[a]).array() / bok_).floor().template cast<std::int64_t>();
+    UstawKolejnosc();
+    sKomorki_.resize(n);
+    sPunkty_.resize(n);
+    sPromienie_.resize(n);
+    Rosnij(r_, n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t a = kolejnosc_[k], i = punkty_[a];
+      sKomorki_[k] = komorka_[a];
+      sPunkty_[k] = i;
+      sPromienie_[k] = promienie[i];
+      r_.col(Eigen::Index(k)) = r.col(i);
     }
-    for (std::size_t s = 1; s < sloty; ++s) poczatek_[s] += poczatek_[s - 1];
-    poczatek_[sloty] = std::uint32_t(punkty_.size());
-    for (std::size_t a = punkty_.size(); a-- > 0;)
-      kolejnosc_[--poczatek_[slot_[a]]] = std::uint32_t(a);
     return true;
   }
-
-  template <typename R>
-  Komorki Komorka(const R& r) const {
-    return (r.array() / bok_).floor().template cast<std::int64_t>().matrix();
+  /// kolejnosc_: the listed points by cell (Przed), a cell's by index. The cells, offset by one
+  /// past their least so that a neighbour's stays in range, are packed into one 64-bit key (the
+  /// first axis in the low bits) and sorted by 11 bits at a time (LSD radix, stable), as many
+  /// passes as the spread needs; a spread beyond 64 bits sorts by comparison.
+  void UstawKolejnosc() {
+    const std::size_t n = komorka_.size();
+    Komorki najmniejsza = komorka_[0], najwieksza = komorka_[0];
+    for (const Komorki& c : komorka_) {
+      najmniejsza = najmniejsza.cwiseMin(c);
+      najwieksza = najwieksza.cwiseMax(c);
+    }
+    std::array<int, std::size_t(D)> przesuniecie{};
+    int bity = 0;
+    for (int d = 0; d < D; ++d) {
+      przesuniecie[std::size_t(d)] = bity;
+      const std::uint64_t zakres = std::uint64_t(najwieksza(d) - najmniejsza(d)) + 2;
+      for (std::uint64_t z = zakres; z > 0; z >>= 1) ++bity;
+    }
+    kolejnosc_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) kolejnosc_[a] = std::uint32_t(a);
+    if (bity > 64) {
+      std::sort(kolejnosc_.begin(), kolejnosc_.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return Przed(komorka_[a], komorka_[b]) || (komorka_[a] == komorka_[b] && a < b);
+      });
+      return;
+    }
+    klucze_.resize(n);
+    for (std::size_t a = 0; a < n; ++a) {
+      std::uint64_t klucz = 0;
+      for (int d = 0; d < D; ++d)
+        klucz |= std::uint64_t(komorka_[a](d) - najmniejsza(d) + 1) << przesuniecie[std::size_t(d)];
+      klucze_[a] = klucz;
+    }
+    constexpr int kCyfra = 11;
+    kluczeBufor_.resize(n);
+    kolejnoscBufor_.resize(n);
+    for (int przes = 0; przes < bity; przes += kCyfra) {
+      std::array<std::uint32_t, (1u << kCyfra) + 1> poczatek{};
+      const auto cyfra = [&](std::uint64_t k) {
+        return std::size_t((k >> przes) & ((1u << kCyfra) - 1));
+      };
+      for (std::size_t k = 0; k < n; ++k) ++poczatek[cyfra(klucze_[k]) + 1];
+      for (std::size_t c = 1; c < poczatek.size(); ++c) poczatek[c] += poczatek[c - 1];
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t cel = poczatek[cyfra(klucze_[k])]++;
+        kluczeBufor_[cel] = klucze_[k];
+        kolejnoscBufor_[cel] = kolejnosc_[k];
+      }
+      klucze_.swap(kluczeBufor_);
+      kolejnosc_.swap(kolejnoscBufor_);
+    }
   }
-  std::size_t Slot(const Komorki& c) const {
-    // Teschner's primes, on 64 bits.
-    constexpr std::uint64_t kPierwsze[3] = {73856093u, 19349663u, 83492791u};
-    std::uint64_t h = 0;
-    for (int d = 0; d < D; ++d) h ^= std::uint64_t(c(d)) * kPierwsze[d];
-    return std::size_t(h & maska_);
+  /// The grid's order: lexicographic, the last axis major.
+  static bool Przed(const Komorki& a, const Komorki& b) {
+    for (int d = D - 1; d >= 0; --d)
+      if (a(d) != b(d)) return a(d) < b(d);
+    return false;
   }
-  /// One pair in one pass; returns how many of its points were newly marked.
-  std::size_t Para(TPara& para, const TZderzeniaPunktow<T>& u, T dt, const TWiersz<T>& w,
-                   TMacierz<T, D>& r, TMacierz<T, D>& v, std::vector<unsigned char>& kontakt,
-                   TZapisPary* zapis) {
+  /// One pair in one pass (`nowa`: its first); returns how many of its points were newly marked.
+  std::size_t Para(const TPara& para, TStanPary& stan, bool nowa, const TZderzeniaPunktow<T>& u,
+                   T dt, std::vector<unsigned char>& kontakt, TZapisPary* zapis) {
+    TMacierz<T, D>& r = r_;
+    TMacierz<T, D>& v = v_;
+    const TWiersz<T>& w = w_;
     const std::uint32_t i = para.i, j = para.j;
     const TWektor<T, D> d = r.col(i) - r.col(j);
-    const T kwadrat = d.squaredNorm();
-    if (!para.czynna && !(kwadrat < para.suma * para.suma)) return 0;
-    const T odleglosc = std::sqrt(kwadrat), szczelina = odleglosc - para.suma;
+    const T odleglosc = d.norm(), szczelina = odleglosc - para.suma;
     const bool nachodza = szczelina < T(0);
     const TWektor<T, D> n = Normalna(d, odleglosc);
     const TWektor<T, D> vWzgledna = v.col(i) - v.col(j);
-    if (!para.czynna) {
-      para.czynna = true;
-      para.odbicie = Odbicie(u, n, vWzgledna);
-    }
+    if (nowa) stan.odbicie = Odbicie(u, n, vWzgledna);
     const T nachodzenie = nachodza ? -szczelina : T(0);
-    const TWektor<T, D> skok = n * (nachodzenie * para.odwrotnaW);
+    const TWektor<T, D> skok = n * (nachodzenie * stan.odwrotnaW);
     const TWektor<T, D> skokI = skok * w(i), skokJ = skok * w(j);
     r.col(i) += skokI;
     r.col(j) -= skokJ;
     // The normal impulse to the target velocity: the bounce for a pair that has touched in this
     // step, a closing speed of the gap over the step for a warm-started one still apart.
-    para.dotknela = para.dotknela || nachodza;
-    const T cel = para.dotknela ? para.odbicie : -szczelina / dt;
+    stan.dotknela = stan.dotknela || nachodza;
+    const T cel = stan.dotknela ? stan.odbicie : -szczelina / dt;
     const T vn = vWzgledna.dot(n);
-    const T normalny = (std::max)(T(0), para.normalny + (cel - vn) * para.odwrotnaW);
-    const T przyrost = normalny - para.normalny;
-    para.normalny = normalny;
+    const T normalny = (std::max)(T(0), stan.normalny + (cel - vn) * stan.odwrotnaW);
+    const T przyrost = normalny - stan.normalny;
+    stan.normalny = normalny;
     // The sliding, stopped within the cone.
     const TWektor<T, D> vStyczna = vWzgledna - vn * n;
     const TWektor<T, D> styczny =
-        Styczna(TWektor<T, D>(para.styczny - vStyczna * para.odwrotnaW), n, u.tarcie * normalny);
-    const TWektor<T, D> impuls = przyrost * n + (styczny - para.styczny);  // on i [N s]
-    para.styczny = styczny;
+        Styczna(TWektor<T, D>(stan.styczny - vStyczna * stan.odwrotnaW), n, u.tarcie * normalny);
+    const TWektor<T, D> impuls = przyrost * n + (styczny - stan.styczny);  // on i [N s]
+    stan.styczny = styczny;
     v.col(i) += w(i) * impuls;
     v.col(j) -= w(j) * impuls;
     if (!nachodza && impuls == TWektor<T, D>::Zero()) return 0;
-    para.zmienil = true;
-    Rusz(i);
-    Rusz(j);
+    stan.zmienil = true;
     Zapisz(zapis, n, nachodzenie, impuls, skokI, skokJ, w(i), w(j));
-    const std::size_t nowe = std::size_t(!kontakt[i]) + std::size_t(!kontakt[j]);
-    kontakt[i] = kontakt[j] = 1;
-    return nowe;
+    return Oznacz(i, kontakt) + Oznacz(j, kontakt);
   }
   static T Odbicie(const TZderzeniaPunktow<T>& u, const TWektor<T, D>& n,
                    const TWektor<T, D>& vWzgledna) {
@@ -362,30 +480,26 @@ class TSiatkaZderzen {
     const T kwadrat = t.squaredNorm();
     return kwadrat > granica * granica ? TWektor<T, D>(t * (granica / std::sqrt(kwadrat))) : t;
   }
-  /// pamiec_'s pairs hashed by (i, j) into indeksPamieci_, a table of a power of two >= 2 |pamiec_|
-  /// slots (kPusty: empty), probed linearly.
-  void IndeksujPamiec() {
-    std::size_t sloty = 1;
-    while (sloty < 2 * pamiec_.size()) sloty *= 2;
-    indeksPamieci_.assign(sloty, kPusty);
-    for (std::size_t k = 0; k < pamiec_.size(); ++k) {
-      std::size_t s = KluczPary(pamiec_[k].i, pamiec_[k].j) & (sloty - 1);
-      while (indeksPamieci_[s] != kPusty) s = (s + 1) & (sloty - 1);
-      indeksPamieci_[s] = std::uint32_t(k);
-    }
+  /// pamiec_'s pairs grouped by their lower point (a counting sort, stable) into pamiecPunktow_,
+  /// point i's from pierwszaPamieci_[i]: a pair is looked up among its point's few, and a pair
+  /// with no memory costs one read of that range. Pairs of points the set no longer has are
+  /// dropped.
+  void IndeksujPamiec(std::size_t punkty) {
+    pierwszaPamieci_.assign(punkty + 1, 0);
+    for (const TImpulsPary<T, D>& z : pamiec_)
+      if (z.i < z.j && z.j < punkty) ++pierwszaPamieci_[z.i + 1];
+    for (std::size_t i = 1; i <= punkty; ++i) pierwszaPamieci_[i] += pierwszaPamieci_[i - 1];
+    pamiecPunktow_.resize(pierwszaPamieci_[punkty]);
+    for (const TImpulsPary<T, D>& z : pamiec_)
+      if (z.i < z.j && z.j < punkty) pamiecPunktow_[pierwszaPamieci_[z.i]++] = z;
+    // Each start was moved to the next point's: shift them back.
+    for (std::size_t i = punkty; i > 0; --i) pierwszaPamieci_[i] = pierwszaPamieci_[i - 1];
+    pierwszaPamieci_[0] = 0;
   }
   const TImpulsPary<T, D>* Zapamietany(std::uint32_t i, std::uint32_t j) const {
-    if (pamiec_.empty()) return nullptr;
-    const std::size_t maska = indeksPamieci_.size() - 1;
-    for (std::size_t s = KluczPary(i, j) & maska; indeksPamieci_[s] != kPusty;
-         s = (s + 1) & maska) {
-      const TImpulsPary<T, D>& z = pamiec_[indeksPamieci_[s]];
-      if (z.i == i && z.j == j) return &z;
-    }
+    for (std::uint32_t k = pierwszaPamieci_[i]; k < pierwszaPamieci_[i + 1]; ++k)
+      if (pamiecPunktow_[k].j == j) return &pamiecPunktow_[k];
     return nullptr;
-  }
-  static std::size_t KluczPary(std::uint32_t i, std::uint32_t j) {
-    return std::size_t((std::uint64_t(i) * 73856093u) ^ (std::uint64_t(j) * 19349663u));
   }
   /// Empties Ruszone().
   void Wyczysc(std::size_t punkty) {
@@ -393,31 +507,52 @@ class TSiatkaZderzen {
     ruszone_.clear();
     ruszony_.resize(punkty, 0);
   }
-  void Rusz(std::uint32_t i) {
-    if (ruszony_[i]) return;
-    ruszony_[i] = 1;
-    ruszone_.push_back(i);
+  /// Copy k was changed in this pass: lists it in Ruszone() and marks its point's kontakt;
+  /// returns 1 when that was newly marked.
+  std::size_t Oznacz(std::uint32_t k, std::vector<unsigned char>& kontakt) {
+    if (!ruszony_[k]) {
+      ruszony_[k] = 1;
+      ruszone_.push_back(k);
+    }
+    unsigned char& oznaczony = kontakt[sPunkty_[k]];
+    const std::size_t nowy = !oznaczony;
+    oznaczony = 1;
+    return nowy;
+  }
+  template <typename M>
+  static void Rosnij(M& m, std::size_t n) {
+    if (std::size_t(m.cols()) < n) m.resize(m.rows(), Eigen::Index(n));
   }
 
   static constexpr std::size_t kZadnego = TKontakt<T, D>::kZadnego;
   static constexpr std::uint32_t kPusty = (std::numeric_limits<std::uint32_t>::max)();
   T bok_ = T(1), zapas_ = T(0);
-  std::uint64_t maska_ = 0;
-  std::vector<std::uint32_t> punkty_;  ///< The points with a radius.
-  std::vector<std::size_t> slot_;      ///< Of each listed point.
-  std::vector<Komorki> komorka_;       ///< Of each listed point.
-  std::vector<std::uint32_t>
-      poczatek_;  ///< The listed points of slot s: kolejnosc_[poczatek_[s] ..
-  std::vector<std::uint32_t> kolejnosc_;       ///< .. poczatek_[s + 1]), as indices into punkty_.
+  std::vector<std::uint32_t> punkty_;                      ///< The points with a radius.
+  std::vector<Komorki> komorka_;                           ///< Of each listed point.
+  std::vector<std::uint32_t> kolejnosc_, kolejnoscBufor_;  ///< Sorted, as indices into punkty_.
+  std::vector<std::uint64_t> klucze_, kluczeBufor_;        ///< The packed cells being sorted.
+  // The listed points in the grid's order: cell, index, radius, position.
+  std::vector<Komorki> sKomorki_;
+  std::vector<std::uint32_t> sPunkty_;
+  std::vector<T> sPromienie_;
+  // The points' copies the passes work on, in the grid's order (grown, never shrunk: columns
+  // past sPunkty_.size() are unused): positions, velocities, inverse masses.
+  TMacierz<T, D> r_;
+  TMacierz<T, D> v_;
+  TWiersz<T> w_;
   std::vector<TPara> pary_;                    ///< The step's pairs, in the broadphase's order.
-  std::vector<TZapisPary> zapisPar_;           ///< Of each pair, when contacts are recorded.
-  std::vector<std::uint32_t> ruszone_;         ///< The points the last pass moved.
-  std::vector<unsigned char> ruszony_;         ///< Of each point: listed in ruszone_.
+  std::vector<TStanPary> stany_;               ///< The pairs taking part: the warm-started first.
+  std::size_t cieplych_ = 0;                   ///< Of stany_, warm-started.
+  bool zapisuj_ = false;                       ///< Contacts are recorded this step.
+  std::vector<TZapisPary> zapisPar_;           ///< Of each of stany_, when contacts are recorded.
+  std::vector<std::uint32_t> ruszone_;         ///< The copies the last pass changed.
+  std::vector<unsigned char> ruszony_;         ///< Of each copy: listed in ruszone_.
   std::vector<TImpulsPary<T, D>> pamiec_;      ///< The last committed step's pairs' impulses.
   std::vector<TImpulsPary<T, D>> nowaPamiec_;  ///< The prepared step's, for Zatwierdz.
-  std::vector<std::uint32_t> indeksPamieci_;   ///< pamiec_ hashed by pair.
-  std::vector<std::uint64_t> bliskie_;         ///< Of each point: the colliders near it.
-  TMacierz<T, D> polozenia_;                   ///< The positions bliskie_ was taken at.
+  std::vector<TImpulsPary<T, D>> pamiecPunktow_;  ///< pamiec_ grouped by lower point.
+  std::vector<std::uint32_t> pierwszaPamieci_;    ///< Of each point: its first in pamiecPunktow_.
+  std::vector<std::uint64_t> bliskie_;            ///< Of each point: the colliders near it.
+  TMacierz<T, D> polozenia_;                      ///< The positions bliskie_ was taken at.
 };
 
 }  // namespace pointmass::detail
