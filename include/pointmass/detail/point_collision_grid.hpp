@@ -80,7 +80,6 @@ class TSiatkaZderzen {
       TPara para;
       para.i = std::uint32_t(i < j ? a : b);
       para.j = std::uint32_t(i < j ? b : a);
-      para.suma = suma;
       if (const TImpulsPary<T, D>* z = Zapamietany((std::min)(i, j), (std::max)(i, j))) {
         para.stan = std::uint32_t(stany_.size());
         TStanPary stan;
@@ -196,7 +195,8 @@ class TSiatkaZderzen {
       const bool nowa = para.stan == kPusty;
       if (nowa) {
         // A pair takes part from the pass its spheres first overlap in.
-        if (!((r.col(para.i) - r.col(para.j)).squaredNorm() < para.suma * para.suma)) continue;
+        const T suma = Suma(para);
+        if (!((r.col(para.i) - r.col(para.j)).squaredNorm() < suma * suma)) continue;
         para.stan = std::uint32_t(stany_.size());
         TStanPary stan;
         stan.para = std::uint32_t(p);
@@ -294,9 +294,11 @@ class TSiatkaZderzen {
   /// and its state once it takes part in the step.
   struct TPara {
     std::uint32_t i = 0, j = 0;
-    T suma = T(0);                ///< r_i + r_j [m].
     std::uint32_t stan = kPusty;  ///< Into stany_; kPusty while it takes no part.
   };
+  /// r_i + r_j [m]: read from the copies' radii (at hand in the grid's order) rather than kept,
+  /// so that a listed pair is 12 bytes.
+  T Suma(const TPara& para) const { return sPromienie_[para.i] + sPromienie_[para.j]; }
   /// A pair taking part in the step's passes (warm-started or touched): apart from the listed
   /// pairs, which most passes only check, so that those stay small.
   struct TStanPary {
@@ -388,7 +390,8 @@ class TSiatkaZderzen {
     for (std::size_t a = 0; a < n; ++a) {
       std::uint64_t klucz = 0;
       for (int d = 0; d < D; ++d)
-        klucz |= std::uint64_t(komorka_[a](d) - najmniejsza(d) + 1) << przesuniecie[std::size_t(d)];
+        klucz |= (std::uint64_t(komorka_[a](d) - najmniejsza(d)) + 1)
+                 << przesuniecie[std::size_t(d)];
       klucze_[a] = klucz;
     }
     constexpr int kCyfra = 11;
@@ -424,7 +427,7 @@ class TSiatkaZderzen {
     const TWiersz<T>& w = w_;
     const std::uint32_t i = para.i, j = para.j;
     const TWektor<T, D> d = r.col(i) - r.col(j);
-    const T odleglosc = d.norm(), szczelina = odleglosc - para.suma;
+    const T odleglosc = d.norm(), szczelina = odleglosc - Suma(para);
     const bool nachodza = szczelina < T(0);
     const TWektor<T, D> n = Normalna(d, odleglosc);
     const TWektor<T, D> vWzgledna = v.col(i) - v.col(j);
@@ -519,9 +522,12 @@ class TSiatkaZderzen {
     oznaczony = 1;
     return nowy;
   }
+  /// At least n columns, grown geometrically (a set that gains a point a step reallocates
+  /// O(log N) times).
   template <typename M>
   static void Rosnij(M& m, std::size_t n) {
-    if (std::size_t(m.cols()) < n) m.resize(m.rows(), Eigen::Index(n));
+    if (std::size_t(m.cols()) < n)
+      m.resize(m.rows(), Eigen::Index((std::max)(n, 2 * std::size_t(m.cols()))));
   }
 
   static constexpr std::size_t kZadnego = TKontakt<T, D>::kZadnego;
