@@ -261,17 +261,54 @@ TEST(ImplicitEulerSolve, TheLaidOutProductsMatchTheirPlainTwinOnEveryNumbering) 
     }
     Set<double> plain = fast;
     plain.UstawPrzemiatanieReferencyjne(true);
-    for (Set<double>* set : {&fast, &plain}) {
+    std::size_t iterations[2] = {0, 0};
+    for (int twin = 0; twin < 2; ++twin) {
+      Set<double>* set = twin == 0 ? &fast : &plain;
       set->UstawNiejawnyEuler(settings);
-      set->Krok(kKlatka, Algorytm::NiejawnyEuler);
-      EXPECT_GT(set->LiczbaKontaktow(), 0u);
-      for (int s = 0; s < 2; ++s) set->Krok(kKlatka, Algorytm::NiejawnyEuler);
+      for (int s = 0; s < 3; ++s) {
+        set->Krok(kKlatka, Algorytm::NiejawnyEuler);
+        if (s == 0) {
+          EXPECT_GT(set->LiczbaKontaktow(), 0u);
+        }
+        iterations[twin] += set->Status().iteracjeNiejawne;
+      }
       EXPECT_EQ(set->Status().krokNiezbiezny, 0u);
     }
+    // The same preconditioner (each point's block of the matrix, summed from the layout's
+    // packets or a spring at a time) takes conjugate gradients the same way, to rounding.
+    EXPECT_LE(std::max(iterations[0], iterations[1]) - std::min(iterations[0], iterations[1]), 2u);
     const double scale = plain.Predkosci().cwiseAbs().maxCoeff();
     EXPECT_LT((fast.Predkosci() - plain.Predkosci()).cwiseAbs().maxCoeff(), 1e-9 * scale);
     EXPECT_LT((fast.Polozenia() - plain.Polozenia()).cwiseAbs().maxCoeff(), 1e-9 * scale);
   }
+}
+
+TEST(ImplicitEulerSolve, AStartAlongTheAnswerIsScaledOntoItBeforeTheFirstIteration) {
+  // The start's free part s is scaled by s^T b / s^T A s, the least A-norm error along it: a
+  // start of three times the answer becomes the answer, and conjugate gradients need no
+  // iteration (from the start as it was, they would need up to one an unknown).
+  constexpr int kPunkty = 4, kNiewiadome = 3 * kPunkty;
+  const Eigen::MatrixXd m = Eigen::MatrixXd::Random(kNiewiadome, kNiewiadome);
+  const Eigen::MatrixXd a =
+      m * m.transpose() + kNiewiadome * Eigen::MatrixXd::Identity(kNiewiadome, kNiewiadome);
+  using Macierz = pointmass::TMacierz<double, 3>;
+  const auto razy = [&](const Macierz& x, Macierz& y) {
+    y = Macierz::Zero(3, kPunkty);
+    for (int i = 0; i < kNiewiadome; ++i)
+      for (int j = 0; j < kNiewiadome; ++j) y(i % 3, i / 3) += a(i, j) * x(j % 3, j / 3);
+  };
+  const Macierz answer = Macierz::Random(3, kPunkty);
+  Macierz b;
+  razy(answer, b);
+  Macierz x = 3 * answer;
+  pointmass::detail::TPraceGradientow<double, 3> work;
+  double delta0 = 0;
+  const pointmass::TRaportNiejawny report = pointmass::detail::GradientySprzezone<double, 3>(
+      [](Macierz&) {}, razy, [](const Macierz& r, Macierz& z) { z = r; }, b, 1e-10, 100, x, work,
+      delta0);
+  EXPECT_EQ(report.iteracje, 0u);
+  EXPECT_TRUE(report.zbiezny);
+  EXPECT_LT((x - answer).norm(), 1e-12 * answer.norm());
 }
 
 /// A cloth of n x n points hanging from two corners under gravity, its springs k.

@@ -12,10 +12,11 @@
 ///
 /// The matrix is symmetric positive definite; conjugate gradients solve it matrix-free
 /// (detail/implicit_solver.hpp) with a block-Jacobi preconditioner (each point's D x D block of
-/// the matrix), warm-started from the last step's dv. Pinned and path points are constraints of
-/// the solve: their dv is their path's, and the search never moves them (Baraff and Witkin's
-/// filtered conjugate gradients). A user force has no Jacobian: it enters F explicitly, so a
-/// stiff user force still limits dt. Planes act after the step, as for the other algorithms.
+/// the matrix), warm-started from the last step's dv scaled to the least A-norm error along it.
+/// Pinned and path points are constraints of the solve: their dv is their path's, and the search
+/// never moves them (Baraff and Witkin's filtered conjugate gradients). A user force has no
+/// Jacobian: it enters F explicitly, so a stiff user force still limits dt. Planes act after the
+/// step, as for the other algorithms.
 ///
 /// Accuracy: stable at any dt on the linearised system, first order; an undamped mode of
 /// frequency w loses the fraction (w dt)^2 / (1 + (w dt)^2) of its energy each step, so the stiff
@@ -48,8 +49,9 @@ struct TUstawieniaNiejawnegoEulera {
   /// The preconditioner: from this many points on, an aggregation multigrid V-cycle
   /// (detail/implicit_multigrid.hpp), below it block Jacobi. Jacobi's iterations grow with a
   /// body's size in springs, the V-cycle's hardly, at three products an iteration to Jacobi's
-  /// one: on a 10^4-point cloth at k = 10^4 N/m and dt = 1/60 s, 84 iterations against 790 and
-  /// half the time; on the 1,000-point cube, 26 against 58 but 1.3x the time (docs/benchmarks.md).
+  /// one: on a 10^4-point cloth at k = 10^4 N/m and dt = 1/60 s, 82 iterations against 923 and a
+  /// fifth of the time; on the 1,000-point cube, 6.4 against 14 but 1.3x the time
+  /// (docs/benchmarks.md).
   /// 0: always; SIZE_MAX: never.
   std::size_t wielosiatkaOd = 4096;
 

@@ -117,6 +117,20 @@ class TBlokiPasmowe {
     Zbierz<true>(numeracja_->nowy.data(), yN_, y, 0, n);
   }
 
+  /// bloki.col(i) += the sum of point i's springs' blocks a I + w w^T (the user's indices; its
+  /// coefficient (r, c) in row r D + c): block Jacobi's diagonal blocks, the bands packet by
+  /// packet (a lane without a spring adds its zero block).
+  template <typename Bloki>
+  void DodajPrzekatne(Bloki& bloki) const {
+    if (!numeracja_) {
+      DodajPrzekatneW(bloki);
+      return;
+    }
+    blokiN_.setZero(D * D, bloki.cols());
+    DodajPrzekatneW(blokiN_);
+    Zbierz<true>(numeracja_->nowy.data(), blokiN_, bloki, 0, std::size_t(bloki.cols()));
+  }
+
   /// f(a, b, w, w_a) for every spring's block w_a I + w w^T between points a and b (the user's
   /// indices).
   template <typename F>
@@ -184,6 +198,40 @@ class TBlokiPasmowe {
         const TWektor<T, D> f = w(D) * dx + os.dot(dx) * os;
         y.col(i) += f;
         y.col(j) -= f;
+      }
+  }
+
+  /// DodajPrzekatne in the layout's numbering.
+  template <typename Bloki>
+  void DodajPrzekatneW(Bloki& bloki) const {
+    constexpr std::size_t kWiersze = std::size_t(D) * std::size_t(D);
+    if (bloki.cols() == 0) return;
+    T* wiersze[kWiersze];
+    for (std::size_t r = 0; r < kWiersze; ++r) wiersze[r] = &bloki(Eigen::Index(r), 0);
+    DlaPakietow(
+        [&](const TPasmo&, std::size_t a, std::size_t b, std::uint64_t, std::size_t pakiet) {
+          const T* w = pasma_.data() + Poczatek(pakiet);
+          const StalaMapa izotropowy(w + std::size_t(D) * std::size_t(kTory));
+          for (std::size_t r = 0; r < std::size_t(D); ++r)
+            for (std::size_t c = 0; c < std::size_t(D); ++c) {
+              Pakiet wspolczynnik =
+                  StalaMapa(w + r * std::size_t(kTory)) * StalaMapa(w + c * std::size_t(kTory));
+              if (r == c) wspolczynnik += izotropowy;
+              Mapa(wiersze[r * std::size_t(D) + c] + a) += wspolczynnik;
+              Mapa(wiersze[r * std::size_t(D) + c] + b) += wspolczynnik;
+            }
+        });
+    const std::uint32_t* pierwsza = uklad_->Pierwsza();
+    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
+        const auto w = lista_.col(Eigen::Index(s));
+        const std::size_t b = uklad_->DrugiKoniec()[s];
+        for (std::size_t r = 0; r < std::size_t(D); ++r)
+          for (std::size_t c = 0; c < std::size_t(D); ++c) {
+            const T wspolczynnik = w(Eigen::Index(r)) * w(Eigen::Index(c)) + (r == c ? w(D) : T(0));
+            wiersze[r * std::size_t(D) + c][a] += wspolczynnik;
+            wiersze[r * std::size_t(D) + c][b] += wspolczynnik;
+          }
       }
   }
 
@@ -285,7 +333,8 @@ class TBlokiPasmowe {
 
   const TPasmaSprezyn<T>* uklad_ = nullptr;
   const TNumeracja* numeracja_ = nullptr;
-  mutable TMacierz<T, D> xN_, yN_;                ///< x (or r) and y in numeracja_; sized once.
+  mutable TMacierz<T, D> xN_, yN_;  ///< x (or r) and y in numeracja_; sized once.
+  mutable Eigen::Array<T, D * D, Eigen::Dynamic, Eigen::RowMajor> blokiN_;  ///< Likewise, blocks.
   std::vector<T> pasma_;                          ///< Per packet of a band: w (D rows of kTory), a.
   Eigen::Array<T, D + 1, Eigen::Dynamic> lista_;  ///< Per listed spring: w, a.
 };

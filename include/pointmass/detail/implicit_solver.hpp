@@ -34,20 +34,24 @@
 namespace pointmass::detail {
 
 /// x . y summed in double in one fixed order, the same bits from every instruction set and thread
-/// count: coefficient k in storage order onto partial sum k mod 8 (lane by lane, so that SIMD
-/// adds them with no reassociation), then the eight pairwise.
+/// count: coefficient k in storage order onto partial sum k mod 32 (lane by lane, so that SIMD
+/// adds them with no reassociation; four chains of eight, as one chain waits on its adds), the
+/// four chains lane by lane, then their eight lanes pairwise.
 template <typename T, int D>
 double Skalarny(const TMacierz<T, D>& x, const TMacierz<T, D>& y) {
   using Osiem = Eigen::Array<double, 8, 1>;
   using Mapa = Eigen::Map<const Eigen::Array<T, 8, 1>>;
   const T* a = x.data();
   const T* b = y.data();
-  Osiem s = Osiem::Zero();
+  Osiem s[4] = {Osiem::Zero(), Osiem::Zero(), Osiem::Zero(), Osiem::Zero()};
   Eigen::Index k = 0;
-  for (; k + 8 <= x.size(); k += 8)
-    s += Mapa(a + k).template cast<double>() * Mapa(b + k).template cast<double>();
-  for (int j = 0; k < x.size(); ++k, ++j) s(j) += double(a[k]) * double(b[k]);
-  return ((s(0) + s(1)) + (s(2) + s(3))) + ((s(4) + s(5)) + (s(6) + s(7)));
+  for (; k + 32 <= x.size(); k += 32)
+    for (Eigen::Index c = 0; c < 4; ++c)
+      s[c] +=
+          Mapa(a + k + 8 * c).template cast<double>() * Mapa(b + k + 8 * c).template cast<double>();
+  for (int j = 0; k < x.size(); ++k, ++j) s[j / 8](j % 8) += double(a[k]) * double(b[k]);
+  const Osiem t = (s[0] + s[1]) + (s[2] + s[3]);
+  return ((t(0) + t(1)) + (t(2) + t(3))) + ((t(4) + t(5)) + (t(6) + t(7)));
 }
 
 /// The sum of a row's coefficients, in double and in order (as Skalarny).
@@ -69,7 +73,8 @@ struct TPraceGradientow {
 /// the constrained directions) to m in place; uklad(x, y) sets y = A x; warunek(r, z) sets
 /// z = S P^-1 S r, which keeps the search off the constrained directions. x holds the start, its
 /// constrained components at their fixed values, which stay; b is the free components' right-hand
-/// side, S (b_full - A (I - S) x), so that S b = b. Stops when r^T z <= tolerancja^2 delta0,
+/// side, S (b_full - A (I - S) x), so that S b = b. The start's free part is first scaled to the
+/// least A-norm error along it. Stops when r^T z <= tolerancja^2 delta0,
 /// delta0 = b^T P^-1 b (returned) or `odniesienie` if larger (a Newton correction's is its step's
 /// first), after iteracjeNajwyzej iterations, or when p^T A p is not positive (a non-finite
 /// state).
@@ -101,6 +106,18 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
   w.p = x;
   filtruj(w.p);
   uklad(w.p, w.q);
+  // The start's free part s scaled to the least A-norm error along it, s^T b / s^T A s (a warm
+  // start from the last step's dv: a spinning 1,000-point cube of k = 10^5 N/m at dt = 1/60 s
+  // took 58 iterations from it, 14 from it scaled by about 0.95). No product more: A s is the
+  // start's residual's.
+  const double krzywiznaStartu = Skalarny(w.p, w.q);
+  if (krzywiznaStartu > 0) {
+    const T skala = T(Skalarny(w.p, b) / krzywiznaStartu);
+    if (Skonczona(skala)) {
+      x += (skala - T(1)) * w.p;
+      w.q *= skala;
+    }
+  }
   w.r = b - w.q;
   warunek(w.r, w.z);
   w.p = w.z;
@@ -159,7 +176,20 @@ class TNiejawnyEuler {
     zderzacz_.resize(std::size_t(n));
     impuls_.setZero(n);
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt);
+    // b = dt F - dt^2 K v; laid out, the springs' K v comes from their blocks of K alone (w_C = 0),
+    // which the solve's blocks then replace.
+    skalowane_ = c.predkosc * (dt * dt);
+    prace_.q.setZero();
+    if (uklad) {
+      PrzygotujSprezyny(sprezyny, uklad, numeracja, c, T(1), T(0));
+      blokiPasm_.Dodaj(skalowane_, prace_.q);
+    }
+    sily.DlaKazdej([&](const auto& s) {
+      if (s.Aktywna() && !(uklad && kSprezyny<decltype(s)>))
+        s.DodajIloczynSztywnosci(c, skalowane_, prace_.q);
+    });
+    bPelne_ = sila * dt - prace_.q;
+    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt * dt, dt);
     // The start: the kinematic points' dv from their paths, a contact's normal part its landing.
     for (Eigen::Index i = 0; i < n; ++i) {
       rodzaj_[std::size_t(i)] = w(i) > T(0) ? kWolny : kKinematyczny;
@@ -189,13 +219,6 @@ class TNiejawnyEuler {
       }
     }
     ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
-    // b = dt F - dt^2 K v.
-    skalowane_ = c.predkosc * (dt * dt);
-    prace_.q.setZero();
-    sily.DlaKazdej([&](const auto& s) {
-      if (s.Aktywna()) s.DodajIloczynSztywnosci(c, skalowane_, prace_.q);
-    });
-    bPelne_ = sila * dt - prace_.q;
     const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
     TRaportNiejawny raport;
     for (int rozwiazanie = 0; rozwiazanie < kRozwiazan; ++rozwiazanie) {
@@ -232,7 +255,7 @@ class TNiejawnyEuler {
                          const TNumeracja* numeracja, const TChwila<T, D>& c, const Macierz& sila,
                          T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt);
+    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt * dt, dt);
     ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
     bPelne_ = sila * dt - (dv_.array().rowwise() * c.masa).matrix();
     b_ = bPelne_;
@@ -336,15 +359,14 @@ class TNiejawnyEuler {
   template <typename S>
   static constexpr bool kSprezyny = std::is_same_v<std::decay_t<S>, TSprezyny<T, D>>;
 
-  /// The springs' blocks of dt^2 K + dt C at instant c: from the layout, or a spring at a time.
+  /// The springs' blocks of w_K K + w_C C at instant c: from the layout, or a spring at a time.
   void PrzygotujSprezyny(const TSprezyny<T, D>& sprezyny, const TPasmaSprezyn<T>* uklad,
-                         const TNumeracja* numeracja, const TChwila<T, D>& c, T dt) {
+                         const TNumeracja* numeracja, const TChwila<T, D>& c, T wK, T wC) {
     pasmowe_ = uklad != nullptr;
     if (pasmowe_) {
-      blokiPasm_.Przygotuj(*uklad, numeracja, sprezyny.Materialy().data(), c.polozenie, dt * dt,
-                           dt);
+      blokiPasm_.Przygotuj(*uklad, numeracja, sprezyny.Materialy().data(), c.polozenie, wK, wC);
     } else {
-      sprezyny.Bloki(c, dt * dt, dt, osie_, izotropowe_, osiowe_);
+      sprezyny.Bloki(c, wK, wC, osie_, izotropowe_, osiowe_);
     }
   }
   /// f(a, b, w, w_a) for every spring's block w_a I + w w^T.
@@ -389,14 +411,18 @@ class TNiejawnyEuler {
     });
     przekatna_ = masa + dt * sumaC_ + (dt * dt) * sumaK_;
     odwrotne_.setZero(D * D, n);
-    DlaBlokowSprezyn(sprezyny,
-                     [&](std::size_t a, std::size_t b, const TWektor<T, D>& os, T izotropowy) {
-                       Eigen::Matrix<T, D, D> blok = os * os.transpose();
-                       blok.diagonal().array() += izotropowy;
-                       const Eigen::Map<const Eigen::Array<T, D * D, 1>> wspolczynniki(blok.data());
-                       odwrotne_.col(Eigen::Index(a)) += wspolczynniki;
-                       odwrotne_.col(Eigen::Index(b)) += wspolczynniki;
-                     });
+    if (pasmowe_) {
+      blokiPasm_.DodajPrzekatne(odwrotne_);
+    } else {
+      for (std::size_t k = 0; k < sprezyny.Liczba(); ++k) {
+        const Eigen::Index j = Eigen::Index(k);
+        Eigen::Matrix<T, D, D> blok = osiowe_(j) * osie_.col(j) * osie_.col(j).transpose();
+        blok.diagonal().array() += izotropowe_(j);
+        const Eigen::Map<const Eigen::Array<T, D * D, 1>> wspolczynniki(blok.data());
+        odwrotne_.col(Eigen::Index(sprezyny.Lista()[k].a)) += wspolczynniki;
+        odwrotne_.col(Eigen::Index(sprezyny.Lista()[k].b)) += wspolczynniki;
+      }
+    }
     for (Eigen::Index i = 0; i < n; ++i) {
       if (rodzaj_[std::size_t(i)] == kKinematyczny) {
         odwrotne_.col(i).setZero();
@@ -448,10 +474,17 @@ class TNiejawnyEuler {
   /// z = S P^-1 S r: every point's block at once, coefficient row by coefficient row (a
   /// kinematic point's is zero), then a contact's with its normal part taken out before and after.
   void Warunek(const Macierz& r, Macierz& z) const {
+    // One pass a row (D passes of a product and a sum each took 12 % of a 10^4-point cloth's
+    // step).
     for (int w = 0; w < D; ++w) {
-      auto wiersz = z.row(w).array();
-      wiersz = odwrotne_.row(w) * r.row(0).array();
-      for (int k = 1; k < D; ++k) wiersz += odwrotne_.row(k * D + w) * r.row(k).array();
+      if constexpr (D == 3) {
+        z.row(w).array() = odwrotne_.row(w) * r.row(0).array() +
+                           odwrotne_.row(D + w) * r.row(1).array() +
+                           odwrotne_.row(2 * D + w) * r.row(2).array();
+      } else {
+        z.row(w).array() =
+            odwrotne_.row(w) * r.row(0).array() + odwrotne_.row(D + w) * r.row(1).array();
+      }
     }
     for (const Eigen::Index i : kontakty_) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
