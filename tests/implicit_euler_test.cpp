@@ -285,8 +285,9 @@ TEST(ImplicitEulerSolve, TheLaidOutProductsMatchTheirPlainTwinOnEveryNumbering) 
 
 TEST(ImplicitEulerSolve, AStartAlongTheAnswerIsScaledOntoItBeforeTheFirstIteration) {
   // The start's free part s is scaled by s^T b / s^T A s, the least A-norm error along it: a
-  // start of three times the answer becomes the answer, and conjugate gradients need no
-  // iteration (from the start as it was, they would need up to one an unknown).
+  // start of a multiple of the answer becomes the answer, and conjugate gradients need no
+  // iteration (from the start as it was, they would need up to one an unknown): 10^150 times
+  // the answer too, whose scale, 10^-150, is lost in 1 + scale.
   constexpr int kPunkty = 4, kNiewiadome = 3 * kPunkty;
   const Eigen::MatrixXd m = Eigen::MatrixXd::Random(kNiewiadome, kNiewiadome);
   const Eigen::MatrixXd a =
@@ -300,15 +301,18 @@ TEST(ImplicitEulerSolve, AStartAlongTheAnswerIsScaledOntoItBeforeTheFirstIterati
   const Macierz answer = Macierz::Random(3, kPunkty);
   Macierz b;
   razy(answer, b);
-  Macierz x = 3 * answer;
-  pointmass::detail::TPraceGradientow<double, 3> work;
-  double delta0 = 0;
-  const pointmass::TRaportNiejawny report = pointmass::detail::GradientySprzezone<double, 3>(
-      [](Macierz&) {}, razy, [](const Macierz& r, Macierz& z) { z = r; }, b, 1e-10, 100, x, work,
-      delta0);
-  EXPECT_EQ(report.iteracje, 0u);
-  EXPECT_TRUE(report.zbiezny);
-  EXPECT_LT((x - answer).norm(), 1e-12 * answer.norm());
+  for (const double multiple : {3.0, 1e150, 1e-150}) {
+    SCOPED_TRACE(multiple);
+    Macierz x = multiple * answer;
+    pointmass::detail::TPraceGradientow<double, 3> work;
+    double delta0 = 0;
+    const pointmass::TRaportNiejawny report = pointmass::detail::GradientySprzezone<double, 3>(
+        [](Macierz&) {}, razy, [](const Macierz& r, Macierz& z) { z = r; }, b, 1e-10, 100, x, work,
+        delta0);
+    EXPECT_EQ(report.iteracje, 0u);
+    EXPECT_TRUE(report.zbiezny);
+    EXPECT_LT((x - answer).norm(), 1e-12 * answer.norm());
+  }
 }
 
 /// A cloth of n x n points hanging from two corners under gravity, its springs k.

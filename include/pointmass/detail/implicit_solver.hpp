@@ -114,7 +114,8 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
   if (krzywiznaStartu > 0) {
     const T skala = T(Skalarny(w.p, b) / krzywiznaStartu);
     if (Skonczona(skala)) {
-      x += (skala - T(1)) * w.p;
+      // x - s first: x + (skala - 1) s lost the scaled start whole when skala - 1 rounded to -1.
+      x = (x - w.p) + skala * w.p;
       w.q *= skala;
     }
   }
