@@ -85,8 +85,11 @@ if(POINTMASS_INSTALL)
                 ${CMAKE_CURRENT_BINARY_DIR}/pointmassConfigVersion.cmake DESTINATION ${config_dir})
 endif()
 
-if(POINTMASS_BUILD_TESTS)
+# The examples and the benchmarks register tests of their own (their smoke runs).
+if(POINTMASS_BUILD_TESTS OR POINTMASS_BUILD_EXAMPLES OR POINTMASS_BUILD_BENCHMARKS)
   enable_testing()
+endif()
+if(POINTMASS_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 # fuzz/: the replay of the committed fuzz inputs is a test; the libFuzzer harness is opt-in.

@@ -5,6 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config
+  ninja-build                      # the CMake presets' generator
   libeigen3-dev                    # vectors and matrices (the library's only dependency)
   libgtest-dev                     # tests
   libbenchmark-dev                 # speed benchmarks

@@ -10,6 +10,12 @@ target_include_directories(pointmass_test_headers INTERFACE ${CMAKE_CURRENT_SOUR
 target_link_libraries(pointmass_test_headers INTERFACE pointmass::pointmass GTest::gtest GTest::gtest_main)
 add_library(pointmass_test_support INTERFACE)
 target_link_libraries(pointmass_test_support INTERFACE pointmass_test_headers pointmass::instances)
+# A test's own code at -O1 in a Release build: it is assertions around calls into the instances,
+# which are compiled at the build's -O3; -O3 on the unit tests took half the test command's
+# compile time. Not for the tests of flags (engine_flags_test, fast_math_test).
+function(pointmass_test_code_at_o1 target)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+endfunction()
 
 add_executable(pointmass_tests
   integrators_test.cpp forces_test.cpp point_mass_test.cpp point_set_test.cpp pins_test.cpp
@@ -18,12 +24,14 @@ add_executable(pointmass_tests
   scenes_test.cpp energy_ledger_test.cpp snapshot_test.cpp implicit_euler_test.cpp)
 set_target_properties(pointmass_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
 target_link_libraries(pointmass_tests PRIVATE pointmass_test_support)
+pointmass_test_code_at_o1(pointmass_tests)
 pointmass_strict_warnings(pointmass_tests)
 gtest_discover_tests(pointmass_tests DISCOVERY_TIMEOUT 120)
 
 # No heap allocation inside a step: its own executable, as it replaces malloc.
 add_executable(allocation_test allocation_test.cpp support/counting_malloc.cpp)
 target_link_libraries(allocation_test PRIVATE pointmass_test_support)
+pointmass_test_code_at_o1(allocation_test)
 pointmass_strict_warnings(allocation_test)
 gtest_discover_tests(allocation_test DISCOVERY_TIMEOUT 60)
 
@@ -66,6 +74,7 @@ gtest_discover_tests(fast_math_test)
 # it and threaded_tests (below) and runs them under ThreadSanitizer.
 add_executable(concurrency_test concurrency_test.cpp)
 target_link_libraries(concurrency_test PRIVATE pointmass_test_support)
+pointmass_test_code_at_o1(concurrency_test)
 target_compile_definitions(concurrency_test PRIVATE POINTMASS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pointmass_strict_warnings(concurrency_test)
 gtest_discover_tests(concurrency_test DISCOVERY_TIMEOUT 60)

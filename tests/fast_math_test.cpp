@@ -1,7 +1,8 @@
 // The checks of non-finite values survive -ffast-math, which many engines build with: under it
 // std::isfinite and Eigen's allFinite() fold to true (the compiler assumes no NaN or infinity),
 // so the library reads finiteness off the bits (detail/finite.hpp). This file is built with
-// -ffast-math (tests/CMakeLists.txt).
+// -ffast-math (tests/CMakeLists.txt), header-only; it steps with the algorithm known at compile
+// time, so that it compiles two algorithms, not all five twice.
 #include <limits>
 
 #include "test_support.hpp"
@@ -18,7 +19,7 @@ TEST(FastMath, NonFiniteInputIsStillRejected) {
   EXPECT_REJECTED(set.DodajPunkt(1.0, Vec<double, 3>(nan, 0, 0)), "polozenie");
   EXPECT_REJECTED(set.DodajPunkt(inf, Vec<double, 3>(0, 0, 0)), "masa");
   set.DodajPunkt(1.0, Vec<double, 3>(0, 0, 0));
-  EXPECT_REJECTED(set.Krok(nan, Algorytm::VelocityVerlet), "krokCzasowy");
+  EXPECT_REJECTED(set.Krok<Algorytm::VelocityVerlet>(nan), "krokCzasowy");
   EXPECT_REJECTED(set.UstawGrawitacje(Vec<double, 3>(0, -inf, 0)), "grawitacja");
   EXPECT_EQ(set.LiczbaPunktow(), 1u);
 }
@@ -32,7 +33,7 @@ TEST(FastMath, DiagnosisStillSeesANonFiniteState) {
         return Vec<float, 2>(std::numeric_limits<float>::quiet_NaN(), 0);
       });
   EXPECT_TRUE(set.Diagnoza().stanSkonczony);
-  set.Krok(0.01f, Algorytm::EulerCromer);
+  set.Krok<Algorytm::EulerCromer>(0.01f);
   EXPECT_FALSE(set.Diagnoza().stanSkonczony);
 }
 

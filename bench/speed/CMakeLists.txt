@@ -20,8 +20,6 @@ target_compile_definitions(pointmass_speed PRIVATE BT_USE_DOUBLE_PRECISION)
 pointmass_benchmark(pointmass_mesh_speed mesh_bench.cpp)
 
 # CI's smoke runs: tiny sizes, every peer (every mesh's sweep) verified, token timings (< 30 s).
-if(POINTMASS_BUILD_TESTS)
-  add_test(NAME speed_smoke COMMAND pointmass_speed --smoke)
-  add_test(NAME mesh_speed_smoke COMMAND pointmass_mesh_speed --smoke)
-  set_tests_properties(speed_smoke mesh_speed_smoke PROPERTIES TIMEOUT 120 LABELS benchmark)
-endif()
+add_test(NAME speed_smoke COMMAND pointmass_speed --smoke)
+add_test(NAME mesh_speed_smoke COMMAND pointmass_mesh_speed --smoke)
+set_tests_properties(speed_smoke mesh_speed_smoke PROPERTIES TIMEOUT 120 LABELS benchmark)

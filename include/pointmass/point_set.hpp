@@ -74,53 +74,26 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// O(1) amortised: the point waits aside until a read of the whole set (Polozenia(), a step,
   /// UlozSprezyny, ...) merges every point waiting, in O(N) once; reading or editing one point,
   /// pinning it and joining it by springs do not merge (detail/set_points.hpp).
-  std::size_t DodajPunkt(T masa, const Wektor& polozenie, const Wektor& predkosc = Wektor::Zero()) {
-    return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkt", TWiersz<T>::Constant(1, masa),
-                        polozenie, predkosc);
-  }
+  std::size_t DodajPunkt(T masa, const Wektor& polozenie, const Wektor& predkosc = Wektor::Zero());
   /// Adds many points: masy [kg] > 0, one column of polozenia [m] and of predkosci [m/s] each.
   /// All or none are added, also when memory runs out; returns the index of the first.
   std::size_t DodajPunkty(const TWiersz<T>& masy, const Macierz& polozenia,
-                          const Macierz& predkosci) {
-    return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkty", masy, polozenia, predkosci);
-  }
+                          const Macierz& predkosci);
 
   /// Joins points a and b with a damped spring whose rest length is their current distance.
-  std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie) {
-    if (!SprawdzKonce("TZbiorPunktowMaterialnych::DodajSprezyne", a, b)) return NiepoprawnyIndeks;
-    return DodajSprezyne(a, b, sztywnosc, tlumienie,
-                         Dlugosc(Wektor(punkty_.Polozenie(b) - punkty_.Polozenie(a))));
-  }
+  std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie);
 
   /// Joins a and b with a damped spring: sztywnosc k [N/m] >= 0, tlumienie c [N s/m] >= 0,
   /// dlugoscSwobodna L [m] >= 0. Returns the spring's index.
   std::size_t DodajSprezyne(std::size_t a, std::size_t b, T sztywnosc, T tlumienie,
-                            T dlugoscSwobodna) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
-    const TMaterialSprezyny<T> material{sztywnosc, tlumienie, dlugoscSwobodna};
-    if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) || !material.Sprawdz(gdzie) ||
-        !detail::WymagajPrzedzialu(gdzie, "LiczbaSprezyn() + 1", double(LiczbaSprezyn() + 1), 0.0,
-                                   double(NajwiecejElementow)))
-      return NiepoprawnyIndeks;
-    przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
-    const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(a, b, material);
-    przemiatanie_.Zmieniono();
-    Zmieniono();
-    return s;
-  }
+                            T dlugoscSwobodna);
 
   // ---- Topology at run time: removal and tearing ---------------------------------------------
 
   /// Removes spring s (a rope cut by a sword). The springs after it keep their order and move
   /// down one index (s + 1 becomes s, ...); points keep theirs. Its force leaves a kept F(t)
   /// (the velocity Verlets'), so the next step still evaluates the forces once. O(springs).
-  void UsunSprezyne(std::size_t s) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunSprezyne";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "s", s, LiczbaSprezyn())) return;
-    if (silaAktualna_) OdejmijSileSprezyny(Sprezyny().Lista()[s], P().polozenie, P().predkosc);
-    sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([s](std::size_t k) { return k == s; });
-    PoZmianieTopologii();
-  }
+  void UsunSprezyne(std::size_t s);
   /// Removes point indeks and every spring on it (UsunPunkty).
   void UsunPunkt(std::size_t indeks) { UsunPunkty({indeks}); }
   /// Removes the points `indeksy` lists (any order; a repeat counts once), every spring on them,
@@ -130,79 +103,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// last step are cleared (they name old indices). A user force (UstawSileUzytkownika) is called
   /// with the new indices from now on. All or nothing, also when memory runs out; O(points +
   /// springs). The energy ledger books what leaves with them as an edit (UwzglednijZmiane).
-  void UsunPunkty(const std::vector<std::size_t>& indeksy) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunPunkty";
-    if (!Wolny(gdzie)) return;
-    for (const std::size_t i : indeksy)
-      if (!detail::WymagajIndeksu(gdzie, "indeks", i, LiczbaPunktow())) return;
-    if (indeksy.empty()) return;
-    const Punkty& stare = P();
-    // nowy[i]: point i's index after, or kUsuniety.
-    std::vector<std::uint32_t> nowy(LiczbaPunktow(), 0), zostaja;
-    for (const std::size_t i : indeksy) nowy[i] = kUsuniety;
-    zostaja.reserve(nowy.size());
-    for (std::size_t i = 0; i < nowy.size(); ++i)
-      if (nowy[i] != kUsuniety) {
-        nowy[i] = std::uint32_t(zostaja.size());
-        zostaja.push_back(std::uint32_t(i));
-      }
-    // Everything aside first, each with the strong guarantee.
-    Punkty p = stare.Wybrane(zostaja);
-    TPrzypiecia<T, D> przypiecia = przypiecia_.Przenumerowane(nowy, zostaja);
-    decltype(zewnetrzna_) zewnetrzna = zewnetrzna_;
-    zewnetrzna.Wybierz(zostaja);
-    const auto wybrane = [&](const auto& wartosci) {
-      std::decay_t<decltype(wartosci)> wynik;
-      for (const std::uint32_t i : zostaja)
-        if (i < wartosci.size()) wynik.push_back(wartosci[i]);
-      return wynik;
-    };
-    std::vector<T> promienie = wybrane(promienie_);
-    std::vector<std::uint32_t> ciala = wybrane(ciala_);
-    // A kept F(t) loses the pull of the removed springs on the points that stay; a user force
-    // sees new indices, so F is evaluated afresh.
-    const bool silaZostaje =
-        silaAktualna_ && !sily_.template Pobierz<TSilaUzytkownika<T, D>>().Aktywna();
-    if (silaZostaje)
-      for (const auto& e : Sprezyny().Lista())
-        if ((nowy[e.a] == kUsuniety) != (nowy[e.b] == kUsuniety)) {
-          const Wektor f = SilaSprezyny(Wektor(stare.polozenie.col(e.b) - stare.polozenie.col(e.a)),
-                                        Wektor(stare.predkosc.col(e.b) - stare.predkosc.col(e.a)),
-                                        Sprezyny().Materialy()[e.material]);
-          if (nowy[e.a] != kUsuniety) p.sila.col(nowy[e.a]) -= f;
-          if (nowy[e.b] != kUsuniety) p.sila.col(nowy[e.b]) += f;
-        }
-    // Nothing below allocates or fails.
-    sily_.template Pobierz<TSprezyny<T, D>>().Przenumeruj(nowy);
-    std::vector<TKotwica<T, D>>& kotwice = sily_.template Pobierz<TKotwice<T, D>>().kotwice;
-    std::size_t zostajeKotwic = 0;
-    for (const TKotwica<T, D>& k : kotwice)
-      if (nowy[k.indeks] != kUsuniety)
-        kotwice[zostajeKotwic++] = {nowy[k.indeks], k.sztywnosc, k.polozenie};
-    kotwice.resize(zostajeKotwic);
-    std::optional<TOpisChwytu<T, D>>& chwyt = sily_.template Pobierz<TChwyt<T, D>>().opis;
-    if (chwyt && nowy[chwyt->indeks] == kUsuniety) chwyt.reset();
-    if (chwyt) chwyt->indeks = nowy[chwyt->indeks];
-    punkty_.Zastap(std::move(p));
-    przypiecia_ = std::move(przypiecia);
-    zewnetrzna_ = std::move(zewnetrzna);
-    promienie_.swap(promienie);
-    ciala_.swap(ciala);
-    kontakty_.clear();
-    liczbaKontaktow_ = 0;
-    PoZmianieTopologii();
-    silaAktualna_ = silaZostaje;
-  }
+  void UsunPunkty(const std::vector<std::size_t>& indeksy);
   /// Springs break when stretched or pulled beyond `rozrywanie`'s limits (tearing.hpp): at the
   /// end of each step, the prepared state is checked (one pass over the springs, only while a
   /// limit is finite) and the springs beyond a limit are removed as the step commits, as
   /// UsunSprezyne would, listed in Zerwane(). A rejected setting changes nothing.
-  void UstawRozrywanie(const TRozrywanie<T>& rozrywanie) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawRozrywanie";
-    if (!Wolny(gdzie) || !rozrywanie.Sprawdz(gdzie)) return;
-    rozrywanie_ = rozrywanie;
-    przygotowany_ = false;
-  }
+  void UstawRozrywanie(const TRozrywanie<T>& rozrywanie);
 
   /// Replaces a registered force (forces/forces.hpp) after checking it, e.g. after
   /// TOporLiniowy<double> opor; opor.wspolczynnik = 0.1; zbior.UstawSile(opor). A rejected force
@@ -212,176 +118,64 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     UstawSileZ("TZbiorPunktowMaterialnych::UstawSile", std::move(sila));
   }
   /// Uniform gravitational acceleration g [m/s^2], eq. (4): F = m g on every point. Default 0.
-  void UstawGrawitacje(const Wektor& grawitacja) {
-    UstawSileZ("TZbiorPunktowMaterialnych::UstawGrawitacje", TGrawitacja<T, D>{grawitacja});
-  }
+  void UstawGrawitacje(const Wektor& grawitacja);
   /// Linear drag coefficient gamma [N s/m] >= 0: F = -gamma v on every point. Default 0.
-  void UstawOporLiniowy(T gamma) {
-    UstawSileZ("TZbiorPunktowMaterialnych::UstawOporLiniowy", TOporLiniowy<T, D>{gamma});
-  }
+  void UstawOporLiniowy(T gamma);
   /// The article's harmonic force, eq. (5), towards an anchor: F = -k (r_i - r0) [N].
-  void DodajKotwice(std::size_t indeks, T sztywnosc, const Wektor& polozenieKotwicy) {
-    TKotwice<T, D> kotwice = sily_.template Pobierz<TKotwice<T, D>>();
-    kotwice.kotwice.push_back({indeks, sztywnosc, polozenieKotwicy});
-    UstawSileZ("TZbiorPunktowMaterialnych::DodajKotwice", std::move(kotwice));
-  }
+  void DodajKotwice(std::size_t indeks, T sztywnosc, const Wektor& polozenieKotwicy);
   /// A force F(i, r, v, t) [N] added on every point at every force evaluation; an empty function
   /// removes it. It must return finite values.
-  void UstawSileUzytkownika(SilaUzytkownika sila) {
-    UstawSileZ("TZbiorPunktowMaterialnych::UstawSileUzytkownika",
-               TSilaUzytkownika<T, D>{std::move(sila)});
-  }
+  void UstawSileUzytkownika(SilaUzytkownika sila);
   /// The article's mouse: joins point indeks to a target through a strongly damped zero-length
   /// spring, F = -k (r_i - cel) - c (v_i - v_cel) [N]. One grab at a time; a new one replaces it.
-  void ChwycPunkt(std::size_t indeks, const Wektor& cel, T sztywnosc, T tlumienie) {
-    UstawSileZ("TZbiorPunktowMaterialnych::ChwycPunkt",
-               TChwyt<T, D>{TOpisChwytu<T, D>{indeks, cel, Wektor::Zero(), sztywnosc, tlumienie}});
-  }
+  void ChwycPunkt(std::size_t indeks, const Wektor& cel, T sztywnosc, T tlumienie);
   /// Moves the grab target to cel [m], moving at predkoscCelu [m/s] (damping is relative to it).
-  void PrzesunCelChwytu(const Wektor& cel, const Wektor& predkoscCelu = Wektor::Zero()) {
-    std::optional<TOpisChwytu<T, D>> opis = OpisChwytu();
-    if (!opis) {
-      detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::PrzesunCelChwytu: no point is grabbed");
-      return;
-    }
-    opis->cel = cel;
-    opis->predkoscCelu = predkoscCelu;
-    UstawSileZ("TZbiorPunktowMaterialnych::PrzesunCelChwytu", TChwyt<T, D>{opis});
-  }
+  void PrzesunCelChwytu(const Wektor& cel, const Wektor& predkoscCelu = Wektor::Zero());
   /// Releases the grabbed point (nothing happens when none is grabbed).
   void PuscPunkt() { UstawSileZ("TZbiorPunktowMaterialnych::PuscPunkt", TChwyt<T, D>{}); }
   /// Adds sila [N] to point indeks for the next step only (constant over it), then it is cleared.
-  void DodajSileZewnetrzna(std::size_t indeks, const Wektor& sila) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSileZewnetrzna";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
-        !detail::WymagajSkonczonej(gdzie, "sila", sila))
-      return;
-    P();  // merges points added aside, and with them the one-step forces
-    zewnetrzna_.Dodaj(indeks, sila);
-    przygotowany_ = false;
-  }
+  void DodajSileZewnetrzna(std::size_t indeks, const Wektor& sila);
 
   /// Pins point indeks where it is: it no longer moves, whatever the forces.
   void PrzypnijPunkt(std::size_t indeks) { Przypnij(indeks, Sciezka{}); }
   /// Moves point indeks kinematically along sciezka(t) [m] from now on (a hand, a hook).
-  void PrzypnijPunkt(std::size_t indeks, Sciezka sciezka) {
-    if (!sciezka) {
-      detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::PrzypnijPunkt: sciezka is empty");
-      return;
-    }
-    Przypnij(indeks, std::move(sciezka));
-  }
+  void PrzypnijPunkt(std::size_t indeks, Sciezka sciezka);
   /// Frees a pinned point (nothing happens when it is not pinned).
-  void OdepnijPunkt(std::size_t indeks) {
-    if (!Wolny("TZbiorPunktowMaterialnych::OdepnijPunkt") ||
-        !detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OdepnijPunkt", "indeks", indeks,
-                                LiczbaPunktow()))
-      return;
-    // A point aside gets 1/m from its merge, which reads the pins; else the merge of the others
-    // comes first, as it may fail.
-    Punkty* p = punkty_.NaBoku(indeks) ? nullptr : &P();
-    przypiecia_.Odepnij(indeks);
-    if (p) p->odwrotnaMasa(Eigen::Index(indeks)) = T(1) / p->masa(Eigen::Index(indeks));
-    Zmieniono();
-  }
+  void OdepnijPunkt(std::size_t indeks);
   /// Adds a collider (colliders/collider.hpp), e.g. DodajZderzacz({TKula<double>{srodek, 0.5}});
   /// a plane's normal is normalised here. Returns its index (Zderzacze()).
-  std::size_t DodajZderzacz(const TZderzacz<T, D>& zderzacz) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajZderzacz";
-    if (!Wolny(gdzie) || !zderzacz.Sprawdz(gdzie)) return NiepoprawnyIndeks;
-    zderzacze_.push_back(zderzacz.Znormalizowany());
-    przygotowany_ = false;
-    return zderzacze_.size() - 1;
-  }
+  std::size_t DodajZderzacz(const TZderzacz<T, D>& zderzacz);
   /// Replaces collider indeks: a game moves a kinematic one (its shape, velocity or surface)
   /// between steps. The points it now overlaps are pushed out at the next step.
-  void UstawZderzacz(std::size_t indeks, const TZderzacz<T, D>& zderzacz) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzacz";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, zderzacze_.size()) ||
-        !zderzacz.Sprawdz(gdzie))
-      return;
-    zderzacze_[indeks] = zderzacz.Znormalizowany();
-    przygotowany_ = false;
-  }
+  void UstawZderzacz(std::size_t indeks, const TZderzacz<T, D>& zderzacz);
   /// Calls obsluga(Kontakty()) after each committed step that had contacts (which it records,
   /// as UstawZapisKontaktow(true) does): a game's sounds, damage, particles. During the call the
   /// set can be read, not changed; a throw leaves the step committed and reaches the caller of
   /// WykonajRuch. An empty function removes it.
-  void UstawObslugeKontaktow(ObslugaKontaktow obsluga) {
-    if (Wolny("TZbiorPunktowMaterialnych::UstawObslugeKontaktow"))
-      obslugaKontaktow_ = std::move(obsluga);
-  }
+  void UstawObslugeKontaktow(ObslugaKontaktow obsluga);
   /// Turns collisions between points on or off and sets their restitution and friction
   /// (point_collisions.hpp). Only points with a radius collide.
-  void UstawZderzeniaPunktow(const TZderzeniaPunktow<T>& zderzenia) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzeniaPunktow";
-    if (!Wolny(gdzie) || !zderzenia.Sprawdz(gdzie)) return;
-    zderzeniaPunktow_ = zderzenia;
-    przygotowany_ = false;
-  }
+  void UstawZderzeniaPunktow(const TZderzeniaPunktow<T>& zderzenia);
   /// Puts point indeks in body `cialo` (0 by default): with TZderzeniaPunktow::wCiele off, points
   /// collide only with other bodies' (two jelly cubes, not each cube with itself).
-  void UstawCialo(std::size_t indeks, std::uint32_t cialo) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawCialo";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
-    if (ciala_.size() <= indeks) ciala_.resize(LiczbaPunktow(), 0);
-    ciala_[indeks] = cialo;
-    przygotowany_ = false;
-  }
+  void UstawCialo(std::size_t indeks, std::uint32_t cialo);
   /// Gives point indeks a radius [m] >= 0 for contact: its sphere, not its centre, touches the
   /// colliders. 0 by default.
-  void UstawPromien(std::size_t indeks, T promien) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPromien";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
-        !detail::WymagajSkonczonej(gdzie, "promien", promien) ||
-        !detail::WymagajNieujemnej(gdzie, "promien", promien))
-      return;
-    if (promienie_.size() <= indeks) promienie_.resize(LiczbaPunktow(), T(0));
-    promienie_[indeks] = promien;
-    przygotowany_ = false;
-  }
+  void UstawPromien(std::size_t indeks, T promien);
   /// Teleports point indeks to polozenie [m]; Verlet restarts from (r, v) at the next step. A
   /// force the set keeps (the velocity Verlets' F(t)) is brought up to date at the cost of the
   /// point's own forces and springs, so the next step still evaluates the forces once.
   /// A point pinned where it is (PrzypnijPunkt(i)) is not teleported: its pin moves to polozenie,
   /// and the next step takes the point there with the velocity that does it, (r' - r) / dt, as a
   /// kinematic target a game sets each frame. A point on a path is rejected: its path moves it.
-  void UstawPolozenie(std::size_t indeks, const Wektor& polozenie) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPolozenie";
-    if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
-      if (!Wolny(gdzie) || !detail::WymagajSkonczonej(gdzie, "polozenie", polozenie)) return;
-      if (przypiecia_.NaSciezce(indeks)) {
-        detail::Odrzucono(gdzie, "indeks", indeks,
-                          "follows a path, which sets its position (unpin it first)");
-        return;
-      }
-      przypiecia_.PrzesunPrzypiecie(indeks, polozenie);
-      przygotowany_ = false;
-      return;
-    }
-    Edytuj(gdzie, "polozenie", indeks, polozenie, &Punkty::polozenie);
-  }
+  void UstawPolozenie(std::size_t indeks, const Wektor& polozenie);
   /// Sets the velocity [m/s] of point indeks at the current instant (the kept force as above).
   /// Rejected for a pinned point: its pin sets its velocity.
-  void UstawPredkosc(std::size_t indeks, const Wektor& predkosc) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPredkosc";
-    if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
-      detail::Odrzucono(gdzie, "indeks", indeks,
-                        "is pinned: its pin sets its velocity (unpin it first)");
-      return;
-    }
-    Edytuj(gdzie, "predkosc", indeks, predkosc, &Punkty::predkosc);
-  }
+  void UstawPredkosc(std::size_t indeks, const Wektor& predkosc);
   /// Sets every position [m] at once, a column a point (the next step evaluates F afresh).
-  void UstawPolozenia(const Macierz& polozenia) {
-    UstawWszystkie("TZbiorPunktowMaterialnych::UstawPolozenia", "polozenia", polozenia,
-                   P().polozenie);
-  }
+  void UstawPolozenia(const Macierz& polozenia);
   /// Sets every velocity [m/s] at once, a column a point.
-  void UstawPredkosci(const Macierz& predkosci) {
-    UstawWszystkie("TZbiorPunktowMaterialnych::UstawPredkosci", "predkosci", predkosci,
-                   P().predkosc);
-  }
+  void UstawPredkosci(const Macierz& predkosci);
 
   // ---- Stepping ------------------------------------------------------------------------------
 
@@ -401,25 +195,12 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
   /// The settings of implicit Euler's linear solve (implicit_euler.hpp); rejected ones change
   /// nothing.
-  void UstawNiejawnyEuler(const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawNiejawnyEuler";
-    if (Wolny(gdzie) && ustawienia.Sprawdz(gdzie)) {
-      ustawieniaNiejawne_ = ustawienia;
-      przygotowany_ = false;
-    }
-  }
+  void UstawNiejawnyEuler(const TUstawieniaNiejawnegoEulera<T>& ustawienia);
 
   /// Forgets what Status() reports.
-  void ZerujStatus() {
-    if (Wolny("TZbiorPunktowMaterialnych::ZerujStatus")) status_ = {};
-  }
+  void ZerujStatus();
   /// Points faster than vmax [m/s] > 0 are reported in Status() (infinity: none, the default).
-  void UstawGranicePredkosci(T vmax) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawGranicePredkosci";
-    if (Wolny(gdzie) && (vmax == std::numeric_limits<T>::infinity() ||
-                         detail::WymagajDodatniej(gdzie, "vmax", vmax)))
-      granicaPredkosci_ = vmax;
-  }
+  void UstawGranicePredkosci(T vmax);
 
   // ---- Snapshots: the whole state to bytes and back (docs/snapshots.md) -----------------------
 
@@ -433,18 +214,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Stepping on from it gives the same bits as the saved set would. A truncated, corrupted,
   /// wrong-version or invalid buffer is rejected, naming what is wrong, and changes nothing;
   /// returns whether the state was restored (false only when a -fno-exceptions handler returns).
-  bool PrzywrocStan(const std::vector<std::uint8_t>& bajty) {
-    return PrzywrocStan(bajty.data(), bajty.size());
-  }
-  bool PrzywrocStan(const std::uint8_t* dane, std::size_t rozmiar) {
-    return Wolny("TZbiorPunktowMaterialnych::PrzywrocStan") &&
-           Migawka::Przywroc(*this, dane, rozmiar);
-  }
+  bool PrzywrocStan(const std::vector<std::uint8_t>& bajty);
+  bool PrzywrocStan(const std::uint8_t* dane, std::size_t rozmiar);
 
   /// PrzygotujRuch then WykonajRuch.
-  void Krok(T krokCzasowy, Algorytm algorytm) {
-    if (PrzygotujRuch(krokCzasowy, algorytm)) WykonajRuch();
-  }
+  void Krok(T krokCzasowy, Algorytm algorytm);
   /// PrzygotujRuch<A> then WykonajRuch: Krok<Algorytm::VelocityVerlet>(dt).
   template <Algorytm A>
   void Krok(T krokCzasowy) {
@@ -454,63 +228,26 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// Builds the sweep's spring layout and merges the points added one by one into the set's
   /// columns now (otherwise the first step or read after springs or points were added does): a
   /// game can pay for it while loading a level rather than in its first frame.
-  void UlozSprezyny() {
-    if (!Wolny("TZbiorPunktowMaterialnych::UlozSprezyny")) return;
-    P();
-    przemiatanie_.Przygotuj(Sprezyny(), P().polozenie);
-  }
+  void UlozSprezyny();
   /// Room for `punkty` points and `sprezyny` springs in all: adding up to that many allocates
   /// nothing until the points are merged (UlozSprezyny, the first step or read). Building is
   /// linear without it too (the room grows geometrically); this saves the regrowth.
-  void Rezerwuj(std::size_t punkty, std::size_t sprezyny) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::Rezerwuj";
-    if (!Wolny(gdzie) ||
-        !detail::WymagajPrzedzialu(gdzie, "punkty", double(punkty), 0.0,
-                                   double(NajwiecejElementow)) ||
-        !detail::WymagajPrzedzialu(gdzie, "sprezyny", double(sprezyny), 0.0,
-                                   double(NajwiecejElementow)))
-      return;
-    punkty_.Rezerwuj(punkty);
-    przypiecia_.Rezerwuj(punkty);
-    sily_.template Pobierz<TSprezyny<T, D>>().Rezerwuj(sprezyny);
-    przemiatanie_.Rezerwuj((std::max)(sprezyny, LiczbaSprezyn()),
-                           (std::max)(punkty, LiczbaPunktow()), Sprezyny().Materialy().size());
-  }
+  void Rezerwuj(std::size_t punkty, std::size_t sprezyny);
 
   /// Opt-in parallel stepping on liczba threads in all (1, the default: the caller's thread only;
   /// at most 64). The result is bit-identical for every thread count (detail/spring_sweep.hpp).
   /// Sets whose forces call the user's code and small sets (detail/partition.hpp) step on the
   /// caller's thread. Starts or stops the threads here, never during a step.
-  void UstawLiczbeWatkow(std::size_t liczba) {
-    if (!Wolny("TZbiorPunktowMaterialnych::UstawLiczbeWatkow") ||
-        !detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
-                                   double(liczba), 1.0, 64.0))
-      return;
-    przemiatanie_.UstawLiczbeWatkow(liczba);
-  }
+  void UstawLiczbeWatkow(std::size_t liczba);
   /// Hands the parallel sweeps to the engine's job system (job_system.hpp) in place of the
   /// built-in pool, whose threads stop; wykonaj null: back to the caller's thread.
   /// liczbaCzesci in [1, 64]. UstawLiczbeWatkow replaces it again. The same rules as the pool's
   /// hold (small sets and user forces on the caller's thread), and the same bits result.
-  void UstawWykonawceZadan(const TWykonawcaZadan& wykonawca) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawWykonawceZadan";
-    if (!Wolny(gdzie)) return;
-    if (!wykonawca.wykonaj) {
-      przemiatanie_.UstawLiczbeWatkow(1);
-      return;
-    }
-    if (!detail::WymagajPrzedzialu(gdzie, "liczbaCzesci", double(wykonawca.liczbaCzesci), 1.0,
-                                   64.0))
-      return;
-    przemiatanie_.UstawWykonawceZadan(wykonawca);
-  }
+  void UstawWykonawceZadan(const TWykonawcaZadan& wykonawca);
   /// Evaluates every force with the plain reference loop (detail/reference_sweep.hpp): several
   /// times slower, equal to rounding; a debugging aid. On by default when POINTMASS_REFERENCE_SWEEP
   /// is defined.
-  void UstawPrzemiatanieReferencyjne(bool referencyjne) {
-    if (Wolny("TZbiorPunktowMaterialnych::UstawPrzemiatanieReferencyjne"))
-      przemiatanie_.UstawReferencyjne(referencyjne);
-  }
+  void UstawPrzemiatanieReferencyjne(bool referencyjne);
 
  private:
   /// Unlocks the set (wKroku_) when a step or an edit that calls the user ends, also by a throw.
@@ -684,85 +421,17 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
   /// The broadphase of point-point collisions on the prepared state, skipping the ends of each
   /// spring, and one body's points when they do not collide.
-  void ZnajdzZderzeniaPunktow() {
-    przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
-    const std::uint32_t *pierwszy = przemiatanie_.Pierwszy(), *sasiedzi = przemiatanie_.Sasiedzi();
-    const auto& lista = Sprezyny().Lista();
-    const bool wCiele = zderzeniaPunktow_.wCiele;
-    const auto cialo = [&](std::uint32_t i) { return i < ciala_.size() ? ciala_[i] : 0u; };
-    siatka_.Znajdz(promienie_, P().odwrotnaMasa, P().nastepnePolozenie,
-                   [&](std::uint32_t i, std::uint32_t j) {
-                     if (!wCiele && cialo(i) == cialo(j)) return true;
-                     for (std::uint32_t k = pierwszy[i]; k < pierwszy[i + 1]; ++k) {
-                       const auto& e = lista[sasiedzi[k]];
-                       if (e.a == j || e.b == j) return true;
-                     }
-                     return false;
-                   });
-  }
+  void ZnajdzZderzeniaPunktow();
   /// The relaxation passes of point-point collisions (TZderzeniaPunktow::iteracje), each followed
   /// by the colliders (without bounce, speculative within a fifth of the radius) on the points it
   /// moved, those near the point (TSiatkaZderzen::Wybor), until one moves nothing; then the pairs'
   /// records, and the colliders' of several passes added up into one a point and collider. Returns
   /// the points newly marked.
-  std::size_t ZderzeniaPunktowKroku(T dt, std::vector<TKontakt<T, D>>* zapis) {
-    ZnajdzZderzeniaPunktow();
-    const std::size_t poPierwszym = zapis ? zapis->size() : 0;
-    const auto& pomin = przypiecia_.Maska();
-    if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia();
-    // On the grid's copies of the points (k), of which siatka_.Punkt(k) is the set's.
-    const auto zderzacze = [&] {
-      std::size_t nowe = 0;
-      if (!zderzacze_.empty())
-        for (const std::uint32_t k : siatka_.Ruszone()) {
-          const std::uint32_t i = siatka_.Punkt(k);
-          if (pomin[i]) continue;
-          const TWyborZderzaczy wybor = siatka_.Wybor(k, promienie_[i]);
-          // Most of a pile is far from every collider.
-          if (wybor.sprawdzane == 0 && zderzacze_.size() <= 64) continue;
-          nowe += RozwiazKontaktyPunktu(
-              zderzacze_, Eigen::Index(k), i, promienie_[i], P().masa(i), dt, siatka_.Polozenia(),
-              siatka_.Predkosci(), P().kontakt, zapis,
-              T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i], wybor);
-        }
-      return nowe;
-    };
-    std::size_t liczba = siatka_.Rozgrzej(zderzeniaPunktow_, P().odwrotnaMasa, P().nastepnaPredkosc,
-                                          P().kontakt, zapis != nullptr);
-    liczba += zderzacze();
-    for (std::size_t k = 0; k < zderzeniaPunktow_.iteracje; ++k) {
-      liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().kontakt);
-      if (siatka_.Ruszone().empty()) break;
-      liczba += zderzacze();
-    }
-    if (zapis) ScalKontakty(*zapis, poPierwszym);
-    siatka_.Zakoncz(zapis, P().nastepnePolozenie, P().nastepnaPredkosc);
-    return liczba;
-  }
+  std::size_t ZderzeniaPunktowKroku(T dt, std::vector<TKontakt<T, D>>* zapis);
   /// Orders the records by point and collider and adds up those of one pair (the first pass's
   /// and the ones appended from `od`: later passes', implicit Euler's) into one. std::sort
   /// allocates nothing.
-  static void ScalKontakty(std::vector<TKontakt<T, D>>& zapis, std::size_t od) {
-    if (od == zapis.size()) return;
-    std::sort(zapis.begin(), zapis.end(), [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
-      return std::tie(x.punkt, x.zderzacz, x.innyPunkt) <
-             std::tie(y.punkt, y.zderzacz, y.innyPunkt);
-    });
-    std::size_t zostaje = 0;
-    for (std::size_t k = 0; k < zapis.size(); ++k) {
-      TKontakt<T, D>& ostatni = zapis[zostaje - (zostaje > 0)];
-      if (zostaje > 0 && ostatni.punkt == zapis[k].punkt && ostatni.zderzacz == zapis[k].zderzacz &&
-          ostatni.innyPunkt == zapis[k].innyPunkt) {
-        ostatni.impuls += zapis[k].impuls;
-        ostatni.skokPolozenia += zapis[k].skokPolozenia;
-        ostatni.skokPredkosci += zapis[k].skokPredkosci;
-        ostatni.glebokosc = (std::max)(ostatni.glebokosc, zapis[k].glebokosc);
-      } else {
-        zapis[zostaje++] = zapis[k];
-      }
-    }
-    zapis.resize(zostaje);
-  }
+  static void ScalKontakty(std::vector<TKontakt<T, D>>& zapis, std::size_t od);
 
   /// a = F / m as an unevaluated expression, fused into the formula's loop.
   auto Przyspieszenie(const Macierz& sila) const {
@@ -783,191 +452,36 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
   /// The fused check of a finished block of the prepared state (from several threads at once):
   /// non-finite coefficients and the speed bound, noted for WykonajRuch.
-  void SprawdzBlok(Eigen::Index q0, Eigen::Index n) {
-    Eigen::Index zly = detail::PierwszaNieskonczona(P().nastepnePolozenie, q0, n);
-    if (zly < 0) zly = detail::PierwszaNieskonczona(P().nastepnaPredkosc, q0, n);
-    if (zly >= 0)
-      nieskonczonyPrzygotowany_.punkt.store(std::size_t(zly) + 1, std::memory_order_relaxed);
-    if (granicaPredkosci_ == std::numeric_limits<T>::infinity()) return;
-    const T v2 = granicaPredkosci_ * granicaPredkosci_;
-    for (Eigen::Index i = q0; i < q0 + n; ++i)
-      if (P().nastepnaPredkosc.col(i).squaredNorm() > v2) {
-        ponadGranicaPrzygotowany_.punkt.store(std::size_t(i) + 1, std::memory_order_relaxed);
-        return;
-      }
-  }
+  void SprawdzBlok(Eigen::Index q0, Eigen::Index n);
   /// The first step a marker was set becomes the status's.
-  void Zanotuj(const typename Stan::TZnacznik& znacznik, std::size_t& krok, std::size_t& punkt) {
-    const std::size_t zapis = znacznik.punkt.load();
-    if (zapis == 0 || krok != 0) return;
-    krok = numerKroku_;
-    punkt = zapis - 1;
-  }
+  void Zanotuj(const typename Stan::TZnacznik& znacznik, std::size_t& krok, std::size_t& punkt);
 
-  bool SprawdzKonce(const char* gdzie, std::size_t a, std::size_t b) const {
-    if (!detail::WymagajIndeksu(gdzie, "a", a, LiczbaPunktow()) ||
-        !detail::WymagajIndeksu(gdzie, "b", b, LiczbaPunktow()))
-      return false;
-    return a != b ||
-           detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
-  }
+  bool SprawdzKonce(const char* gdzie, std::size_t a, std::size_t b) const;
   /// Sets column indeks of `cel` (the positions or the velocities) to `wartosc`. A kept force
   /// F(t) changes on the point by its own forces' change, and on each of its springs' ends by
   /// that spring's: F_i += P_i(new) - P_i(old), F_a += f_s(new) - f_s(old), F_b -= the same.
   /// A user force that throws leaves everything as it was.
   /// A point added aside (not yet merged: no force is kept then) is set there, at O(1).
   void Edytuj(const char* gdzie, const char* nazwa, std::size_t indeks, const Wektor& wartosc,
-              Macierz Punkty::*pole) {
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
-        !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
-      return;
-    if (punkty_.NaBoku(indeks)) {
-      punkty_.Ustaw(indeks, pole, wartosc);
-      Zmieniono();
-      return;
-    }
-    Macierz& cel = P().*pole;
-    const Eigen::Index i = Eigen::Index(indeks);
-    if (!silaAktualna_) {
-      cel.col(i) = wartosc;
-      Zmieniono();
-      return;
-    }
-    przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
-    const std::uint32_t* sasiedzi = przemiatanie_.Sasiedzi();
-    const std::uint32_t od = przemiatanie_.Pierwszy()[i], doS = przemiatanie_.Pierwszy()[i + 1];
-    const Wektor stara = cel.col(i), sila = P().sila.col(i);
-    Wektor punktStare, punktNowe;
-    {
-      wKroku_.tak = true;  // the user's forces may read the set, not change it
-      const Odblokuj odblokuj{wKroku_.tak};
-      // Puts back the point and its force if a user force throws.
-      struct Przywroc {
-        Macierz &cel, &sila;
-        Eigen::Index i;
-        const Wektor &stara, &staraSila;
-        bool gotowe = false;
-        ~Przywroc() {
-          if (gotowe) return;
-          cel.col(i) = stara;
-          sila.col(i) = staraSila;
-        }
-      } przywroc{cel, P().sila, i, stara, sila};
-      punktStare = SilyPunktu(i);
-      cel.col(i) = wartosc;
-      punktNowe = SilyPunktu(i);
-      przywroc.gotowe = true;
-    }
-    // Nothing below calls the user or fails.
-    P().sila.col(i) = sila + (punktNowe - punktStare);
-    const TSprezyny<T, D>& sprezyny = Sprezyny();
-    // A spring's force with point i's column of cel read as `zamiast`.
-    const auto silaSprezyny = [&](const auto& e, const Wektor& zamiast) {
-      const auto kolumna = [&](const Macierz& x, std::uint32_t j) {
-        return j == std::uint32_t(indeks) && &x == &cel ? zamiast : Wektor(x.col(j));
-      };
-      return SilaSprezyny(Wektor(kolumna(P().polozenie, e.b) - kolumna(P().polozenie, e.a)),
-                          Wektor(kolumna(P().predkosc, e.b) - kolumna(P().predkosc, e.a)),
-                          sprezyny.Materialy()[e.material]);
-    };
-    for (std::uint32_t k = od; k < doS; ++k) {
-      const auto& e = sprezyny.Lista()[sasiedzi[k]];
-      const Wektor zmiana = silaSprezyny(e, wartosc) - silaSprezyny(e, stara);
-      P().sila.col(e.a) += zmiana;
-      P().sila.col(e.b) -= zmiana;
-    }
-    Zmieniono();
-    silaAktualna_ = true;
-  }
+              Macierz Punkty::*pole);
   /// Sets every column of `cel` (the positions or the velocities) to `wartosci`.
-  void UstawWszystkie(const char* gdzie, const char* nazwa, const Macierz& wartosci, Macierz& cel) {
-    if (!Wolny(gdzie)) return;
-    if (std::size_t(wartosci.cols()) != LiczbaPunktow()) {
-      detail::Odrzucono(gdzie, "columns", wartosci.cols(), "must equal LiczbaPunktow()");
-      return;
-    }
-    if (!detail::WymagajSkonczonej(gdzie, nazwa, wartosci)) return;
-    cel = wartosci;
-    Zmieniono();
-  }
+  void UstawWszystkie(const char* gdzie, const char* nazwa, const Macierz& wartosci, Macierz& cel);
   /// The forces of point i but its springs', at the current state, in F's column i.
-  Wektor SilyPunktu(Eigen::Index i) {
-    P().sila.col(i).setZero();
-    const TChwila<T, D> teraz = Teraz();
-    const auto dodaj = [&](const auto& s) {
-      if (s.Aktywna()) s.DodajSily(teraz, i, 1, P().sila);
-    };
-    sily_.template DlaPrzed<TSprezyny<T, D>>(dodaj);
-    sily_.template DlaPo<TSprezyny<T, D>>(dodaj);
-    return P().sila.col(i);
-  }
-  void Przypnij(std::size_t indeks, Sciezka sciezka) {
-    constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";
-    if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
-    // A point aside is pinned there (its merge reads the pins); else the merge of the others
-    // comes first, as it may fail.
-    const bool naBoku = punkty_.NaBoku(indeks);
-    Punkty* p = naBoku ? nullptr : &P();
-    const Wektor start = sciezka ? Wektor(sciezka(czas_)) : punkty_.Polozenie(indeks);
-    if (!detail::WymagajSkonczonej(gdzie, "sciezka(Czas())", start)) return;
-    przypiecia_.Przypnij(indeks, std::move(sciezka), start);
-    if (naBoku) {
-      punkty_.Ustaw(indeks, &Punkty::polozenie, start);
-      punkty_.Ustaw(indeks, &Punkty::predkosc, Wektor::Zero());
-    } else {
-      const Eigen::Index i = Eigen::Index(indeks);
-      p->polozenie.col(i) = start;
-      p->predkosc.col(i).setZero();
-      p->odwrotnaMasa(i) = T(0);
-    }
-    Zmieniono();
-  }
+  Wektor SilyPunktu(Eigen::Index i);
+  void Przypnij(std::size_t indeks, Sciezka sciezka);
 
   /// F_a -= f_s, F_b += f_s on the kept force F(t): spring e's force at (r, v) leaves it.
   void OdejmijSileSprezyny(const typename TSprezyny<T, D>::TSprezyna& e, const Macierz& r,
-                           const Macierz& v) {
-    const Wektor f = SilaSprezyny(Wektor(r.col(e.b) - r.col(e.a)), Wektor(v.col(e.b) - v.col(e.a)),
-                                  Sprezyny().Materialy()[e.material]);
-    P().sila.col(e.a) -= f;
-    P().sila.col(e.b) += f;
-  }
+                           const Macierz& v);
   /// Springs or points were removed: the layout, the record of breaks and the collision impulses
   /// kept for a warm start no longer hold; the state, Verlet's history and a kept force (updated
   /// by the caller) do.
-  void PoZmianieTopologii() {
-    przemiatanie_.Zmieniono();
-    siatka_.Zapomnij();
-    zerwane_.clear();
-    przygotowany_ = false;
-  }
+  void PoZmianieTopologii();
   /// The springs beyond rozrywanie_'s limits at the prepared state, into zrywane_.
-  void ZnajdzZerwane() {
-    const Macierz &r = P().nastepnePolozenie, &v = P().nastepnaPredkosc;
-    const auto& lista = Sprezyny().Lista();
-    for (std::size_t s = 0; s < lista.size(); ++s) {
-      const auto& e = lista[s];
-      const TMaterialSprezyny<T>& m = Sprezyny().Materialy()[e.material];
-      const Wektor d = r.col(e.b) - r.col(e.a);
-      if (!rozrywanie_.MozeZerwac(d, m)) continue;
-      T napiecie = T(0);
-      if (rozrywanie_.Zrywa(d, Wektor(v.col(e.b) - v.col(e.a)), m, napiecie))
-        zrywane_.push_back({s, Sprezyny().Opis(s), napiecie, EnergiaSprezyny(d, m)});
-    }
-  }
+  void ZnajdzZerwane();
   /// Removes the springs the committed step broke (zrywane_, now zerwane_) from the state at its
   /// end, and their force from a kept F(t + dt). Allocates nothing.
-  void Zerwij() {
-    if (silaAktualna_)
-      for (const TZerwanaSprezyna<T>& z : zerwane_)
-        OdejmijSileSprezyny(Sprezyny().Lista()[z.indeks], P().polozenie, P().predkosc);
-    std::size_t k = 0;
-    sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([&](std::size_t s) {
-      if (k == zerwane_.size() || zerwane_[k].indeks != s) return false;
-      ++k;
-      return true;
-    });
-    przemiatanie_.Zmieniono();
-  }
+  void Zerwij();
 
   /// Any change of state or forces: the cached force and Verlet's history no longer hold.
   /// PrzygotujRuch's checks and bookkeeping around krok(u), the algorithm's step.
@@ -983,6 +497,661 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
 
 // Defined out of the class body, so that a configuration declared extern (instances.hpp)
 // compiles none of these.
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::DodajPunkt(T masa, const Wektor& polozenie,
+                                                        const Wektor& predkosc) {
+  return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkt", TWiersz<T>::Constant(1, masa),
+                      polozenie, predkosc);
+}
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::DodajPunkty(const TWiersz<T>& masy,
+                                                         const Macierz& polozenia,
+                                                         const Macierz& predkosci) {
+  return DodajPunktyZ("TZbiorPunktowMaterialnych::DodajPunkty", masy, polozenia, predkosci);
+}
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::DodajSprezyne(std::size_t a, std::size_t b,
+                                                           T sztywnosc, T tlumienie) {
+  if (!SprawdzKonce("TZbiorPunktowMaterialnych::DodajSprezyne", a, b)) return NiepoprawnyIndeks;
+  return DodajSprezyne(a, b, sztywnosc, tlumienie,
+                       Dlugosc(Wektor(punkty_.Polozenie(b) - punkty_.Polozenie(a))));
+}
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::DodajSprezyne(std::size_t a, std::size_t b,
+                                                           T sztywnosc, T tlumienie,
+                                                           T dlugoscSwobodna) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSprezyne";
+  const TMaterialSprezyny<T> material{sztywnosc, tlumienie, dlugoscSwobodna};
+  if (!Wolny(gdzie) || !SprawdzKonce(gdzie, a, b) || !material.Sprawdz(gdzie) ||
+      !detail::WymagajPrzedzialu(gdzie, "LiczbaSprezyn() + 1", double(LiczbaSprezyn() + 1), 0.0,
+                                 double(NajwiecejElementow)))
+    return NiepoprawnyIndeks;
+  przemiatanie_.Rezerwuj(LiczbaSprezyn() + 1, LiczbaPunktow(), Sprezyny().Materialy().size() + 1);
+  const std::size_t s = sily_.template Pobierz<TSprezyny<T, D>>().Dodaj(a, b, material);
+  przemiatanie_.Zmieniono();
+  Zmieniono();
+  return s;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UsunSprezyne(std::size_t s) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunSprezyne";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "s", s, LiczbaSprezyn())) return;
+  if (silaAktualna_) OdejmijSileSprezyny(Sprezyny().Lista()[s], P().polozenie, P().predkosc);
+  sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([s](std::size_t k) { return k == s; });
+  PoZmianieTopologii();
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UsunPunkty(const std::vector<std::size_t>& indeksy) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UsunPunkty";
+  if (!Wolny(gdzie)) return;
+  for (const std::size_t i : indeksy)
+    if (!detail::WymagajIndeksu(gdzie, "indeks", i, LiczbaPunktow())) return;
+  if (indeksy.empty()) return;
+  const Punkty& stare = P();
+  // nowy[i]: point i's index after, or kUsuniety.
+  std::vector<std::uint32_t> nowy(LiczbaPunktow(), 0), zostaja;
+  for (const std::size_t i : indeksy) nowy[i] = kUsuniety;
+  zostaja.reserve(nowy.size());
+  for (std::size_t i = 0; i < nowy.size(); ++i)
+    if (nowy[i] != kUsuniety) {
+      nowy[i] = std::uint32_t(zostaja.size());
+      zostaja.push_back(std::uint32_t(i));
+    }
+  // Everything aside first, each with the strong guarantee.
+  Punkty p = stare.Wybrane(zostaja);
+  TPrzypiecia<T, D> przypiecia = przypiecia_.Przenumerowane(nowy, zostaja);
+  decltype(zewnetrzna_) zewnetrzna = zewnetrzna_;
+  zewnetrzna.Wybierz(zostaja);
+  const auto wybrane = [&](const auto& wartosci) {
+    std::decay_t<decltype(wartosci)> wynik;
+    for (const std::uint32_t i : zostaja)
+      if (i < wartosci.size()) wynik.push_back(wartosci[i]);
+    return wynik;
+  };
+  std::vector<T> promienie = wybrane(promienie_);
+  std::vector<std::uint32_t> ciala = wybrane(ciala_);
+  // A kept F(t) loses the pull of the removed springs on the points that stay; a user force
+  // sees new indices, so F is evaluated afresh.
+  const bool silaZostaje =
+      silaAktualna_ && !sily_.template Pobierz<TSilaUzytkownika<T, D>>().Aktywna();
+  if (silaZostaje)
+    for (const auto& e : Sprezyny().Lista())
+      if ((nowy[e.a] == kUsuniety) != (nowy[e.b] == kUsuniety)) {
+        const Wektor f = SilaSprezyny(Wektor(stare.polozenie.col(e.b) - stare.polozenie.col(e.a)),
+                                      Wektor(stare.predkosc.col(e.b) - stare.predkosc.col(e.a)),
+                                      Sprezyny().Materialy()[e.material]);
+        if (nowy[e.a] != kUsuniety) p.sila.col(nowy[e.a]) -= f;
+        if (nowy[e.b] != kUsuniety) p.sila.col(nowy[e.b]) += f;
+      }
+  // Nothing below allocates or fails.
+  sily_.template Pobierz<TSprezyny<T, D>>().Przenumeruj(nowy);
+  std::vector<TKotwica<T, D>>& kotwice = sily_.template Pobierz<TKotwice<T, D>>().kotwice;
+  std::size_t zostajeKotwic = 0;
+  for (const TKotwica<T, D>& k : kotwice)
+    if (nowy[k.indeks] != kUsuniety)
+      kotwice[zostajeKotwic++] = {nowy[k.indeks], k.sztywnosc, k.polozenie};
+  kotwice.resize(zostajeKotwic);
+  std::optional<TOpisChwytu<T, D>>& chwyt = sily_.template Pobierz<TChwyt<T, D>>().opis;
+  if (chwyt && nowy[chwyt->indeks] == kUsuniety) chwyt.reset();
+  if (chwyt) chwyt->indeks = nowy[chwyt->indeks];
+  punkty_.Zastap(std::move(p));
+  przypiecia_ = std::move(przypiecia);
+  zewnetrzna_ = std::move(zewnetrzna);
+  promienie_.swap(promienie);
+  ciala_.swap(ciala);
+  kontakty_.clear();
+  liczbaKontaktow_ = 0;
+  PoZmianieTopologii();
+  silaAktualna_ = silaZostaje;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawRozrywanie(const TRozrywanie<T>& rozrywanie) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawRozrywanie";
+  if (!Wolny(gdzie) || !rozrywanie.Sprawdz(gdzie)) return;
+  rozrywanie_ = rozrywanie;
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawGrawitacje(const Wektor& grawitacja) {
+  UstawSileZ("TZbiorPunktowMaterialnych::UstawGrawitacje", TGrawitacja<T, D>{grawitacja});
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawOporLiniowy(T gamma) {
+  UstawSileZ("TZbiorPunktowMaterialnych::UstawOporLiniowy", TOporLiniowy<T, D>{gamma});
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::DodajKotwice(std::size_t indeks, T sztywnosc,
+                                                   const Wektor& polozenieKotwicy) {
+  TKotwice<T, D> kotwice = sily_.template Pobierz<TKotwice<T, D>>();
+  kotwice.kotwice.push_back({indeks, sztywnosc, polozenieKotwicy});
+  UstawSileZ("TZbiorPunktowMaterialnych::DodajKotwice", std::move(kotwice));
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawSileUzytkownika(SilaUzytkownika sila) {
+  UstawSileZ("TZbiorPunktowMaterialnych::UstawSileUzytkownika",
+             TSilaUzytkownika<T, D>{std::move(sila)});
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::ChwycPunkt(std::size_t indeks, const Wektor& cel, T sztywnosc,
+                                                 T tlumienie) {
+  UstawSileZ("TZbiorPunktowMaterialnych::ChwycPunkt",
+             TChwyt<T, D>{TOpisChwytu<T, D>{indeks, cel, Wektor::Zero(), sztywnosc, tlumienie}});
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::PrzesunCelChwytu(const Wektor& cel,
+                                                       const Wektor& predkoscCelu) {
+  std::optional<TOpisChwytu<T, D>> opis = OpisChwytu();
+  if (!opis) {
+    detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::PrzesunCelChwytu: no point is grabbed");
+    return;
+  }
+  opis->cel = cel;
+  opis->predkoscCelu = predkoscCelu;
+  UstawSileZ("TZbiorPunktowMaterialnych::PrzesunCelChwytu", TChwyt<T, D>{opis});
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::DodajSileZewnetrzna(std::size_t indeks, const Wektor& sila) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajSileZewnetrzna";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+      !detail::WymagajSkonczonej(gdzie, "sila", sila))
+    return;
+  P();  // merges points added aside, and with them the one-step forces
+  zewnetrzna_.Dodaj(indeks, sila);
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::PrzypnijPunkt(std::size_t indeks, Sciezka sciezka) {
+  if (!sciezka) {
+    detail::Odrzuc("pointmass: TZbiorPunktowMaterialnych::PrzypnijPunkt: sciezka is empty");
+    return;
+  }
+  Przypnij(indeks, std::move(sciezka));
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::OdepnijPunkt(std::size_t indeks) {
+  if (!Wolny("TZbiorPunktowMaterialnych::OdepnijPunkt") ||
+      !detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OdepnijPunkt", "indeks", indeks,
+                              LiczbaPunktow()))
+    return;
+  // A point aside gets 1/m from its merge, which reads the pins; else the merge of the others
+  // comes first, as it may fail.
+  Punkty* p = punkty_.NaBoku(indeks) ? nullptr : &P();
+  przypiecia_.Odepnij(indeks);
+  if (p) p->odwrotnaMasa(Eigen::Index(indeks)) = T(1) / p->masa(Eigen::Index(indeks));
+  Zmieniono();
+}
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::DodajZderzacz(const TZderzacz<T, D>& zderzacz) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::DodajZderzacz";
+  if (!Wolny(gdzie) || !zderzacz.Sprawdz(gdzie)) return NiepoprawnyIndeks;
+  zderzacze_.push_back(zderzacz.Znormalizowany());
+  przygotowany_ = false;
+  return zderzacze_.size() - 1;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawZderzacz(std::size_t indeks,
+                                                    const TZderzacz<T, D>& zderzacz) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzacz";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, zderzacze_.size()) ||
+      !zderzacz.Sprawdz(gdzie))
+    return;
+  zderzacze_[indeks] = zderzacz.Znormalizowany();
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawObslugeKontaktow(ObslugaKontaktow obsluga) {
+  if (Wolny("TZbiorPunktowMaterialnych::UstawObslugeKontaktow"))
+    obslugaKontaktow_ = std::move(obsluga);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawZderzeniaPunktow(const TZderzeniaPunktow<T>& zderzenia) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawZderzeniaPunktow";
+  if (!Wolny(gdzie) || !zderzenia.Sprawdz(gdzie)) return;
+  zderzeniaPunktow_ = zderzenia;
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawCialo(std::size_t indeks, std::uint32_t cialo) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawCialo";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
+  if (ciala_.size() <= indeks) ciala_.resize(LiczbaPunktow(), 0);
+  ciala_[indeks] = cialo;
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPromien(std::size_t indeks, T promien) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPromien";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+      !detail::WymagajSkonczonej(gdzie, "promien", promien) ||
+      !detail::WymagajNieujemnej(gdzie, "promien", promien))
+    return;
+  if (promienie_.size() <= indeks) promienie_.resize(LiczbaPunktow(), T(0));
+  promienie_[indeks] = promien;
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPolozenie(std::size_t indeks, const Wektor& polozenie) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPolozenie";
+  if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
+    if (!Wolny(gdzie) || !detail::WymagajSkonczonej(gdzie, "polozenie", polozenie)) return;
+    if (przypiecia_.NaSciezce(indeks)) {
+      detail::Odrzucono(gdzie, "indeks", indeks,
+                        "follows a path, which sets its position (unpin it first)");
+      return;
+    }
+    przypiecia_.PrzesunPrzypiecie(indeks, polozenie);
+    przygotowany_ = false;
+    return;
+  }
+  Edytuj(gdzie, "polozenie", indeks, polozenie, &Punkty::polozenie);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPredkosc(std::size_t indeks, const Wektor& predkosc) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawPredkosc";
+  if (indeks < LiczbaPunktow() && przypiecia_.CzyPrzypiety(indeks)) {
+    detail::Odrzucono(gdzie, "indeks", indeks,
+                      "is pinned: its pin sets its velocity (unpin it first)");
+    return;
+  }
+  Edytuj(gdzie, "predkosc", indeks, predkosc, &Punkty::predkosc);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPolozenia(const Macierz& polozenia) {
+  UstawWszystkie("TZbiorPunktowMaterialnych::UstawPolozenia", "polozenia", polozenia,
+                 P().polozenie);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPredkosci(const Macierz& predkosci) {
+  UstawWszystkie("TZbiorPunktowMaterialnych::UstawPredkosci", "predkosci", predkosci, P().predkosc);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawNiejawnyEuler(
+    const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawNiejawnyEuler";
+  if (Wolny(gdzie) && ustawienia.Sprawdz(gdzie)) {
+    ustawieniaNiejawne_ = ustawienia;
+    przygotowany_ = false;
+  }
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::ZerujStatus() {
+  if (Wolny("TZbiorPunktowMaterialnych::ZerujStatus")) status_ = {};
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawGranicePredkosci(T vmax) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawGranicePredkosci";
+  if (Wolny(gdzie) &&
+      (vmax == std::numeric_limits<T>::infinity() || detail::WymagajDodatniej(gdzie, "vmax", vmax)))
+    granicaPredkosci_ = vmax;
+}
+
+template <typename T, int D>
+bool TZbiorPunktowMaterialnych<T, D>::PrzywrocStan(const std::vector<std::uint8_t>& bajty) {
+  return PrzywrocStan(bajty.data(), bajty.size());
+}
+
+template <typename T, int D>
+bool TZbiorPunktowMaterialnych<T, D>::PrzywrocStan(const std::uint8_t* dane, std::size_t rozmiar) {
+  return Wolny("TZbiorPunktowMaterialnych::PrzywrocStan") &&
+         Migawka::Przywroc(*this, dane, rozmiar);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Krok(T krokCzasowy, Algorytm algorytm) {
+  if (PrzygotujRuch(krokCzasowy, algorytm)) WykonajRuch();
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UlozSprezyny() {
+  if (!Wolny("TZbiorPunktowMaterialnych::UlozSprezyny")) return;
+  P();
+  przemiatanie_.Przygotuj(Sprezyny(), P().polozenie);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Rezerwuj(std::size_t punkty, std::size_t sprezyny) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::Rezerwuj";
+  if (!Wolny(gdzie) ||
+      !detail::WymagajPrzedzialu(gdzie, "punkty", double(punkty), 0.0,
+                                 double(NajwiecejElementow)) ||
+      !detail::WymagajPrzedzialu(gdzie, "sprezyny", double(sprezyny), 0.0,
+                                 double(NajwiecejElementow)))
+    return;
+  punkty_.Rezerwuj(punkty);
+  przypiecia_.Rezerwuj(punkty);
+  sily_.template Pobierz<TSprezyny<T, D>>().Rezerwuj(sprezyny);
+  przemiatanie_.Rezerwuj((std::max)(sprezyny, LiczbaSprezyn()), (std::max)(punkty, LiczbaPunktow()),
+                         Sprezyny().Materialy().size());
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawLiczbeWatkow(std::size_t liczba) {
+  if (!Wolny("TZbiorPunktowMaterialnych::UstawLiczbeWatkow") ||
+      !detail::WymagajPrzedzialu("TZbiorPunktowMaterialnych::UstawLiczbeWatkow", "liczba",
+                                 double(liczba), 1.0, 64.0))
+    return;
+  przemiatanie_.UstawLiczbeWatkow(liczba);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawWykonawceZadan(const TWykonawcaZadan& wykonawca) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::UstawWykonawceZadan";
+  if (!Wolny(gdzie)) return;
+  if (!wykonawca.wykonaj) {
+    przemiatanie_.UstawLiczbeWatkow(1);
+    return;
+  }
+  if (!detail::WymagajPrzedzialu(gdzie, "liczbaCzesci", double(wykonawca.liczbaCzesci), 1.0, 64.0))
+    return;
+  przemiatanie_.UstawWykonawceZadan(wykonawca);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawPrzemiatanieReferencyjne(bool referencyjne) {
+  if (Wolny("TZbiorPunktowMaterialnych::UstawPrzemiatanieReferencyjne"))
+    przemiatanie_.UstawReferencyjne(referencyjne);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::ZnajdzZderzeniaPunktow() {
+  przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
+  const std::uint32_t *pierwszy = przemiatanie_.Pierwszy(), *sasiedzi = przemiatanie_.Sasiedzi();
+  const auto& lista = Sprezyny().Lista();
+  const bool wCiele = zderzeniaPunktow_.wCiele;
+  const auto cialo = [&](std::uint32_t i) { return i < ciala_.size() ? ciala_[i] : 0u; };
+  siatka_.Znajdz(promienie_, P().odwrotnaMasa, P().nastepnePolozenie,
+                 [&](std::uint32_t i, std::uint32_t j) {
+                   if (!wCiele && cialo(i) == cialo(j)) return true;
+                   for (std::uint32_t k = pierwszy[i]; k < pierwszy[i + 1]; ++k) {
+                     const auto& e = lista[sasiedzi[k]];
+                     if (e.a == j || e.b == j) return true;
+                   }
+                   return false;
+                 });
+}
+
+template <typename T, int D>
+std::size_t TZbiorPunktowMaterialnych<T, D>::ZderzeniaPunktowKroku(
+    T dt, std::vector<TKontakt<T, D>>* zapis) {
+  ZnajdzZderzeniaPunktow();
+  const std::size_t poPierwszym = zapis ? zapis->size() : 0;
+  const auto& pomin = przypiecia_.Maska();
+  if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia();
+  // On the grid's copies of the points (k), of which siatka_.Punkt(k) is the set's.
+  const auto zderzacze = [&] {
+    std::size_t nowe = 0;
+    if (!zderzacze_.empty())
+      for (const std::uint32_t k : siatka_.Ruszone()) {
+        const std::uint32_t i = siatka_.Punkt(k);
+        if (pomin[i]) continue;
+        const TWyborZderzaczy wybor = siatka_.Wybor(k, promienie_[i]);
+        // Most of a pile is far from every collider.
+        if (wybor.sprawdzane == 0 && zderzacze_.size() <= 64) continue;
+        nowe += RozwiazKontaktyPunktu(
+            zderzacze_, Eigen::Index(k), i, promienie_[i], P().masa(i), dt, siatka_.Polozenia(),
+            siatka_.Predkosci(), P().kontakt, zapis,
+            T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i], wybor);
+      }
+    return nowe;
+  };
+  std::size_t liczba = siatka_.Rozgrzej(zderzeniaPunktow_, P().odwrotnaMasa, P().nastepnaPredkosc,
+                                        P().kontakt, zapis != nullptr);
+  liczba += zderzacze();
+  for (std::size_t k = 0; k < zderzeniaPunktow_.iteracje; ++k) {
+    liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().kontakt);
+    if (siatka_.Ruszone().empty()) break;
+    liczba += zderzacze();
+  }
+  if (zapis) ScalKontakty(*zapis, poPierwszym);
+  siatka_.Zakoncz(zapis, P().nastepnePolozenie, P().nastepnaPredkosc);
+  return liczba;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::ScalKontakty(std::vector<TKontakt<T, D>>& zapis,
+                                                   std::size_t od) {
+  if (od == zapis.size()) return;
+  std::sort(zapis.begin(), zapis.end(), [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
+    return std::tie(x.punkt, x.zderzacz, x.innyPunkt) < std::tie(y.punkt, y.zderzacz, y.innyPunkt);
+  });
+  std::size_t zostaje = 0;
+  for (std::size_t k = 0; k < zapis.size(); ++k) {
+    TKontakt<T, D>& ostatni = zapis[zostaje - (zostaje > 0)];
+    if (zostaje > 0 && ostatni.punkt == zapis[k].punkt && ostatni.zderzacz == zapis[k].zderzacz &&
+        ostatni.innyPunkt == zapis[k].innyPunkt) {
+      ostatni.impuls += zapis[k].impuls;
+      ostatni.skokPolozenia += zapis[k].skokPolozenia;
+      ostatni.skokPredkosci += zapis[k].skokPredkosci;
+      ostatni.glebokosc = (std::max)(ostatni.glebokosc, zapis[k].glebokosc);
+    } else {
+      zapis[zostaje++] = zapis[k];
+    }
+  }
+  zapis.resize(zostaje);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::SprawdzBlok(Eigen::Index q0, Eigen::Index n) {
+  Eigen::Index zly = detail::PierwszaNieskonczona(P().nastepnePolozenie, q0, n);
+  if (zly < 0) zly = detail::PierwszaNieskonczona(P().nastepnaPredkosc, q0, n);
+  if (zly >= 0)
+    nieskonczonyPrzygotowany_.punkt.store(std::size_t(zly) + 1, std::memory_order_relaxed);
+  if (granicaPredkosci_ == std::numeric_limits<T>::infinity()) return;
+  const T v2 = granicaPredkosci_ * granicaPredkosci_;
+  for (Eigen::Index i = q0; i < q0 + n; ++i)
+    if (P().nastepnaPredkosc.col(i).squaredNorm() > v2) {
+      ponadGranicaPrzygotowany_.punkt.store(std::size_t(i) + 1, std::memory_order_relaxed);
+      return;
+    }
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Zanotuj(const typename Stan::TZnacznik& znacznik,
+                                              std::size_t& krok, std::size_t& punkt) {
+  const std::size_t zapis = znacznik.punkt.load();
+  if (zapis == 0 || krok != 0) return;
+  krok = numerKroku_;
+  punkt = zapis - 1;
+}
+
+template <typename T, int D>
+bool TZbiorPunktowMaterialnych<T, D>::SprawdzKonce(const char* gdzie, std::size_t a,
+                                                   std::size_t b) const {
+  if (!detail::WymagajIndeksu(gdzie, "a", a, LiczbaPunktow()) ||
+      !detail::WymagajIndeksu(gdzie, "b", b, LiczbaPunktow()))
+    return false;
+  return a != b ||
+         detail::Odrzucono(gdzie, "b", b, "must differ from a (a spring needs two points)");
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Edytuj(const char* gdzie, const char* nazwa,
+                                             std::size_t indeks, const Wektor& wartosc,
+                                             Macierz Punkty::*pole) {
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow()) ||
+      !detail::WymagajSkonczonej(gdzie, nazwa, wartosc))
+    return;
+  if (punkty_.NaBoku(indeks)) {
+    punkty_.Ustaw(indeks, pole, wartosc);
+    Zmieniono();
+    return;
+  }
+  Macierz& cel = P().*pole;
+  const Eigen::Index i = Eigen::Index(indeks);
+  if (!silaAktualna_) {
+    cel.col(i) = wartosc;
+    Zmieniono();
+    return;
+  }
+  przemiatanie_.PrzygotujSasiedztwo(Sprezyny(), LiczbaPunktow());
+  const std::uint32_t* sasiedzi = przemiatanie_.Sasiedzi();
+  const std::uint32_t od = przemiatanie_.Pierwszy()[i], doS = przemiatanie_.Pierwszy()[i + 1];
+  const Wektor stara = cel.col(i), sila = P().sila.col(i);
+  Wektor punktStare, punktNowe;
+  {
+    wKroku_.tak = true;  // the user's forces may read the set, not change it
+    const Odblokuj odblokuj{wKroku_.tak};
+    // Puts back the point and its force if a user force throws.
+    struct Przywroc {
+      Macierz &cel, &sila;
+      Eigen::Index i;
+      const Wektor &stara, &staraSila;
+      bool gotowe = false;
+      ~Przywroc() {
+        if (gotowe) return;
+        cel.col(i) = stara;
+        sila.col(i) = staraSila;
+      }
+    } przywroc{cel, P().sila, i, stara, sila};
+    punktStare = SilyPunktu(i);
+    cel.col(i) = wartosc;
+    punktNowe = SilyPunktu(i);
+    przywroc.gotowe = true;
+  }
+  // Nothing below calls the user or fails.
+  P().sila.col(i) = sila + (punktNowe - punktStare);
+  const TSprezyny<T, D>& sprezyny = Sprezyny();
+  // A spring's force with point i's column of cel read as `zamiast`.
+  const auto silaSprezyny = [&](const auto& e, const Wektor& zamiast) {
+    const auto kolumna = [&](const Macierz& x, std::uint32_t j) {
+      return j == std::uint32_t(indeks) && &x == &cel ? zamiast : Wektor(x.col(j));
+    };
+    return SilaSprezyny(Wektor(kolumna(P().polozenie, e.b) - kolumna(P().polozenie, e.a)),
+                        Wektor(kolumna(P().predkosc, e.b) - kolumna(P().predkosc, e.a)),
+                        sprezyny.Materialy()[e.material]);
+  };
+  for (std::uint32_t k = od; k < doS; ++k) {
+    const auto& e = sprezyny.Lista()[sasiedzi[k]];
+    const Wektor zmiana = silaSprezyny(e, wartosc) - silaSprezyny(e, stara);
+    P().sila.col(e.a) += zmiana;
+    P().sila.col(e.b) -= zmiana;
+  }
+  Zmieniono();
+  silaAktualna_ = true;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::UstawWszystkie(const char* gdzie, const char* nazwa,
+                                                     const Macierz& wartosci, Macierz& cel) {
+  if (!Wolny(gdzie)) return;
+  if (std::size_t(wartosci.cols()) != LiczbaPunktow()) {
+    detail::Odrzucono(gdzie, "columns", wartosci.cols(), "must equal LiczbaPunktow()");
+    return;
+  }
+  if (!detail::WymagajSkonczonej(gdzie, nazwa, wartosci)) return;
+  cel = wartosci;
+  Zmieniono();
+}
+
+template <typename T, int D>
+auto TZbiorPunktowMaterialnych<T, D>::SilyPunktu(Eigen::Index i) -> Wektor {
+  P().sila.col(i).setZero();
+  const TChwila<T, D> teraz = Teraz();
+  const auto dodaj = [&](const auto& s) {
+    if (s.Aktywna()) s.DodajSily(teraz, i, 1, P().sila);
+  };
+  sily_.template DlaPrzed<TSprezyny<T, D>>(dodaj);
+  sily_.template DlaPo<TSprezyny<T, D>>(dodaj);
+  return P().sila.col(i);
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Przypnij(std::size_t indeks, Sciezka sciezka) {
+  constexpr const char* gdzie = "TZbiorPunktowMaterialnych::PrzypnijPunkt";
+  if (!Wolny(gdzie) || !detail::WymagajIndeksu(gdzie, "indeks", indeks, LiczbaPunktow())) return;
+  // A point aside is pinned there (its merge reads the pins); else the merge of the others
+  // comes first, as it may fail.
+  const bool naBoku = punkty_.NaBoku(indeks);
+  Punkty* p = naBoku ? nullptr : &P();
+  const Wektor start = sciezka ? Wektor(sciezka(czas_)) : punkty_.Polozenie(indeks);
+  if (!detail::WymagajSkonczonej(gdzie, "sciezka(Czas())", start)) return;
+  przypiecia_.Przypnij(indeks, std::move(sciezka), start);
+  if (naBoku) {
+    punkty_.Ustaw(indeks, &Punkty::polozenie, start);
+    punkty_.Ustaw(indeks, &Punkty::predkosc, Wektor::Zero());
+  } else {
+    const Eigen::Index i = Eigen::Index(indeks);
+    p->polozenie.col(i) = start;
+    p->predkosc.col(i).setZero();
+    p->odwrotnaMasa(i) = T(0);
+  }
+  Zmieniono();
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::OdejmijSileSprezyny(
+    const typename TSprezyny<T, D>::TSprezyna& e, const Macierz& r, const Macierz& v) {
+  const Wektor f = SilaSprezyny(Wektor(r.col(e.b) - r.col(e.a)), Wektor(v.col(e.b) - v.col(e.a)),
+                                Sprezyny().Materialy()[e.material]);
+  P().sila.col(e.a) -= f;
+  P().sila.col(e.b) += f;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::PoZmianieTopologii() {
+  przemiatanie_.Zmieniono();
+  siatka_.Zapomnij();
+  zerwane_.clear();
+  przygotowany_ = false;
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::ZnajdzZerwane() {
+  const Macierz &r = P().nastepnePolozenie, &v = P().nastepnaPredkosc;
+  const auto& lista = Sprezyny().Lista();
+  for (std::size_t s = 0; s < lista.size(); ++s) {
+    const auto& e = lista[s];
+    const TMaterialSprezyny<T>& m = Sprezyny().Materialy()[e.material];
+    const Wektor d = r.col(e.b) - r.col(e.a);
+    if (!rozrywanie_.MozeZerwac(d, m)) continue;
+    T napiecie = T(0);
+    if (rozrywanie_.Zrywa(d, Wektor(v.col(e.b) - v.col(e.a)), m, napiecie))
+      zrywane_.push_back({s, Sprezyny().Opis(s), napiecie, EnergiaSprezyny(d, m)});
+  }
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::Zerwij() {
+  if (silaAktualna_)
+    for (const TZerwanaSprezyna<T>& z : zerwane_)
+      OdejmijSileSprezyny(Sprezyny().Lista()[z.indeks], P().polozenie, P().predkosc);
+  std::size_t k = 0;
+  sily_.template Pobierz<TSprezyny<T, D>>().UsunJesli([&](std::size_t s) {
+    if (k == zerwane_.size() || zerwane_[k].indeks != s) return false;
+    ++k;
+    return true;
+  });
+  przemiatanie_.Zmieniono();
+}
 
 template <typename T, int D>
 bool TZbiorPunktowMaterialnych<T, D>::PrzygotujRuch(T krokCzasowy, Algorytm algorytm) {

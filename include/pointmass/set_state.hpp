@@ -101,34 +101,12 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// alike. Parameters (masses, springs, forces, pins, planes) are not in it: it compares runs of
   /// one scene (docs/determinism.md). O(N): 48 to 96 bytes a point in 3-D double, about 1.7 ns
   /// a byte (1.3 ms for 10 648 points, the time of 4 or 5 of their steps).
-  std::uint64_t SkrotStanu() const {
-    detail::TSkrot skrot;
-    skrot.DodajCalkowita(LiczbaPunktow());
-    const auto& p = P();
-    skrot.DodajMacierz(p.polozenie);
-    skrot.DodajMacierz(p.predkosc);
-    skrot.DodajLiczbe(czas_);
-    skrot.DodajCalkowita(numerKroku_);
-    skrot.DodajLiczbe(krokHistorii_);
-    skrot.DodajCalkowita(historiaVerleta_);
-    if (historiaVerleta_) {
-      skrot.DodajMacierz(p.poprzedniePolozenie);
-      skrot.DodajLiczbe(krokPoprzedni_);
-    }
-    skrot.DodajCalkowita(silaAktualna_);
-    if (silaAktualna_) skrot.DodajMacierz(p.sila);
-    if (przyrostAktualny_) skrot.DodajMacierz(p.przyrostPredkosci);
-    return skrot.Wartosc();
-  }
+  std::uint64_t SkrotStanu() const;
   const Wektor& Grawitacja() const { return Sila<TGrawitacja>().przyspieszenie; }  ///< [m/s^2]
   T OporLiniowy() const { return Sila<TOporLiniowy>().wspolczynnik; }  ///< gamma [N s/m].
   const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return Sila<TSilaUzytkownika>().funkcja; }
   std::size_t LiczbaKotwic() const { return Sila<TKotwice>().kotwice.size(); }
-  TKotwica<T, D> OpisKotwicy(std::size_t k) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OpisKotwicy", "k", k, LiczbaKotwic()))
-      return {};
-    return Sila<TKotwice>().kotwice[k];
-  }
+  TKotwica<T, D> OpisKotwicy(std::size_t k) const;
   /// Points that touched a collider in the last step.
   std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }
   /// Indices of the pinned points (fixed or on a path).
@@ -139,11 +117,7 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// Turns on (or off) the record of the contacts of each step, read by Kontakty(). Off by
   /// default: then a step does no extra work. On, a step allocates only when it has more
   /// contacts than any step before.
-  void UstawZapisKontaktow(bool zapisuj) {
-    if (!Wolny("TZbiorPunktowMaterialnych::UstawZapisKontaktow")) return;
-    zapisKontaktow_ = zapisuj;
-    kontakty_.clear();
-  }
+  void UstawZapisKontaktow(bool zapisuj);
   /// The contacts of the last step (when recorded): one record a point and collider that
   /// touched, and one for each point of a colliding pair (point-point first, in the order
   /// resolved; then the colliders', by point; an implicit Euler step sorts them all by point).
@@ -153,80 +127,38 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// The settings of collisions between points.
   const TZderzeniaPunktow<T>& ZderzeniaPunktow() const { return zderzeniaPunktow_; }
   /// The body of point indeks (0 unless set by UstawCialo).
-  std::uint32_t Cialo(std::size_t indeks) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Cialo", "indeks", indeks,
-                                LiczbaPunktow()))
-      return 0;
-    return indeks < ciala_.size() ? ciala_[indeks] : 0;
-  }
+  std::uint32_t Cialo(std::size_t indeks) const;
   /// Point indeks's radius [m] for contact (0 unless set by UstawPromien).
-  T Promien(std::size_t indeks) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Promien", "indeks", indeks,
-                                LiczbaPunktow()))
-      return Nan();
-    return indeks < promienie_.size() ? promienie_[indeks] : T(0);
-  }
+  T Promien(std::size_t indeks) const;
 
   /// When springs break (UstawRozrywanie).
   const TRozrywanie<T>& Rozrywanie() const { return rozrywanie_; }
   /// The springs that broke at the end of the last step, by their index before it (increasing).
   const std::vector<TZerwanaSprezyna<T>>& Zerwane() const { return zerwane_; }
 
-  TOpisSprezyny<T> Sprezyna(std::size_t s) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
-      return {};
-    return Sprezyny().Opis(s);
-  }
+  TOpisSprezyny<T> Sprezyna(std::size_t s) const;
   /// Current length |r_b - r_a| of spring s [m].
-  T DlugoscSprezyny(std::size_t s) const {
-    if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::DlugoscSprezyny", "s", s,
-                                LiczbaSprezyn()))
-      return Nan();
-    const TOpisSprezyny<T> opis = Sprezyny().Opis(s);
-    return Dlugosc(Wektor(punkty_.Polozenie(opis.b) - punkty_.Polozenie(opis.a)));
-  }
+  T DlugoscSprezyny(std::size_t s) const;
   /// The sweep's spring layout: of the last step, or what the next step will build.
   TUkladSprezyn UkladSprezyn() const { return przemiatanie_.Opis(Sprezyny(), P().polozenie); }
 
   // ---- Diagnostics (all at the instant Czas(); const, safe to call from several threads) ----
 
   /// K = sum m v^2 / 2 [J].
-  T EnergiaKinetyczna() const {
-    const auto& p = P();
-    return (p.predkosc.colwise().squaredNorm().array() * p.masa).sum() / T(2);
-  }
-  T EnergiaPotencjalnaSprezyn() const {
-    return Energia<TSprezyny>();
-  }  ///< sum k (|d| - L)^2 / 2 [J]
+  T EnergiaKinetyczna() const;
+  T EnergiaPotencjalnaSprezyn() const;  ///< sum k (|d| - L)^2 / 2 [J]
   T EnergiaPotencjalnaGrawitacji() const { return Energia<TGrawitacja>(); }  ///< -sum m g . r [J]
   T EnergiaPotencjalnaKotwic() const { return Energia<TKotwice>(); }  ///< sum k |r - r0|^2 / 2 [J]
   T EnergiaPotencjalnaChwytu() const { return Energia<TChwyt>(); }    ///< k |r - cel|^2 / 2 [J]
   /// The potential energy of every force that has one [J]; a user force has none known to the set.
-  T EnergiaPotencjalna() const {
-    T suma = T(0);
-    sily_.DlaKazdej([&](const auto& s) { suma += s.template EnergiaPotencjalna<T>(Teraz(), {}); });
-    return suma;
-  }
+  T EnergiaPotencjalna() const;
   T EnergiaCalkowita() const { return EnergiaKinetyczna() + EnergiaPotencjalna(); }  ///< [J]
   /// Momentum p = sum m v [kg m/s].
-  Wektor Ped() const {
-    const auto& p = P();
-    return p.predkosc * p.masa.matrix().transpose();
-  }
+  Wektor Ped() const;
   /// Angular momentum about the origin, L = sum m r x v [kg m^2/s] (z only in 2-D).
-  TMomentPedu<T, D> MomentPedu() const {
-    TMomentPedu<T, D> suma = TMomentPedu<T, D>::Zero();
-    const auto& p = P();
-    for (Eigen::Index i = 0; i < p.polozenie.cols(); ++i)
-      suma += p.masa(i) * Iloczyn<T, D>(p.polozenie.col(i), p.predkosc.col(i));
-    return suma;
-  }
+  TMomentPedu<T, D> MomentPedu() const;
   /// Centre of mass [m]; the origin for an empty set.
-  Wektor SrodekMasy() const {
-    const auto& p = P();
-    if (p.masa.size() == 0) return Wektor::Zero();
-    return p.polozenie * p.masa.matrix().transpose() / p.masa.sum();
-  }
+  Wektor SrodekMasy() const;
 
   /// Largest time step [s] at which Euler-Cromer, Verlet and velocity Verlet stay bounded when
   /// nothing is damped: dt < 2 / w_max with Gershgorin's bound w_max^2 <= max_i k_i / m_i, k_i the
@@ -242,21 +174,12 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// What the steps found since the last ZerujStatus() (TStatus).
   const TStatus& Status() const { return status_; }
   /// The settings of implicit Euler's solve (UstawNiejawnyEuler).
-  const TUstawieniaNiejawnegoEulera<T>& UstawieniaNiejawnegoEulera() const {
-    return ustawieniaNiejawne_;
-  }
+  const TUstawieniaNiejawnegoEulera<T>& UstawieniaNiejawnegoEulera() const;
   /// The speed above which a point is reported in Status() [m/s]; infinite (none) by default.
   T GranicaPredkosci() const { return granicaPredkosci_; }
 
   /// Health of the state and of the last step (computed on request, never during a step).
-  TDiagnoza Diagnoza() const {
-    TDiagnoza d;
-    d.stanSkonczony =
-        detail::WszystkieSkonczone(P().polozenie) && detail::WszystkieSkonczone(P().predkosc);
-    d.krokWGranicyStabilnosci =
-        numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
-    return d;
-  }
+  TDiagnoza Diagnoza() const;
 
   /// Every registered force [N] on every point at state (r, v, t), without the one-step external
   /// forces: the forces a step evaluates (with the layout of the last step, or the reference loop
@@ -292,13 +215,7 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
 
   /// False, after reporting it, while a step runs: a user force or a path may read the set, but
   /// changing it then would pull the state from under the step (Box2D locks its world likewise).
-  bool Wolny(const char* gdzie) const {
-    if (!wKroku_.tak) return true;
-    detail::Odrzuc(std::string("pointmass: ") + gdzie +
-                   ": the set is in the middle of a step (called from a user force or a path?); "
-                   "change it between steps");
-    return false;
-  }
+  bool Wolny(const char* gdzie) const;
 
   bool Poprawny(std::size_t i) const {
     return detail::WymagajIndeksu("TZbiorPunktowMaterialnych", "indeks", i, LiczbaPunktow());
@@ -369,6 +286,138 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
 
 // Defined out of the class body, so that a configuration declared extern (instances.hpp)
 // compiles none of these.
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::SkrotStanu() const -> std::uint64_t {
+  detail::TSkrot skrot;
+  skrot.DodajCalkowita(LiczbaPunktow());
+  const auto& p = P();
+  skrot.DodajMacierz(p.polozenie);
+  skrot.DodajMacierz(p.predkosc);
+  skrot.DodajLiczbe(czas_);
+  skrot.DodajCalkowita(numerKroku_);
+  skrot.DodajLiczbe(krokHistorii_);
+  skrot.DodajCalkowita(historiaVerleta_);
+  if (historiaVerleta_) {
+    skrot.DodajMacierz(p.poprzedniePolozenie);
+    skrot.DodajLiczbe(krokPoprzedni_);
+  }
+  skrot.DodajCalkowita(silaAktualna_);
+  if (silaAktualna_) skrot.DodajMacierz(p.sila);
+  if (przyrostAktualny_) skrot.DodajMacierz(p.przyrostPredkosci);
+  return skrot.Wartosc();
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::OpisKotwicy(std::size_t k) const -> TKotwica<T, D> {
+  if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::OpisKotwicy", "k", k, LiczbaKotwic()))
+    return {};
+  return Sila<TKotwice>().kotwice[k];
+}
+
+template <typename T, int D>
+void TStanZbioru<T, D>::UstawZapisKontaktow(bool zapisuj) {
+  if (!Wolny("TZbiorPunktowMaterialnych::UstawZapisKontaktow")) return;
+  zapisKontaktow_ = zapisuj;
+  kontakty_.clear();
+}
+
+template <typename T, int D>
+std::uint32_t TStanZbioru<T, D>::Cialo(std::size_t indeks) const {
+  if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Cialo", "indeks", indeks,
+                              LiczbaPunktow()))
+    return 0;
+  return indeks < ciala_.size() ? ciala_[indeks] : 0;
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::Promien(std::size_t indeks) const {
+  if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Promien", "indeks", indeks,
+                              LiczbaPunktow()))
+    return Nan();
+  return indeks < promienie_.size() ? promienie_[indeks] : T(0);
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::Sprezyna(std::size_t s) const -> TOpisSprezyny<T> {
+  if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::Sprezyna", "s", s, LiczbaSprezyn()))
+    return {};
+  return Sprezyny().Opis(s);
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::DlugoscSprezyny(std::size_t s) const {
+  if (!detail::WymagajIndeksu("TZbiorPunktowMaterialnych::DlugoscSprezyny", "s", s,
+                              LiczbaSprezyn()))
+    return Nan();
+  const TOpisSprezyny<T> opis = Sprezyny().Opis(s);
+  return Dlugosc(Wektor(punkty_.Polozenie(opis.b) - punkty_.Polozenie(opis.a)));
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::EnergiaKinetyczna() const {
+  const auto& p = P();
+  return (p.predkosc.colwise().squaredNorm().array() * p.masa).sum() / T(2);
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::EnergiaPotencjalnaSprezyn() const {
+  return Energia<TSprezyny>();
+}
+
+template <typename T, int D>
+T TStanZbioru<T, D>::EnergiaPotencjalna() const {
+  T suma = T(0);
+  sily_.DlaKazdej([&](const auto& s) { suma += s.template EnergiaPotencjalna<T>(Teraz(), {}); });
+  return suma;
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::Ped() const -> Wektor {
+  const auto& p = P();
+  return p.predkosc * p.masa.matrix().transpose();
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::MomentPedu() const -> TMomentPedu<T, D> {
+  TMomentPedu<T, D> suma = TMomentPedu<T, D>::Zero();
+  const auto& p = P();
+  for (Eigen::Index i = 0; i < p.polozenie.cols(); ++i)
+    suma += p.masa(i) * Iloczyn<T, D>(p.polozenie.col(i), p.predkosc.col(i));
+  return suma;
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::SrodekMasy() const -> Wektor {
+  const auto& p = P();
+  if (p.masa.size() == 0) return Wektor::Zero();
+  return p.polozenie * p.masa.matrix().transpose() / p.masa.sum();
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::UstawieniaNiejawnegoEulera() const
+    -> const TUstawieniaNiejawnegoEulera<T>& {
+  return ustawieniaNiejawne_;
+}
+
+template <typename T, int D>
+auto TStanZbioru<T, D>::Diagnoza() const -> TDiagnoza {
+  TDiagnoza d;
+  d.stanSkonczony =
+      detail::WszystkieSkonczone(P().polozenie) && detail::WszystkieSkonczone(P().predkosc);
+  d.krokWGranicyStabilnosci =
+      numerKroku_ == 0 || krokPoprzedni_ <= MaksymalnyStabilnyKrok(ostatniAlgorytm_);
+  return d;
+}
+
+template <typename T, int D>
+bool TStanZbioru<T, D>::Wolny(const char* gdzie) const {
+  if (!wKroku_.tak) return true;
+  detail::Odrzuc(std::string("pointmass: ") + gdzie +
+                 ": the set is in the middle of a step (called from a user force or a path?); "
+                 "change it between steps");
+  return false;
+}
 
 template <typename T, int D>
 TGranicaStabilnosci<T> TStanZbioru<T, D>::GranicaStabilnosci(Algorytm algorytm) const {

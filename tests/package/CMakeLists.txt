@@ -20,3 +20,6 @@ add_test(NAME package.add_subdirectory
                  --test-command consumer)
 set_tests_properties(package.install PROPERTIES FIXTURES_SETUP pointmass_installed)
 set_tests_properties(package.find_package PROPERTIES FIXTURES_REQUIRED pointmass_installed)
+# Each compiles the set header-only (about 30 s): started first, so that they do not end last.
+set_tests_properties(package.install package.find_package package.add_subdirectory
+                     PROPERTIES COST 1000)
