@@ -20,7 +20,8 @@ PIN, PIN_PATH, UNPIN, PLANE, SET_POSITION, SET_VELOCITY, SPEED_BOUND = 13, 14, 1
 THREADS, PREPARE, COMMIT, STEP, STEPS, RESET_STATUS, USER_FORCE = 20, 21, 22, 23, 24, 25, 26
 SWITCHES, QUERIES, STABILITY, FORCES, COPY = 27, 28, 29, 30, 31
 SAVE_STEP_RESTORE, SAVE_CORRUPT_RESTORE, TOPOLOGY = 32, 33, 34
-EULER, EULER_CROMER, VERLET, VELOCITY_VERLET = 0, 1, 2, 3
+EULER, EULER_CROMER, VERLET, VELOCITY_VERLET, IMPLICIT_EULER = 0, 1, 2, 3, 4
+IMPLICIT_SETTINGS = 0xF0  # the SWITCHES byte of UstawNiejawnyEuler
 SPECIAL = {0.0: 0, 1.0: 2, -1.0: 3, 0.5: 4, 2.0: 5, 10.0: 6, -10.0: 7, 100.0: 8, 1000.0: 9,
            1e6: 10, 1e-3: 11, 1e-6: 12, 1e-9: 13, 0.1: 14, 9.81: 15, -9.81: 16, 0.3: 20,
            64.0: 21}
@@ -207,8 +208,25 @@ def snapshots(s, alg):
     s.op(SAVE_STEP_RESTORE, B(3), special(DT240), B(alg))
 
 
+def implicit_settings(s, alg):
+    """A stiff body falling, stepped by implicit Euler under settings: tolerance 1e-3, a cap of
+    20 iterations, 2 Newton iterations, the multigrid from 0 points; then two rejected ones (a
+    tolerance above 1, a cap above 10^9) and steps of alg."""
+    for x, y in [(0, 1), (1, 1), (0, 2), (1, 2)]:
+        s.op(ADD_POINT_AT_REST, 0.5, [float(x), float(y), 0.5])
+    for a, b in [(0, 1), (0, 2), (1, 3), (2, 3), (0, 3), (1, 2)]:
+        s.op(ADD_SPRING, Idx(a), Idx(b), 1e6, 1.0)
+    s.op(GRAVITY, [0.0, -9.81, 0.0])
+    s.op(SWITCHES, B(IMPLICIT_SETTINGS), 1e-3, B(19), B(1), B(1))
+    s.op(STEPS, B(7), special(DT60), B(IMPLICIT_EULER))
+    s.op(SWITCHES, B(IMPLICIT_SETTINGS), 2.0, B(19), B(1), B(1))
+    s.op(SWITCHES, B(IMPLICIT_SETTINGS), 0.5, B(0xF0), B(0), B(0))
+    s.op(SAVE_STEP_RESTORE, B(2), special(DT60), B(IMPLICIT_EULER))
+    s.op(STEPS, B(3), special(DT240), B(alg))
+
+
 SCENES = [two_springs, falling_body, rope_on_a_path, grab_and_forces, prepare_and_commit,
-          runaway, callbacks, snapshots]
+          runaway, callbacks, snapshots, implicit_settings]
 
 
 # ---- Regressions: each input that broke the oracle, written out readably (fuzz/regressions/) ----

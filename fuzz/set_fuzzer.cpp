@@ -21,7 +21,9 @@
 //  - a PrzygotujRuch that throws from inside (a path or a user force calling a mutator, which the
 //    locked set rejects) leaves the state as it was and nothing prepared;
 //  - a copy of the set steps to the same SkrotStanu() and Status() as the set, on any thread count;
-//  - queries of a bad index are rejected, of a good one agree with the matrices.
+//  - queries of a bad index are rejected, of a good one agree with the matrices;
+//  - UstawNiejawnyEuler is accepted exactly for settings in range, which UstawieniaNiejawnegoEulera
+//    then reports.
 // A violation prints what broke and aborts.
 
 #include <algorithm>
@@ -909,16 +911,52 @@ class Run {
 
   void Switches() {
     const std::uint8_t b = in_.Byte();
-    FUZZ_TRACE("op %zu switch %d", op_, int(b % 3));
-    switch (b % 3) {
-      case 0: Edit("UlozSprezyny", [&] { set_.UlozSprezyny(); }); break;
-      case 1:
-        Edit("UstawPrzemiatanieReferencyjne",
-             [&] { set_.UstawPrzemiatanieReferencyjne((b >> 2) & 1); });
-        break;
-      default: Edit("UstawZapisKontaktow", [&] { set_.UstawZapisKontaktow((b >> 2) & 1); }); break;
+    // 0xF0 and up: the implicit solve's settings; below, the three switches as before, so that
+    // the committed inputs keep their meaning.
+    if (b >= 0xF0) {
+      ImplicitSettings();
+    } else {
+      FUZZ_TRACE("op %zu switch %d", op_, int(b % 3));
+      switch (b % 3) {
+        case 0: Edit("UlozSprezyny", [&] { set_.UlozSprezyny(); }); break;
+        case 1:
+          Edit("UstawPrzemiatanieReferencyjne",
+               [&] { set_.UstawPrzemiatanieReferencyjne((b >> 2) & 1); });
+          break;
+        default:
+          Edit("UstawZapisKontaktow", [&] { set_.UstawZapisKontaktow((b >> 2) & 1); });
+          break;
+      }
     }
     prepared_ = std::min(prepared_, Prepared::Maybe);
+  }
+
+  /// UstawNiejawnyEuler: accepted exactly when every setting is in its range, and then what the
+  /// set reports; rejected, the settings stay. An accepted cap on the iterations is at most 64, so
+  /// that an implicit step cannot take long; the range check sees 0 and 10^9 + 1.
+  void ImplicitSettings() {
+    pointmass::TUstawieniaNiejawnegoEulera<T> s;
+    s.tolerancja = Value<T>(in_);
+    const std::uint8_t cap = in_.Byte(), newton = in_.Byte(), multigrid = in_.Byte();
+    s.iteracjeNajwyzej = cap >= 0xF0 ? (cap & 1 ? 0 : 1000000001) : std::size_t(1 + cap % 64);
+    s.iteracjeNewtona = newton >= 0xF8 ? (newton & 1 ? 0 : 101) : std::size_t(1 + newton % 3);
+    s.wielosiatkaOd = multigrid & 1 ? multigrid / 2 : std::numeric_limits<std::size_t>::max();
+    FUZZ_TRACE("op %zu UstawNiejawnyEuler(%a, %zu, %zu, %zu)", op_, double(s.tolerancja),
+               s.iteracjeNajwyzej, s.iteracjeNewtona, s.wielosiatkaOd);
+    const pointmass::TUstawieniaNiejawnegoEulera<T> before = set_.UstawieniaNiejawnegoEulera();
+    const bool ok = Edit("UstawNiejawnyEuler", [&] { set_.UstawNiejawnyEuler(s); });
+    const bool valid = s.tolerancja > T(0) && s.tolerancja <= T(1) && s.iteracjeNajwyzej >= 1 &&
+                       s.iteracjeNajwyzej <= 1000000000 && s.iteracjeNewtona >= 1 &&
+                       s.iteracjeNewtona <= 100;
+    if (ok != valid)
+      Fail(op_, "UstawNiejawnyEuler accepted settings out of range, or not ones in it");
+    const pointmass::TUstawieniaNiejawnegoEulera<T>& now = set_.UstawieniaNiejawnegoEulera();
+    const pointmass::TUstawieniaNiejawnegoEulera<T>& expected = ok ? s : before;
+    if (!Same(now.tolerancja, expected.tolerancja) ||
+        now.iteracjeNajwyzej != expected.iteracjeNajwyzej ||
+        now.iteracjeNewtona != expected.iteracjeNewtona ||
+        now.wielosiatkaOd != expected.wielosiatkaOd)
+      Fail(op_, "UstawieniaNiejawnegoEulera is not what UstawNiejawnyEuler left");
   }
 
   // ---- Stepping ----
