@@ -4,6 +4,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/scripts/setup.sh"
-cmake --preset release -S "$root" >/dev/null
+bash "$root/scripts/configure.sh" release
 cmake --build "$root/build/release" --target jelly_cube -j"$(nproc)"
 "$root/build/release/examples/jelly_cube/jelly_cube" "$@"

@@ -5,6 +5,6 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 bash "$root/scripts/setup.sh"
-cmake --preset release -S "$root" >/dev/null
+bash "$root/scripts/configure.sh" release
 cmake --build "$root/build/release" --target viewer -j"$(nproc)"
 "$root/build/release/examples/viewer/viewer" "$@"
