@@ -16,7 +16,7 @@ import sys
 # Opcodes (Run::Step) and the special values' indices (Special<T>), as the harness numbers them.
 ADD_POINT, ADD_POINT_AT_REST, ADD_POINTS, ADD_SPRING, ADD_SPRING_L = 0, 1, 2, 3, 4
 GRAVITY, DRAG, ANCHOR, SET_FORCE, GRAB, MOVE_GRAB, RELEASE, EXTERNAL = 5, 6, 7, 8, 9, 10, 11, 12
-PIN, PIN_PATH, UNPIN, PLANE, SET_POSITION, SET_VELOCITY, SPEED_BOUND = 13, 14, 15, 16, 17, 18, 19
+PIN, PIN_PATH, UNPIN, COLLIDER, SET_POSITION, SET_VELOCITY, SPEED_BOUND = 13, 14, 15, 16, 17, 18, 19
 THREADS, PREPARE, COMMIT, STEP, STEPS, RESET_STATUS, USER_FORCE = 20, 21, 22, 23, 24, 25, 26
 SWITCHES, QUERIES, STABILITY, FORCES, COPY = 27, 28, 29, 30, 31
 SAVE_STEP_RESTORE, SAVE_CORRUPT_RESTORE, TOPOLOGY = 32, 33, 34
@@ -84,6 +84,13 @@ def special(i):
     return ("special", i)
 
 
+def plane(s, point, normal, restitution, friction):
+    """A static plane through point, normal towards the free side: COLLIDER's kind byte 0 (a plane,
+    not moving, added), its point, normal, radius (read, unused by a plane), restitution and
+    friction (AddCollider in the harness)."""
+    s.op(COLLIDER, B(0), point, normal, 0.0, restitution, friction)
+
+
 def two_springs(s, alg):
     s.op(ADD_POINT, 1.0, [0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
     s.op(ADD_POINT, 1.0, [1.5, 0.0, 0.0], [0.0, 0.5, 0.0])
@@ -101,7 +108,7 @@ def falling_body(s, alg):
     for a, b in [(0, 1), (0, 2), (1, 3), (2, 3), (0, 3), (1, 2)]:
         s.op(ADD_SPRING, Idx(a), Idx(b), 1000.0, 1.0)
     s.op(GRAVITY, [0.0, -9.81, 0.0])
-    s.op(PLANE, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.3)
+    plane(s, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.3)
     s.op(SPEED_BOUND, B(0), 10.0)
     s.op(STEPS, B(7), 0.125, B(alg))
     s.op(STEPS, B(7), 0.125, B(alg))
@@ -196,7 +203,7 @@ def snapshots(s, alg):
     s.op(ANCHOR, Idx(2), 10.0, [0.0, 0.0, 0.0])
     s.op(GRAB, Idx(1), [2.0, 1.0, 0.0], 100.0, 10.0)
     s.op(PIN_PATH, Idx(0), B(1), B(1), [0.0, 0.0, 0.0], [1.0, 0.5, 0.0])
-    s.op(PLANE, [0.0, -1.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.3)
+    plane(s, [0.0, -1.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.3)
     s.op(EXTERNAL, Idx(2), [0.0, 5.0, 0.0])
     s.op(STEP, special(DT60), B(alg))
     s.op(SAVE_STEP_RESTORE, B(4), special(DT60), B(alg))
@@ -240,7 +247,7 @@ def first_order_speed_before_contact():
     s = Seed(True)
     s.op(ADD_POINT_AT_REST, 1.0, [0.0, 0.5, 0.0])
     s.op(GRAVITY, [0.0, -9.81, 0.0])
-    s.op(PLANE, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.0)
+    plane(s, [0.0, 0.0, 0.0], [0.0, 1.0, 0.0], 0.5, 0.0)
     s.op(SPEED_BOUND, B(0), 10.0)
     s.op(STEPS, B(1), 1.0, B(EULER))
     return s
@@ -263,7 +270,7 @@ def first_order_contact_overflow():
     no non-finite step: the first-order step checks before contact resolution."""
     s = Seed(True)
     s.op(ADD_POINT_AT_REST, 1.0, [0.0, -1e308, 0.0])
-    s.op(PLANE, [0.0, 1e308, 0.0], [0.0, 1.0, 0.0], 0.5, 0.5)
+    plane(s, [0.0, 1e308, 0.0], [0.0, 1.0, 0.0], 0.5, 0.5)
     s.op(STEP, 1e-3, B(EULER))
     return s
 
