@@ -424,16 +424,39 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     EXPECT_LT(line.EnergiaKinetyczna(), 1e-4 * 9.81 * rope.masaCalkowita) << "rope not at rest";
     EXPECT_LT(line.Polozenia().row(1).maxCoeff(), 1e-9) << "the rope does not lie on the floor";
 
-    // A cloth swinging down from two corners at k >= 10^5 gains energy in its first steps (the
-    // linearisation's drift stretches the springs that turn about the pins): open.
-    if (k > 1e4) continue;
-    pointmass::sceny::TUstawieniaTkaniny<double> cloth;
-    cloth.sztywnosc = k;
-    Set<double> flag = pointmass::sceny::Tkanina(cloth);
-    flag.UstawGrawitacje(Vector<double>(0, -9.81, 0));
-    flag.PrzypnijPunkt(0);
-    flag.PrzypnijPunkt(cloth.liczbaX - 1);
+    // Swinging down from two corners, one linearisation's drift gains up to 22 % of the energy
+    // in a frame at k = 10^6 N/m; the energy gate's Newton iterations take that out.
+    Set<double> flag = HangingCloth(16, k);
+    // At k >= 10^5 block Jacobi runs past its cap of 200 iterations in some frames (its count
+    // grows with the cloth's width in springs); the V-cycle takes a fifth of them.
+    pointmass::TUstawieniaNiejawnegoEulera<double> vCycle;
+    vCycle.wielosiatkaOd = 0;
+    flag.UstawNiejawnyEuler(vCycle);
     ExpectNoEnergyGained(flag, 300);
+  }
+}
+
+TEST(ImplicitEulerContacts, APointAHairAboveTheFloorUnderAFallingBodyLandsAsOneOnIt) {
+  // A point at rest 1e-12 m above the floor, a spring (k = 10^4 N/m) up to a point falling at
+  // 2 m/s: the spring pushes it onto the floor within the frame, though its own velocity does not.
+  // The step must not depend on that 1e-12 m: it was left free, pushed 3 cm into the floor, and
+  // projected out after the step with the spring compressed by as much (0.2 J became 1.5 J).
+  const auto drop = [](double gap) {
+    Set<double> set;
+    set.DodajPunkt(0.1, Vector<double>(0, gap, 0), Vector<double>::Zero());
+    set.DodajPunkt(0.1, Vector<double>(0, gap + 0.2, 0), Vector<double>(0, -2, 0));
+    set.DodajSprezyne(0, 1, 1e4, 0.0);
+    set.DodajZderzacz({pointmass::TPlaszczyzna<double>{}});
+    return set;
+  };
+  Set<double> hair = drop(1e-12), touching = drop(0);
+  const double start = hair.EnergiaCalkowita();
+  for (int s = 0; s < 5; ++s) {
+    hair.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    touching.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    EXPECT_LE(hair.EnergiaCalkowita(), start) << "step " << s;
+    EXPECT_LT((hair.Polozenia() - touching.Polozenia()).cwiseAbs().maxCoeff(), 1e-9) << s;
+    EXPECT_LT((hair.Predkosci() - touching.Predkosci()).cwiseAbs().maxCoeff(), 1e-6) << s;
   }
 }
 
@@ -475,11 +498,12 @@ TEST(ImplicitEulerLedger, ClosesWithTheNumericalDissipationAsItsOwnTerm) {
       << terms.Rozproszona() - terms.rozproszonaNumerycznie;
 }
 
-TEST(ImplicitEulerNewton, IterationsKeepASpinningCubesAngularMomentum) {
+TEST(ImplicitEulerNewton, TheEnergyGateKeepsASpinningCubesSpinAndNeverGainsEnergy) {
   // A free cube spinning at 5 rad/s, k = 10^5 N/m, at a frame step. The internal forces are
-  // central, so L is conserved exactly by the motion; one linearisation's drift stretches the
-  // turning springs, whose pull back through K takes most of L within 10 frames; Newton
-  // iterations on the nonlinear step take the drift's error out (docs/physics.md).
+  // central, so L is conserved exactly by the motion and a rigid rotation stretches no spring.
+  // One linearisation's drift r + dt v+ stretches the turning springs by (w dt)^2 / 2: the first
+  // frame gains energy, and their pull back through K takes most of L within 10 frames. The
+  // default iterates Newton while an iterate would gain energy (docs/physics.md).
   pointmass::sceny::TUstawieniaKostki<double> cube;
   cube.liczbaNaKrawedz = 6;
   cube.sztywnosc = 1e5;
@@ -488,19 +512,76 @@ TEST(ImplicitEulerNewton, IterationsKeepASpinningCubesAngularMomentum) {
     const Vector<double> r = spinning.Polozenie(i);
     spinning.UstawPredkosc(i, Vector<double>(5 * r.y(), -5 * r.x(), 0));
   }
-  const double l0 = spinning.MomentPedu().z();
-  double kept[3] = {};
-  for (std::size_t newton : {1, 3}) {
-    Set<double> set = spinning;
-    pointmass::TUstawieniaNiejawnegoEulera<double> settings;
-    settings.iteracjeNewtona = newton;
-    set.UstawNiejawnyEuler(settings);
-    for (int s = 0; s < 10; ++s) set.Krok(kKlatka, Algorytm::NiejawnyEuler);
-    EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
-    kept[newton - 1] = set.MomentPedu().z() / l0;
+  const double l0 = spinning.MomentPedu().z(), e0 = spinning.EnergiaCalkowita();
+  Set<double> once = spinning;
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.iteracjeNewtona = 1;
+  once.UstawNiejawnyEuler(settings);
+  once.Krok(kKlatka, Algorytm::NiejawnyEuler);
+  const std::size_t onceIterations = once.Status().iteracjeNiejawne;
+  EXPECT_GT(once.EnergiaCalkowita(), 2 * e0) << "one linearisation: the drift the docs state";
+  for (int s = 1; s < 10; ++s) once.Krok(kKlatka, Algorytm::NiejawnyEuler);
+  EXPECT_LT(once.MomentPedu().z() / l0, 0.1);
+
+  Set<double> gated = spinning;
+  EXPECT_EQ(gated.UstawieniaNiejawnegoEulera().iteracjeNewtona, 4u);
+  double before = e0;
+  for (int s = 0; s < 10; ++s) {
+    gated.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    if (s == 0) {
+      EXPECT_GT(gated.Status().iteracjeNiejawne, onceIterations) << "the gate did not iterate";
+    }
+    EXPECT_LE(gated.EnergiaCalkowita(), before) << "step " << s;
+    before = gated.EnergiaCalkowita();
   }
-  EXPECT_LT(kept[0], 0.1) << "one linearisation: the weakness the docs state";
-  EXPECT_GT(kept[2], 0.9) << "three Newton iterations";
+  EXPECT_EQ(gated.Status().krokNiezbiezny, 0u);
+  // Exact backward Euler keeps about (1 - (w dt)^2)^10 = 0.93 of L here; the gate stops at the
+  // first iterate that gains no energy, which keeps some of the drift's loss (0.84 measured).
+  EXPECT_GT(gated.MomentPedu().z() / l0, 0.8);
+}
+
+TEST(ImplicitEulerNewton, WhereTheLinearisationIsExactTheGatePassesAtOnce) {
+  // An anchored point (linear) and a body in free fall: the first iterate is the backward Euler
+  // step itself, so the default's result is the same bits as one linearisation's.
+  for (int scene = 0; scene < 2; ++scene) {
+    SCOPED_TRACE(scene);
+    Set<double> gated =
+        scene == 0 ? AnchoredPoint(0.5, 200.0, Vector<double>(0.1, 0, 0), Vector<double>(0, 1, 0))
+                   : AnchoredPoint(0.5, 0.0, Vector<double>(0, 1, 0), Vector<double>(1, 0, 0));
+    if (scene == 1) gated.UstawGrawitacje(Vector<double>(0, -9.81, 0));
+    Set<double> once = gated;
+    pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+    settings.iteracjeNewtona = 1;
+    once.UstawNiejawnyEuler(settings);
+    for (int s = 0; s < 20; ++s) {
+      gated.Krok(kKlatka, Algorytm::NiejawnyEuler);
+      once.Krok(kKlatka, Algorytm::NiejawnyEuler);
+      ASSERT_EQ(gated.Status().iteracjeNiejawne, once.Status().iteracjeNiejawne);
+    }
+    EXPECT_EQ(gated.Polozenia(), once.Polozenia());
+    EXPECT_EQ(gated.Predkosci(), once.Predkosci());
+  }
+}
+
+TEST(ImplicitEulerNewton, AStepStillGainingEnergyAfterItsLastIterationIsReported) {
+  // The 16 x 16 cloth at k = 10^5 N/m with at most two Newton iterations gains energy in some
+  // frames (three are enough here): the first such frame is at or after the first step reported.
+  Set<double> cloth = HangingCloth(16, 1e5);
+  pointmass::TUstawieniaNiejawnegoEulera<double> settings;
+  settings.iteracjeNewtona = 2;
+  settings.iteracjeNajwyzej = 2000;
+  cloth.UstawNiejawnyEuler(settings);
+  const double start = cloth.EnergiaCalkowita();
+  std::size_t firstGain = 0;
+  double before = start;
+  for (int s = 1; s <= 150 && firstGain == 0; ++s) {
+    cloth.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    if (cloth.EnergiaCalkowita() - before > 1e-6 * start) firstGain = std::size_t(s);
+    before = cloth.EnergiaCalkowita();
+  }
+  ASSERT_GT(firstGain, 0u) << "no frame gained energy: the test shows nothing";
+  EXPECT_GT(cloth.Status().krokNiezbiezny, 0u);
+  EXPECT_LE(cloth.Status().krokNiezbiezny, firstGain);
 }
 
 TEST(ImplicitEulerStatus, AStepThatRunsOutOfIterationsIsReportedAndStaysFinite) {

@@ -437,7 +437,7 @@ void Simulation::BuildTear() {
   set_.DodajZderzacz(ball);
   set_.DodajZderzacz(Crate(0));
   pointmass::TRozrywanie<double> tearing;
-  tearing.wydluzenie = 0.25;  // a spring breaks at 1.25 times its rest length
+  tearing.wydluzenie = 0.12;  // a spring breaks at 1.12 times its rest length
   set_.UstawRozrywanie(tearing);
   set_.UstawOporLiniowy(0.02 * u.masaCalkowita);
   stageLo_ = Vec(-0.8, 0, -0.8);
@@ -616,7 +616,7 @@ std::string Simulation::DescribeScript() const {
         << std::lround(kGameFrame / s.timeStep) << " fixed steps)";
   if (s.scene == SceneKind::Tear)
     out << "falls onto the ball and drapes over it; a crate falls onto its edge at "
-        << Number(kCrateDrop) << " s and tears it (springs break at 1.25 times their rest "
+        << Number(kCrateDrop) << " s and tears it (springs break at 1.12 times their rest "
         << "length; self-collisions; 60 Hz frames of " << std::lround(kGameFrame / s.timeStep)
         << " fixed steps)";
   if (s.scene == SceneKind::Rope && s.script)

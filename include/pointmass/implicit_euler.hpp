@@ -41,11 +41,14 @@ struct TUstawieniaNiejawnegoEulera {
   /// The most conjugate-gradient iterations a step takes (>= 1); a step that needs more ends
   /// there and is reported in TStatus::krokNiezbiezny.
   std::size_t iteracjeNajwyzej = 200;
-  /// Newton iterations on the nonlinear backward Euler step (>= 1). 1: Baraff and Witkin's one
-  /// linearisation; each more re-linearises at the predicted end of the step and solves again
-  /// (a force evaluation and a solve each), which takes out the linearisation's error (docs/
-  /// physics.md: turning springs stretched by the drift).
-  std::size_t iteracjeNewtona = 1;
+  /// The most Newton iterations on the nonlinear backward Euler step (>= 1). 1: Baraff and
+  /// Witkin's one linearisation, whose drift stretches springs that turn: a spinning stiff cube
+  /// gains many times its energy in one frame, then loses its spin. Above 1, after each iterate
+  /// the step's energy is checked against the work put in (TZbiorPunktowMaterialnych::
+  /// KrokBezZyskuEnergii: a force evaluation and a pass over the springs), and only an iterate
+  /// that would gain energy is re-linearised at its end and solved again; one still gaining after
+  /// the last is reported in TStatus::krokNiezbiezny (docs/physics.md).
+  std::size_t iteracjeNewtona = 4;
   /// The preconditioner: from this many points on, an aggregation multigrid V-cycle
   /// (detail/implicit_multigrid.hpp), below it block Jacobi. Jacobi's iterations grow with a
   /// body's size in springs, the V-cycle's hardly, at three products an iteration to Jacobi's

@@ -353,11 +353,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
           z.Teraz(), z.P().odwrotnaMasa, SilaKroku(), z.P().nastepnaPredkosc,
           z.P().przyrostPredkosci, z.zderzacze_, z.promienie_, dt, z.ustawieniaNiejawne_);
       Przesun(dt);
-      for (std::size_t k = 1; k < z.ustawieniaNiejawne_.iteracjeNewtona; ++k) {
+      // Newton iterations while the iterate would gain energy; one: Baraff and Witkin's step.
+      const std::size_t newtona = z.ustawieniaNiejawne_.iteracjeNewtona;
+      for (std::size_t k = 1; newtona > 1; ++k) {
         const TChwila<T, D> potem{z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.czas_ + dt,
                                   z.P().masa};
         z.przemiatanie_.Oblicz(z.sily_, potem, z.P().nastepnaSila,
                                [](Eigen::Index, Eigen::Index) {});
+        if (z.KrokBezZyskuEnergii(potem, SilaKroku(), dt)) break;
+        if (k == newtona) {
+          z.raportPrzygotowany_.zbiezny = false;
+          break;
+        }
         const TRaportNiejawny raport = z.niejawny_.Popraw(
             z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(), potem,
             SilaKroku(), dt, z.ustawieniaNiejawne_);
@@ -450,6 +457,18 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
   }
 
+  /// Implicit Euler's energy gate on a Newton iterate (the prepared state: v+ = v + dv,
+  /// r+ = r + dt v+, in `koniec`), F+ = sila the forces at its end. Over the free points K + U
+  /// changes by exactly G + dt v+ . F_nc(koniec) plus the pins' and the contacts' work, with
+  ///   G = v+ . S (M dv - dt F+) - dv^T M dv / 2 - B,
+  /// S the solve's filter (TNiejawnyEuler::ZyskPunktow), F_nc the forces that U does not account
+  /// for and B the springs' Bregman divergence
+  /// (TSprezyny::DywergencjaBregmana; the other forces' U is linear or convex, and leaving out
+  /// their B >= 0 only overstates G). True when G <= dt P_d + tolerancja (K+ + dv^T M dv / 2),
+  /// P_d the power that the dampers take at the end (each force's Moc): the step then gains no
+  /// energy beyond the work put in, to the solve's tolerance (docs/physics.md). A non-finite G
+  /// passes: the state's check reports it.
+  bool KrokBezZyskuEnergii(const TChwila<T, D>& koniec, const Macierz& sila, T dt) const;
   /// The fused check of a finished block of the prepared state (from several threads at once):
   /// non-finite coefficients and the speed bound, noted for WykonajRuch.
   void SprawdzBlok(Eigen::Index q0, Eigen::Index n);
@@ -957,6 +976,20 @@ void TZbiorPunktowMaterialnych<T, D>::ScalKontakty(std::vector<TKontakt<T, D>>& 
     }
   }
   zapis.resize(zostaje);
+}
+
+template <typename T, int D>
+bool TZbiorPunktowMaterialnych<T, D>::KrokBezZyskuEnergii(const TChwila<T, D>& koniec,
+                                                          const Macierz& sila, T dt) const {
+  using Suma = std::conditional_t<(sizeof(T) < sizeof(double)), double, T>;
+  auto [zysk, skala] = niejawny_.template ZyskPunktow<Suma>(P().masa, koniec.predkosc, sila, dt);
+  zysk -= Sprezyny().template DywergencjaBregmana<Suma>(P().polozenie, koniec.polozenie);
+  const TWyborPunktow wolne{przypiecia_.Maska().data(), true};
+  Suma rozproszona = Suma(0);
+  sily_.DlaKazdej([&](const auto& s) {
+    if (s.Aktywna()) rozproszona += s.template Moc<Suma>(koniec, wolne).rozproszona;
+  });
+  return !(zysk - Suma(dt) * rozproszona > Suma(ustawieniaNiejawne_.tolerancja) * skala);
 }
 
 template <typename T, int D>

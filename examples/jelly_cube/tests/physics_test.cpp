@@ -342,14 +342,14 @@ TEST(Skin, TheClothIsASheetAndTheTornClothLosesTheCellsOfItsBrokenSprings) {
   ASSERT_GT(tear.BrokenSprings(), 10u);
   const std::vector<std::uint32_t> torn = tear.SkinTriangles();
   EXPECT_LT(torn.size(), whole);
-  // What is kept is not stretched past the tearing limit (1.25) along an edge of its cell.
+  // What is kept is not stretched past the tearing limit (1.12) along an edge of its cell.
   const double cell = 1.4 / double(tear.Used().points - 1);
   for (std::size_t t = 0; t + 2 < torn.size(); t += 3)
     for (int e = 0; e < 3; ++e) {
       const double d =
           (tear.Points().Polozenie(torn[t + e]) - tear.Points().Polozenie(torn[t + (e + 1) % 3]))
               .norm();
-      EXPECT_LT(d, 1.25 * std::sqrt(2.0) * cell);
+      EXPECT_LT(d, 1.12 * std::sqrt(2.0) * cell);
     }
 }
 

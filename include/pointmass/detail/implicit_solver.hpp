@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <limits>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "../colliders/collider.hpp"
@@ -159,7 +160,8 @@ class TNiejawnyEuler {
   /// to the collider's velocity u) is constrained to arrive on it, v(t+dt) . n = u . n - g / dt
   /// (a speculative contact, as Box2D's; Baraff and Witkin constrain cloth contacts in the solve
   /// likewise), unless the collider would have to pull it (a negative contact impulse): then it
-  /// is released and the system solved again, at most kRozwiazan times in all.
+  /// is released and the system solved again; so is a free point that the solve moves onto a
+  /// collider (g + v+_n dt <= 0, OgraniczWnikajace) constrained; at most kRozwiazan solves.
   template <typename Sily>
   TRaportNiejawny Rozwiaz(const Sily& sily, const TPasmaSprezyn<T>* uklad,
                           const TNumeracja* numeracja, const TChwila<T, D>& c, const TWiersz<T>& w,
@@ -204,20 +206,8 @@ class TNiejawnyEuler {
       } else {
         dv_.col(i).setZero();
       }
-      const T promien = std::size_t(i) < promienie.size() ? promienie[std::size_t(i)] : T(0);
-      for (std::size_t k = 0; k < zderzacze.size(); ++k) {
-        const TOdleglosc<T, D> styk = zderzacze[k].Odleglosc(c.polozenie.col(i));
-        const T szczelina = styk.odleglosc - promien;
-        const T vn = (c.predkosc.col(i) - zderzacze[k].predkosc).dot(styk.normalna);
-        if (!(szczelina + dt * vn <= T(0))) continue;
-        rodzaj_[std::size_t(i)] = kKontakt;
-        kontakty_.push_back(i);
-        zderzacz_[std::size_t(i)] = std::uint32_t(k);
-        normalne_.col(i) = styk.normalna;
-        const T dvn = -szczelina / dt - vn;
-        dv_.col(i) += (dvn - dv_.col(i).dot(styk.normalna)) * styk.normalna;
-        break;
-      }
+      zderzacz_[std::size_t(i)] = kBezZderzacza;
+      OgraniczDoZderzacza(i, c, c.predkosc.col(i), promienie, zderzacze, dt);
     }
     ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
     const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
@@ -240,7 +230,10 @@ class TNiejawnyEuler {
       raport.iteracje += r.iteracje;
       raport.residuum = r.residuum;
       raport.zbiezny = r.zbiezny;
-      if (!ZwolnijPrzyciagane(macierz)) break;
+      const bool zwolnione = ZwolnijPrzyciagane(macierz);
+      const bool dodane =
+          rozwiazanie + 1 < kRozwiazan && OgraniczWnikajace(c, promienie, zderzacze, dt);
+      if (!zwolnione && !dodane) break;
     }
     Domknij(macierz, dv_);
     return raport;
@@ -271,6 +264,27 @@ class TNiejawnyEuler {
     Domknij(macierz, poprawka_);
     dv_ += poprawka_;
     return raport;
+  }
+
+  /// The points' terms of the energy gate (TZbiorPunktowMaterialnych::KrokBezZyskuEnergii) for
+  /// the iterate dv = Przyrost(), v+ = vPo = v + dv, F+ = sila at its end: over the free points
+  /// v+ . S (M dv - dt F+) - dv^T M dv / 2 [J], S the solve's filter (a contact's normal impulse
+  /// is left out: the contacts' energy is booked apart), and the kinetic scale
+  /// K+ + dv^T M dv / 2 [J].
+  template <typename S>
+  std::pair<S, S> ZyskPunktow(const TWiersz<T>& masa, const Macierz& vPo, const Macierz& sila,
+                              T dt) const {
+    S zysk = S(0), skala = S(0);
+    for (Eigen::Index i = 0; i < dv_.cols(); ++i) {
+      const unsigned char rodzaj = rodzaj_[std::size_t(i)];
+      if (rodzaj == kKinematyczny) continue;
+      TWektor<T, D> reszta = masa(i) * dv_.col(i) - dt * sila.col(i);
+      if (rodzaj == kKontakt) reszta -= normalne_.col(i).dot(reszta) * normalne_.col(i);
+      const S skok = S(masa(i)) * S(dv_.col(i).squaredNorm()) / S(2);
+      zysk += S(vPo.col(i).dot(reszta)) - skok;
+      skala += skok + S(masa(i)) * S(vPo.col(i).squaredNorm()) / S(2);
+    }
+    return {zysk, skala};
   }
 
   /// After the step's update: each contact's response, relative to its collider's velocity u.
@@ -310,6 +324,8 @@ class TNiejawnyEuler {
 
  private:
   static constexpr int kRozwiazan = 3;
+  /// zderzacz_ of a point not constrained by a collider in this step.
+  static constexpr std::uint32_t kBezZderzacza = (std::numeric_limits<std::uint32_t>::max)();
 
   /// The contacts' impulses lambda = n . (A x - b) [N s], added up; and, on a set with no
   /// constraint, the solution x shifted along the uniform shifts, so that the step keeps the
@@ -332,6 +348,48 @@ class TNiejawnyEuler {
     for (int d = 0; d < D; ++d) reszta(d) = T(SumaPoKolei(bPelne_.row(d) - prace_.q.row(d)));
     if (!WszystkieSkonczone(reszta)) return;  // a non-finite point keeps its NaN to itself
     x.colwise() += reszta / T(SumaPoKolei(przekatna_));
+  }
+
+  /// Constrains free point i to arrive on the first collider that its sphere reaches within the
+  /// step at velocity v: g + dt (v - u) . n <= 0, the gap g = d - rho and the normal n at the
+  /// start, u the collider's velocity. The constraint is v+ . n = u . n - g / dt, and dv's normal
+  /// part is set to it. Returns whether it did.
+  bool OgraniczDoZderzacza(Eigen::Index i, const TChwila<T, D>& c, const TWektor<T, D>& v,
+                           const std::vector<T>& promienie,
+                           const std::vector<TZderzacz<T, D>>& zderzacze, T dt) {
+    const T promien = std::size_t(i) < promienie.size() ? promienie[std::size_t(i)] : T(0);
+    for (std::size_t k = 0; k < zderzacze.size(); ++k) {
+      const TOdleglosc<T, D> styk = zderzacze[k].Odleglosc(c.polozenie.col(i));
+      const T szczelina = styk.odleglosc - promien;
+      if (!(szczelina + dt * (v - zderzacze[k].predkosc).dot(styk.normalna) <= T(0))) continue;
+      rodzaj_[std::size_t(i)] = kKontakt;
+      kontakty_.push_back(i);
+      zderzacz_[std::size_t(i)] = std::uint32_t(k);
+      normalne_.col(i) = styk.normalna;
+      const T vn = (c.predkosc.col(i) - zderzacze[k].predkosc).dot(styk.normalna);
+      const T dvn = -szczelina / dt - vn;
+      dv_.col(i) += (dvn - dv_.col(i).dot(styk.normalna)) * styk.normalna;
+      return true;
+    }
+    return false;
+  }
+
+  /// After a solve: the free points that it moves onto or into a collider, never constrained in
+  /// this step, are constrained to arrive on it (OgraniczDoZderzacza at v+ = v + dv), for the next
+  /// solve. The test at the start sees only a point's own velocity: one resting 1e-12 m above the
+  /// floor under a falling body was left free, pushed 3 cm into the floor by the springs, and
+  /// projected out by the contacts after the step, with the springs above it compressed by as
+  /// much (a jelly cube's landing gained 50 times its energy at k = 10^4 N/m). Returns whether any
+  /// was.
+  bool OgraniczWnikajace(const TChwila<T, D>& c, const std::vector<T>& promienie,
+                         const std::vector<TZderzacz<T, D>>& zderzacze, T dt) {
+    bool dodane = false;
+    for (Eigen::Index i = 0; i < dv_.cols(); ++i)
+      if (rodzaj_[std::size_t(i)] == kWolny && zderzacz_[std::size_t(i)] == kBezZderzacza)
+        dodane = OgraniczDoZderzacza(i, c, TWektor<T, D>(c.predkosc.col(i) + dv_.col(i)), promienie,
+                                     zderzacze, dt) ||
+                 dodane;
+    return dodane;
   }
 
   /// Frees the contacts whose impulse n . (A dv - b) came out negative (the plane pulling the

@@ -140,6 +140,25 @@ T EnergiaSprezyny(const Eigen::MatrixBase<Dd>& d, const TMaterialSprezyny<T>& ma
   return material.sztywnosc * wydluzenie * wydluzenie / T(2);
 }
 
+/// U(d0) - U(d1) - grad U(d1) . (d0 - d1) [J] of a spring moved from d0 to d1 (its energy's
+/// Bregman divergence; the gradient is -SilaSprezyny without the dashpot). With e = |d| - L and
+/// u = d/|d| it is k (|d0| - |d1|)^2 / 2 + k e1 |d0| |u0 - u1|^2 / 2: a stretch and a turn, each
+/// computed without the cancellation of the energies' difference, so that a spring at rest gives
+/// exactly 0. Negative only for a spring compressed at d1 that turns (U is not convex there).
+template <typename T, typename Dd>
+T DywergencjaBregmanaSprezyny(const Eigen::MatrixBase<Dd>& d0, const Eigen::MatrixBase<Dd>& d1,
+                              const TMaterialSprezyny<T>& material) {
+  const T l0 = Dlugosc(d0), l1 = Dlugosc(d1);
+  if (!(l0 > T(0) && l1 > T(0))) {
+    const auto zero = Eigen::Matrix<T, Dd::RowsAtCompileTime, 1>::Zero(d0.rows());
+    return EnergiaSprezyny(d0, material) - EnergiaSprezyny(d1, material) -
+           SilaSprezyny(d1, zero, material).dot(d0 - d1);
+  }
+  const T skret = (d0 / l0 - d1 / l1).squaredNorm();
+  return material.sztywnosc *
+         ((l0 - l1) * (l0 - l1) + (l1 - material.dlugoscSwobodna) * l0 * skret) / T(2);
+}
+
 /// Reduced mass of two points, m1 m2 / (m1 + m2) [kg]: the mass that oscillates on their spring.
 template <typename T>
 T MasaZredukowana(T masa1, T masa2) {
@@ -290,6 +309,19 @@ class TSprezyny {
       if (wybor(s.a) || wybor(s.b))
         suma +=
             S(EnergiaSprezyny(c.polozenie.col(s.b) - c.polozenie.col(s.a), materialy_[s.material]));
+    return suma;
+  }
+
+  /// B = U(x0) - U(x1) - grad U(x1) . (x0 - x1) [J] summed over the springs
+  /// (DywergencjaBregmanaSprezyny): how far their energy at x0 lies above its tangent plane at
+  /// x1. Implicit Euler's energy gate (TZbiorPunktowMaterialnych::KrokBezZyskuEnergii).
+  template <typename S>
+  S DywergencjaBregmana(const TMacierz<T, D>& x0, const TMacierz<T, D>& x1) const {
+    S suma = S(0);
+    for (const TSprezyna& s : sprezyny_)
+      suma += S(DywergencjaBregmanaSprezyny(TWektor<T, D>(x0.col(s.b) - x0.col(s.a)),
+                                            TWektor<T, D>(x1.col(s.b) - x1.col(s.a)),
+                                            materialy_[s.material]));
     return suma;
   }
 
