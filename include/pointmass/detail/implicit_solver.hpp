@@ -379,7 +379,7 @@ class TNiejawnyEuler {
   /// solve. The test at the start sees only a point's own velocity: one resting 1e-12 m above the
   /// floor under a falling body was left free, pushed 3 cm into the floor by the springs, and
   /// projected out by the contacts after the step, with the springs above it compressed by as
-  /// much (a jelly cube's landing gained 50 times its energy at k = 10^4 N/m). Returns whether any
+  /// much (a jelly cube's landing gained 200 times its energy at k = 10^4 N/m). Returns whether any
   /// was.
   bool OgraniczWnikajace(const TChwila<T, D>& c, const std::vector<T>& promienie,
                          const std::vector<TZderzacz<T, D>>& zderzacze, T dt) {
