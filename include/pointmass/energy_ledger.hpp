@@ -119,7 +119,7 @@ class TBilansEnergii {
   using Macierz = TMacierz<T, D>;
   using Sily = TSilyZbioru<T, D>;
   /// The type of the running sums: at least double.
-  using Suma = std::conditional_t<(sizeof(T) < sizeof(double)), double, T>;
+  using Suma = detail::TSumaEnergii<T>;
 
   /// Starts the ledger at the current state of zbior: E0 = K + U, every other term zero. Turns on
   /// the set's record of contact jumps (UstawZapisKontaktow), which costs a step nothing more

@@ -981,7 +981,7 @@ void TZbiorPunktowMaterialnych<T, D>::ScalKontakty(std::vector<TKontakt<T, D>>& 
 template <typename T, int D>
 bool TZbiorPunktowMaterialnych<T, D>::KrokBezZyskuEnergii(const TChwila<T, D>& koniec,
                                                           const Macierz& sila, T dt) const {
-  using Suma = std::conditional_t<(sizeof(T) < sizeof(double)), double, T>;
+  using Suma = detail::TSumaEnergii<T>;
   auto [zysk, skala] = niejawny_.template ZyskPunktow<Suma>(P().masa, koniec.predkosc, sila, dt);
   zysk -= Sprezyny().template DywergencjaBregmana<Suma>(P().polozenie, koniec.polozenie);
   const TWyborPunktow wolne{przypiecia_.Maska().data(), true};

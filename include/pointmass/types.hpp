@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace pointmass {
 
@@ -43,5 +44,11 @@ TMomentPedu<T, D> Iloczyn(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase
     return TMomentPedu<T, D>(a(0) * b(1) - a(1) * b(0));
   }
 }
+
+namespace detail {
+/// The type that energies are summed in: at least double (a float set's terms differ by orders).
+template <typename T>
+using TSumaEnergii = std::conditional_t<(sizeof(T) < sizeof(double)), double, T>;
+}  // namespace detail
 
 }  // namespace pointmass
