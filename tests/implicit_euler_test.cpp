@@ -283,6 +283,64 @@ TEST(ImplicitEulerSolve, TheLaidOutProductsMatchTheirPlainTwinOnEveryNumbering) 
   }
 }
 
+TEST(ImplicitEulerGate, TheLaidOutGateTermsMatchTheirPlainTwinOnEveryNumbering) {
+  // The energy gate's spring terms from the layout's packets (TBlokiPasmowe::SkladnikiBramki)
+  // against the plain loops a spring at a time (TSprezyny::DywergencjaBregmana and Moc): the
+  // Bregman divergence from r0 to r1 and the dashpots' power at (r1, v1) on the free ends, with
+  // pinned ends, a spring shrunk to coincident ends and one to a subnormal |d|^2 (the plain
+  // forms' lanes), in the user's numbering and in the grid's.
+  using Macierz = pointmass::TMacierz<double, 3>;
+  int gridNumbered = 0;
+  for (const auto& [loader, shuffled, network] : {std::tuple{false, false, false},
+                                                  {true, false, false},
+                                                  {true, true, false},
+                                                  {true, false, true}}) {
+    const Set<double> set = TwinCube(loader, shuffled, network);
+    const std::size_t n = set.LiczbaPunktow();
+    pointmass::TSprezyny<double, 3> springs;
+    for (std::size_t s = 0; s < set.LiczbaSprezyn(); ++s) {
+      const pointmass::TOpisSprezyny<double> d = set.Sprezyna(s);
+      springs.Dodaj(d.a, d.b, d.material);
+    }
+    const Macierz r0 = set.Polozenia();
+    Macierz r1 = r0 + kKlatka * set.Predkosci() + 0.01 * Macierz::Random(3, Eigen::Index(n));
+    const Macierz v1 = set.Predkosci() + Macierz::Random(3, Eigen::Index(n));
+    const pointmass::TOpisSprezyny<double> shrunk = set.Sprezyna(0), tiny = set.Sprezyna(1);
+    r1.col(Eigen::Index(shrunk.b)) = r1.col(Eigen::Index(shrunk.a));
+    r1.col(Eigen::Index(tiny.b)) = r1.col(Eigen::Index(tiny.a)) + Vector<double>(1e-160, 0, 0);
+    std::vector<unsigned char> pinned(n, 0);
+    for (std::size_t i = 0; i < n; i += 7) pinned[i] = 1;
+    const pointmass::TWyborPunktow counted{pinned.data(), true};
+    const pointmass::TChwila<double, 3> end{r1, v1, 0.0, set.Masy()};
+    const double divergence = springs.DywergencjaBregmana<double>(r0, r1);
+    const double power = springs.Moc<double>(end, counted).rozproszona;
+    for (const bool grid : {false, true}) {
+      SCOPED_TRACE(testing::Message() << "loader " << loader << ", shuffled " << shuffled
+                                      << ", network " << network << ", grid " << grid);
+      const auto classes = [&](std::vector<std::uint32_t>& c) { springs.Klasy(c); };
+      pointmass::detail::TNumeracja numbering;
+      if (grid) numbering = pointmass::detail::NumeracjaSiatki<double, 3>(r0, springs.Lista());
+      if (grid && !numbering.Aktywna()) continue;  // the grid's order is the user's own
+      gridNumbered += grid;
+      pointmass::detail::TPasmaSprezyn<double> layout;
+      layout.Zbuduj(grid ? numbering.Przenumeruj(springs.Lista()) : springs.Lista(),
+                    springs.Materialy(), classes, n);
+      if (!shuffled || grid) {  // bands, not only listed springs
+        EXPECT_GT(layout.Opis().sprezynyWPasmach, set.LiczbaSprezyn() / 4);
+      }
+      pointmass::detail::TBlokiPasmowe<double, 3> blocks;
+      blocks.Przygotuj(layout, grid ? &numbering : nullptr, springs.Materialy().data(), r1, 1.0,
+                       0.0);
+      const auto [laidOutDivergence, laidOutPower] =
+          blocks.SkladnikiBramki<double>(springs.Materialy().data(), r0, r1, v1, counted);
+      EXPECT_NEAR(laidOutDivergence, divergence, 1e-12 * divergence);
+      EXPECT_NEAR(laidOutPower, power, 1e-12 * std::abs(power));
+      EXPECT_GT(std::abs(power), 0.0);
+    }
+  }
+  EXPECT_GT(gridNumbered, 0);
+}
+
 TEST(ImplicitEulerSolve, AStartAlongTheAnswerIsScaledOntoItBeforeTheFirstIteration) {
   // The start's free part s is scaled by s^T b / s^T A s, the least A-norm error along it: a
   // start of a multiple of the answer becomes the answer, and conjugate gradients need no
@@ -305,10 +363,8 @@ TEST(ImplicitEulerSolve, AStartAlongTheAnswerIsScaledOntoItBeforeTheFirstIterati
     SCOPED_TRACE(multiple);
     Macierz x = multiple * answer;
     pointmass::detail::TPraceGradientow<double, 3> work;
-    double delta0 = 0;
     const pointmass::TRaportNiejawny report = pointmass::detail::GradientySprzezone<double, 3>(
-        [](Macierz&) {}, razy, [](const Macierz& r, Macierz& z) { z = r; }, b, 1e-10, 100, x, work,
-        delta0);
+        [](Macierz&) {}, razy, [](const Macierz& r, Macierz& z) { z = r; }, b, 1e-10, 100, x, work);
     EXPECT_EQ(report.iteracje, 0u);
     EXPECT_TRUE(report.zbiezny);
     EXPECT_LT((x - answer).norm(), 1e-12 * answer.norm());
@@ -390,12 +446,11 @@ Set<double> ExpectNoEnergyGained(Set<double> set, int steps) {
 }
 
 TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAtAFramesStep) {
-  // From 10^3 to 10^6 N/m (10^2, a cloth crumpling on a floor or swinging down at k >= 10^5 are
-  // open: docs/physics.md).
+  // From 10^2 to 10^6 N/m (a cloth landing on a floor is open: docs/physics.md).
 #ifdef POINTMASS_TEST_TWO_CONFIGS
-  const double ks[] = {1e3, 1e6};  // sanitizer builds: the ends of the range
+  const double ks[] = {1e2, 1e6};  // sanitizer builds: the ends of the range
 #else
-  const double ks[] = {1e3, 1e4, 1e5, 1e6};
+  const double ks[] = {1e2, 1e3, 1e4, 1e5, 1e6};
 #endif
   for (double k : ks) {
     SCOPED_TRACE(k);
@@ -404,8 +459,8 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     cube.kostka.sztywnosc = k;
     cube.kostka.srodek = Vector<double>(0, 1, 0);
     Set<double> set = pointmass::sceny::KostkaNadPodloga(cube);
-    // Explicit steps need dt below 2 / w_max, far below a frame.
-    EXPECT_LT(set.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), kKlatka / 10);
+    // Explicit steps need dt below 2 / w_max: five or more of them a frame.
+    EXPECT_LT(set.MaksymalnyStabilnyKrok(Algorytm::VelocityVerlet), kKlatka / 5);
     EXPECT_EQ(set.MaksymalnyStabilnyKrok(Algorytm::NiejawnyEuler),
               std::numeric_limits<double>::infinity());
     const double weight = 9.81 * cube.kostka.masaCalkowita;

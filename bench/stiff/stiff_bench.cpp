@@ -57,6 +57,7 @@ Set Cloth(double k) {
 }
 
 struct Przebieg {
+  double sciana = 0;    ///< Wall time of the steps alone [s].
   double czas = 0;      ///< Simulated [s].
   double strata = 0;    ///< E0 - E over it [J].
   double iteracje = 0;  ///< CG iterations a step (implicit).
@@ -67,10 +68,14 @@ Przebieg Symuluj(Set set, Algorytm algorithm, double dt, long kroki) {
   Przebieg p;
   const double e0 = set.EnergiaCalkowita();
   double iteracje = 0;
+  // The steps alone are timed: Diagnoza below runs Lanczos for the stability limit, which took a
+  // fifth of the cube's implicit run when it was timed with it.
+  const auto start = std::chrono::steady_clock::now();
   for (long s = 0; s < kroki; ++s) {
     set.Krok(dt, algorithm);
     iteracje += double(set.Status().iteracjeNiejawne);
   }
+  p.sciana = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   p.czas = set.Czas();
   p.strata = e0 - set.EnergiaCalkowita();
   p.iteracje = iteracje / double(kroki);
@@ -95,11 +100,8 @@ void Zarejestruj(const std::string& scena, Set (*buduj)(double), double k, Algor
         const long kroki = std::min(kNajwiecejKrokow, long(std::ceil(1 / krok)));
         Przebieg p;
         for (auto _ : state) {
-          const auto start = std::chrono::steady_clock::now();
           p = Symuluj(set, algorithm, krok, g_smoke ? std::min(kroki, 5L) : kroki);
-          state.SetIterationTime(
-              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() /
-              p.czas);
+          state.SetIterationTime(p.sciana / p.czas);
         }
         state.counters["points"] = double(set.LiczbaPunktow());
         state.counters["k_N_per_m"] = k;

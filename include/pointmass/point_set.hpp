@@ -366,8 +366,8 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
           break;
         }
         const TRaportNiejawny raport = z.niejawny_.Popraw(
-            z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(), potem,
-            SilaKroku(), dt, z.ustawieniaNiejawne_);
+            z.sily_, z.przemiatanie_.UkladIloczynow(), z.przemiatanie_.NumeracjaIloczynow(),
+            z.Teraz(), potem, SilaKroku(), z.zderzacze_, z.promienie_, dt, z.ustawieniaNiejawne_);
         z.raportPrzygotowany_.iteracje += raport.iteracje;
         z.raportPrzygotowany_.residuum = raport.residuum;
         z.raportPrzygotowany_.zbiezny = z.raportPrzygotowany_.zbiezny && raport.zbiezny;
@@ -464,10 +464,10 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// S the solve's filter (TNiejawnyEuler::ZyskPunktow), F_nc the forces that U does not account
   /// for and B the springs' Bregman divergence
   /// (TSprezyny::DywergencjaBregmana; the other forces' U is linear or convex, and leaving out
-  /// their B >= 0 only overstates G). True when G <= dt P_d + tolerancja (K+ + dv^T M dv / 2),
-  /// P_d the power that the dampers take at the end (each force's Moc): the step then gains no
-  /// energy beyond the work put in, to the solve's tolerance (docs/physics.md). A non-finite G
-  /// passes: the state's check reports it.
+  /// their B >= 0 only overstates G). True when G <= dt P_d + e (K+ + dv^T M dv / 2),
+  /// P_d the power that the dampers take at the end (each force's Moc), e =
+  /// TUstawieniaNiejawnegoEulera::LuzEnergii(): the step then gains no energy beyond the work put
+  /// in (docs/physics.md). A non-finite G passes: the state's check reports it.
   bool KrokBezZyskuEnergii(const TChwila<T, D>& koniec, const Macierz& sila, T dt) const;
   /// The fused check of a finished block of the prepared state (from several threads at once):
   /// non-finite coefficients and the speed bound, noted for WykonajRuch.
@@ -983,13 +983,17 @@ bool TZbiorPunktowMaterialnych<T, D>::KrokBezZyskuEnergii(const TChwila<T, D>& k
                                                           const Macierz& sila, T dt) const {
   using Suma = detail::TSumaEnergii<T>;
   auto [zysk, skala] = niejawny_.template ZyskPunktow<Suma>(P().masa, koniec.predkosc, sila, dt);
-  zysk -= Sprezyny().template DywergencjaBregmana<Suma>(P().polozenie, koniec.polozenie);
   const TWyborPunktow wolne{przypiecia_.Maska().data(), true};
-  Suma rozproszona = Suma(0);
+  auto [dywergencja, rozproszona] =
+      niejawny_.template SkladnikiSprezyn<Suma>(Sprezyny(), P().polozenie, koniec, wolne);
+  zysk -= dywergencja;
   sily_.DlaKazdej([&](const auto& s) {
-    if (s.Aktywna()) rozproszona += s.template Moc<Suma>(koniec, wolne).rozproszona;
+    if constexpr (!std::is_same_v<std::decay_t<decltype(s)>, TSprezyny<T, D>>) {
+      if (s.Aktywna()) rozproszona += s.template Moc<Suma>(koniec, wolne).rozproszona;
+    }
   });
-  return !(zysk - Suma(dt) * rozproszona > Suma(ustawieniaNiejawne_.tolerancja) * skala);
+  return !(zysk - Suma(dt) * rozproszona >
+           Suma(TUstawieniaNiejawnegoEulera<T>::LuzEnergii()) * skala);
 }
 
 template <typename T, int D>

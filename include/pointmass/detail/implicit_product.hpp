@@ -23,9 +23,12 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
+#include <tuple>
 #include <utility>
 #include <vector>
 
+#include "../forces/force.hpp"
 #include "../forces/spring.hpp"
 #include "../types.hpp"
 #include "exact_sqrt.hpp"
@@ -131,6 +134,100 @@ class TBlokiPasmowe {
     Zbierz<true>(numeracja_->nowy.data(), blokiN_, bloki, 0, std::size_t(bloki.cols()));
   }
 
+  /// The springs' terms of implicit Euler's energy gate (TZbiorPunktowMaterialnych::
+  /// KrokBezZyskuEnergii) in the layout of the last Przygotuj: their energy's Bregman divergence
+  /// from r0 to r1, the sum of DywergencjaBregmanaSprezyny [J], and their dashpots' power at
+  /// (r1, v1) on the ends that `wolne` counts, the sum of MocTlumikaSprezyny [W]; the bands
+  /// packet by packet, a spring whose |d|^2 is not a normal number at either end by the plain
+  /// forms, then the listed springs. The plain twin: TSprezyny::DywergencjaBregmana and Moc.
+  template <typename S>
+  std::pair<S, S> SkladnikiBramki(const TMaterialSprezyny<T>* tabela, const TMacierz<T, D>& r0U,
+                                  const TMacierz<T, D>& r1U, const TMacierz<T, D>& v1U,
+                                  TWyborPunktow wolneU) const {
+    const std::size_t n = uklad_->LiczbaPunktow();
+    wolne_.resize(Eigen::Index(n));
+    for (std::size_t i = 0; i < n; ++i)
+      wolne_(Eigen::Index(numeracja_ ? numeracja_->nowy[i] : i)) = T(wolneU(i));
+    const TMacierz<T, D>& r0 = WNumeracji(r0U, xN_);
+    const TMacierz<T, D>& r1 = WNumeracji(r1U, yN_);
+    const TMacierz<T, D>& v1 = WNumeracji(v1U, vN_);
+    const TWiersze<const T*, D> r0w = Wiersze<const T*, D>(r0), r1w = Wiersze<const T*, D>(r1),
+                                v1w = Wiersze<const T*, D>(v1);
+    const auto plaskie = [&](std::size_t a, std::size_t b, const TMaterialSprezyny<T>& m) {
+      const TWektor<T, D> d0 = r0.col(Eigen::Index(b)) - r0.col(Eigen::Index(a)),
+                          d1 = r1.col(Eigen::Index(b)) - r1.col(Eigen::Index(a));
+      const T moc =
+          m.tlumienie > T(0)
+              ? MocTlumikaSprezyny(d1, TWektor<T, D>(v1.col(Eigen::Index(a))),
+                                   TWektor<T, D>(v1.col(Eigen::Index(b))), m.tlumienie,
+                                   wolne_(Eigen::Index(a)) > T(0), wolne_(Eigen::Index(b)) > T(0))
+              : T(0);
+      return std::pair<T, T>(DywergencjaBregmanaSprezyny(d0, d1, m), moc);
+    };
+    using Sumy = Eigen::Array<S, kTory, 1>;
+    Sumy sumaB = Sumy::Zero(), sumaP = Sumy::Zero();
+    DlaPakietow([&](const TPasmo& e, std::size_t a, std::size_t b, std::uint64_t bity,
+                    std::size_t) {
+      const TMaterialSprezyny<T>& m = tabela[e.material];
+      Pakiet d0[std::size_t(D)], d1[std::size_t(D)];
+      for (std::size_t k = 0; k < std::size_t(D); ++k) {
+        d0[k] = StalaMapa(r0w[k] + b) - StalaMapa(r0w[k] + a);
+        d1[k] = StalaMapa(r1w[k] + b) - StalaMapa(r1w[k] + a);
+      }
+      Pakiet q0 = d0[0].square(), q1 = d1[0].square();
+      for (std::size_t k = 1; k < std::size_t(D); ++k) {
+        q0 += d0[k].square();
+        q1 += d1[k].square();
+      }
+      const Pakiet l0 = q0.sqrt(), l1 = q1.sqrt(), o1 = l1.inverse();
+      const Pakiet kL = e.tory == TPasmaSprezyn<T>::kJednolite
+                            ? Pakiet::Constant(m.sztywnosc * m.dlugoscSwobodna)
+                            : Pakiet(StalaMapa(uklad_->KLTorow() + e.tory + (a % kPunktyBloku)));
+      // k (|d0| - |d1|)^2 / 2 + (k |d1| - k L) |d0| |u0 - u1|^2 / 2: DywergencjaBregmanaSprezyny.
+      const Pakiet o0 = l0.inverse();
+      Pakiet skret = (d0[0] * o0 - d1[0] * o1).square();
+      for (std::size_t k = 1; k < std::size_t(D); ++k) skret += (d0[k] * o0 - d1[k] * o1).square();
+      Pakiet dywergencja =
+          (m.sztywnosc * (l0 - l1).square() + (m.sztywnosc * l1 - kL) * l0 * skret) / T(2);
+      Pakiet moc = Pakiet::Zero();
+      if (m.tlumienie > T(0)) {
+        Pakiet wzdluz = Pakiet::Zero(), naA = Pakiet::Zero(), naB = Pakiet::Zero();
+        for (std::size_t k = 0; k < std::size_t(D); ++k) {
+          const Pakiet os = d1[k] * o1, va = StalaMapa(v1w[k] + a), vb = StalaMapa(v1w[k] + b);
+          wzdluz += (vb - va) * os;
+          naA += va * os;
+          naB += vb * os;
+        }
+        const Pakiet sila = m.tlumienie * wzdluz;
+        // By select: an end not counted (pinned) may move at any speed.
+        moc = (StalaMapa(wolne_.data() + b) > T(0)).select(sila * naB, T(0)) -
+              (StalaMapa(wolne_.data() + a) > T(0)).select(sila * naA, T(0));
+      }
+      for (int j = 0; j < kTory; ++j) {
+        if (!((bity >> j) & 1u)) {
+          dywergencja(j) = moc(j) = T(0);
+        } else if (!(Normalny(q0(j)) && Normalny(q1(j)))) {
+          std::tie(dywergencja(j), moc(j)) = plaskie(a + std::size_t(j), b + std::size_t(j), m);
+        }
+      }
+      sumaB += dywergencja.template cast<S>();
+      sumaP += moc.template cast<S>();
+    });
+    S dywergencja = S(0), moc = S(0);
+    for (int j = 0; j < kTory; ++j) {
+      dywergencja += sumaB(j);
+      moc += sumaP(j);
+    }
+    DlaListy([&](std::size_t a, std::size_t b, std::uint32_t s) {
+      const auto [d, p] = plaskie(
+          a, b,
+          tabela[uklad_->Waskie() ? uklad_->MaterialyWaskie()[s] : uklad_->MaterialySzerokie()[s]]);
+      dywergencja += S(d);
+      moc += S(p);
+    });
+    return {dywergencja, moc};
+  }
+
   /// f(a, b, w, w_a) for every spring's block w_a I + w w^T between points a and b (the user's
   /// indices).
   template <typename F>
@@ -146,6 +243,11 @@ class TBlokiPasmowe {
   }
 
  private:
+  /// |d|^2 a normal number: Dlugosc is then its plain square root.
+  static bool Normalny(T kwadrat) {
+    return kwadrat >= (std::numeric_limits<T>::min)() && kwadrat <= (std::numeric_limits<T>::max)();
+  }
+
   /// z in the layout's numbering: itself, or scattered into kopia.
   const TMacierz<T, D>& WNumeracji(const TMacierz<T, D>& z, TMacierz<T, D>& kopia) const {
     if (!numeracja_) return z;
@@ -187,18 +289,15 @@ class TBlokiPasmowe {
           }
         });
     oddaj();
-    const std::uint32_t* pierwsza = uklad_->Pierwsza();
-    const std::uint32_t* drugi = uklad_->DrugiKoniec();
-    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
-      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
-        const Eigen::Index i = Eigen::Index(a), j = Eigen::Index(drugi[s]);
-        const auto w = lista_.col(Eigen::Index(s));
-        const TWektor<T, D> os = w.template head<D>();
-        const TWektor<T, D> dx = x.col(i) - x.col(j);
-        const TWektor<T, D> f = w(D) * dx + os.dot(dx) * os;
-        y.col(i) += f;
-        y.col(j) -= f;
-      }
+    DlaListy([&](std::size_t a, std::size_t b, std::uint32_t s) {
+      const Eigen::Index i = Eigen::Index(a), j = Eigen::Index(b);
+      const auto w = lista_.col(Eigen::Index(s));
+      const TWektor<T, D> os = w.template head<D>();
+      const TWektor<T, D> dx = x.col(i) - x.col(j);
+      const TWektor<T, D> f = w(D) * dx + os.dot(dx) * os;
+      y.col(i) += f;
+      y.col(j) -= f;
+    });
   }
 
   /// DodajPrzekatne in the layout's numbering.
@@ -221,18 +320,15 @@ class TBlokiPasmowe {
               Mapa(wiersze[r * std::size_t(D) + c] + b) += wspolczynnik;
             }
         });
-    const std::uint32_t* pierwsza = uklad_->Pierwsza();
-    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
-      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
-        const auto w = lista_.col(Eigen::Index(s));
-        const std::size_t b = uklad_->DrugiKoniec()[s];
-        for (std::size_t r = 0; r < std::size_t(D); ++r)
-          for (std::size_t c = 0; c < std::size_t(D); ++c) {
-            const T wspolczynnik = w(Eigen::Index(r)) * w(Eigen::Index(c)) + (r == c ? w(D) : T(0));
-            wiersze[r * std::size_t(D) + c][a] += wspolczynnik;
-            wiersze[r * std::size_t(D) + c][b] += wspolczynnik;
-          }
-      }
+    DlaListy([&](std::size_t a, std::size_t b, std::uint32_t s) {
+      const auto w = lista_.col(Eigen::Index(s));
+      for (std::size_t r = 0; r < std::size_t(D); ++r)
+        for (std::size_t c = 0; c < std::size_t(D); ++c) {
+          const T wspolczynnik = w(Eigen::Index(r)) * w(Eigen::Index(c)) + (r == c ? w(D) : T(0));
+          wiersze[r * std::size_t(D) + c][a] += wspolczynnik;
+          wiersze[r * std::size_t(D) + c][b] += wspolczynnik;
+        }
+    });
   }
 
   /// DlaKazdego in the layout's numbering.
@@ -248,12 +344,10 @@ class TBlokiPasmowe {
             f(a + std::size_t(j), b + std::size_t(j), os, w[std::size_t(D * kTory + j)]);
           }
         });
-    const std::uint32_t* pierwsza = uklad_->Pierwsza();
-    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
-      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
-        const auto w = lista_.col(Eigen::Index(s));
-        f(a, std::size_t(uklad_->DrugiKoniec()[s]), TWektor<T, D>(w.template head<D>()), w(D));
-      }
+    DlaListy([&](std::size_t a, std::size_t b, std::uint32_t s) {
+      const auto w = lista_.col(Eigen::Index(s));
+      f(a, b, TWektor<T, D>(w.template head<D>()), w(D));
+    });
   }
 
   using Pakiet = TPakiet<T>;
@@ -288,6 +382,14 @@ class TBlokiPasmowe {
       }
     }
   }
+  /// f(a, b, s) for each listed spring s (the CSR list of the layout) from a to b, in order.
+  template <typename F>
+  void DlaListy(F&& f) const {
+    const std::uint32_t* pierwsza = uklad_->Pierwsza();
+    const std::uint32_t* drugi = uklad_->DrugiKoniec();
+    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
+      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) f(a, std::size_t(drugi[s]), s);
+  }
   /// Where packet `pakiet`'s coefficients start in pasma_.
   static std::size_t Poczatek(std::size_t pakiet) {
     return pakiet * kWspolczynniki * std::size_t(kTory);
@@ -317,23 +419,21 @@ class TBlokiPasmowe {
       pierwszy += std::uint32_t(liczba);
       liczba = 0;
     };
-    const std::uint32_t* pierwsza = uklad_->Pierwsza();
-    for (std::size_t a = 0; a < uklad_->LiczbaPunktow(); ++a)
-      for (std::uint32_t s = pierwsza[a]; s < pierwsza[a + 1]; ++s) {
-        const std::uint32_t b = uklad_->DrugiKoniec()[s];
-        for (std::size_t w = 0; w < std::size_t(D); ++w) d[w](liczba) = rw[w][b] - rw[w][a];
-        const TMaterialSprezyny<T>& m = tabela[material[s]];
-        k(liczba) = m.sztywnosc;
-        kL(liczba) = m.sztywnosc * m.dlugoscSwobodna;
-        c(liczba) = m.tlumienie;
-        if (++liczba == kZebrane) oblicz();
-      }
+    DlaListy([&](std::size_t a, std::size_t b, std::uint32_t s) {
+      for (std::size_t w = 0; w < std::size_t(D); ++w) d[w](liczba) = rw[w][b] - rw[w][a];
+      const TMaterialSprezyny<T>& m = tabela[material[s]];
+      k(liczba) = m.sztywnosc;
+      kL(liczba) = m.sztywnosc * m.dlugoscSwobodna;
+      c(liczba) = m.tlumienie;
+      if (++liczba == kZebrane) oblicz();
+    });
     if (liczba > 0) oblicz();
   }
 
   const TPasmaSprezyn<T>* uklad_ = nullptr;
   const TNumeracja* numeracja_ = nullptr;
-  mutable TMacierz<T, D> xN_, yN_;  ///< x (or r) and y in numeracja_; sized once.
+  mutable TMacierz<T, D> xN_, yN_, vN_;  ///< x (or r), y and v in numeracja_; sized once.
+  mutable TWiersz<T> wolne_;  ///< SkladnikiBramki's ends counted (1) in numeracja_; sized once.
   mutable Eigen::Array<T, D * D, Eigen::Dynamic, Eigen::RowMajor> blokiN_;  ///< Likewise, blocks.
   std::vector<T> pasma_;                          ///< Per packet of a band: w (D rows of kTory), a.
   Eigen::Array<T, D + 1, Eigen::Dynamic> lista_;  ///< Per listed spring: w, a.

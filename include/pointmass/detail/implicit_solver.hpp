@@ -75,19 +75,16 @@ struct TPraceGradientow {
 /// z = S P^-1 S r, which keeps the search off the constrained directions. x holds the start, its
 /// constrained components at their fixed values, which stay; b is the free components' right-hand
 /// side, S (b_full - A (I - S) x), so that S b = b. The start's free part is first scaled to the
-/// least A-norm error along it. Stops when r^T z <= tolerancja^2 delta0,
-/// delta0 = b^T P^-1 b (returned) or `odniesienie` if larger (a Newton correction's is its step's
-/// first), after iteracjeNajwyzej iterations, or when p^T A p is not positive (a non-finite
-/// state).
+/// least A-norm error along it. Stops when r^T z <= tolerancja^2 b^T P^-1 b, after
+/// iteracjeNajwyzej iterations, or when p^T A p is not positive (a non-finite state).
 template <typename T, int D, typename Filtr, typename Uklad, typename Warunek>
 TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& warunek,
                                    const TMacierz<T, D>& b, T tolerancja,
                                    std::size_t iteracjeNajwyzej, TMacierz<T, D>& x,
-                                   TPraceGradientow<T, D>& w, double& delta0,
-                                   double odniesienie = 0) {
+                                   TPraceGradientow<T, D>& w) {
   TRaportNiejawny raport;
   warunek(b, w.z);
-  delta0 = Skalarny(b, w.z);
+  const double delta0 = Skalarny(b, w.z);
   if (delta0 == 0 || !Skonczona(delta0)) {
     // b = 0: the free components' answer is 0 exactly. A non-finite b (a force that overflowed,
     // a user force's NaN) makes its own points' answer NaN, for the set's check of the state to
@@ -124,7 +121,7 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
   warunek(w.r, w.z);
   w.p = w.z;
   double delta = Skalarny(w.r, w.z);
-  const double prog = double(tolerancja) * double(tolerancja) * (std::max)(delta0, odniesienie);
+  const double prog = double(tolerancja) * double(tolerancja) * delta0;
   while (delta > prog && raport.iteracje < iteracjeNajwyzej) {
     uklad(w.p, w.q);
     const double krzywizna = Skalarny(w.p, w.q);
@@ -138,7 +135,7 @@ TRaportNiejawny GradientySprzezone(Filtr&& filtruj, Uklad&& uklad, Warunek&& war
     delta = nowa;
     ++raport.iteracje;
   }
-  raport.residuum = std::sqrt(delta / (std::max)(delta0, odniesienie));
+  raport.residuum = std::sqrt(delta / delta0);
   raport.zbiezny = delta <= prog;
   return raport;
 }
@@ -207,61 +204,33 @@ class TNiejawnyEuler {
         dv_.col(i).setZero();
       }
       zderzacz_[std::size_t(i)] = kBezZderzacza;
-      OgraniczDoZderzacza(i, c, c.predkosc.col(i), promienie, zderzacze, dt);
+      OgraniczDoZderzacza(i, c, c.predkosc.col(i), c.predkosc.col(i), dv_, promienie, zderzacze,
+                          dt);
     }
     ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
-    const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
-    TRaportNiejawny raport;
-    for (int rozwiazanie = 0; rozwiazanie < kRozwiazan; ++rozwiazanie) {
-      // Less the pull of the constrained components on the free ones.
-      b_ = bPelne_;
-      prace_.p = dv_;
-      Filtruj(prace_.p);
-      prace_.r = dv_ - prace_.p;
-      if (!prace_.r.isZero(0)) {
-        macierz(prace_.r, prace_.q);
-        b_ -= prace_.q;
-      }
-      Filtruj(b_);
-      const TRaportNiejawny r = GradientySprzezone<T, D>(
-          [&](Macierz& m) { Filtruj(m); }, macierz,
-          [&](const Macierz& x, Macierz& z) { Przybliz(macierz, x, z); }, b_, ustawienia.tolerancja,
-          ustawienia.iteracjeNajwyzej, dv_, prace_, delta0_);
-      raport.iteracje += r.iteracje;
-      raport.residuum = r.residuum;
-      raport.zbiezny = r.zbiezny;
-      const bool zwolnione = ZwolnijPrzyciagane(macierz);
-      const bool dodane =
-          rozwiazanie + 1 < kRozwiazan && OgraniczWnikajace(c, promienie, zderzacze, dt);
-      if (!zwolnione && !dodane) break;
-    }
-    Domknij(macierz, dv_);
-    return raport;
+    return RozwiazZKontaktami(sprezyny, c, nullptr, dv_, promienie, zderzacze, dt, ustawienia);
   }
 
   /// One Newton iteration on the nonlinear backward Euler M dv = dt F(r + dt (v + dv), v + dv),
-  /// after Rozwiaz (and with its `uklad`): with F = sila at the predicted instant
-  /// c = (r + dt (v + dv), v + dv, t + dt),
-  /// solves (M + dt C + dt^2 K) delta = dt F - M dv, K and C at c, on the free components (the
-  /// constraints of Rozwiaz keep theirs), and adds delta to dv.
+  /// after Rozwiaz (and with its `uklad`, colliders and radii): with F = sila at the predicted
+  /// instant potem = (r + dt (v + dv), v + dv, t + dt) from c = (r, v, t),
+  /// solves (M + dt C + dt^2 K) delta = dt F - M dv, K and C at potem, on the free components (the
+  /// constraints of Rozwiaz keep theirs; a free point that dv + delta moves onto a collider is
+  /// constrained, as in Rozwiaz), and adds delta to dv.
   template <typename Sily>
   TRaportNiejawny Popraw(const Sily& sily, const TPasmaSprezyn<T>* uklad,
-                         const TNumeracja* numeracja, const TChwila<T, D>& c, const Macierz& sila,
-                         T dt, const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+                         const TNumeracja* numeracja, const TChwila<T, D>& c,
+                         const TChwila<T, D>& potem, const Macierz& sila,
+                         const std::vector<TZderzacz<T, D>>& zderzacze,
+                         const std::vector<T>& promienie, T dt,
+                         const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
     const TSprezyny<T, D>& sprezyny = sily.template Pobierz<TSprezyny<T, D>>();
-    PrzygotujSprezyny(sprezyny, uklad, numeracja, c, dt * dt, dt);
-    ZbudujWarunek(sily, sprezyny, c.masa, dt, ustawienia);
-    bPelne_ = sila * dt - (dv_.array().rowwise() * c.masa).matrix();
-    b_ = bPelne_;
-    Filtruj(b_);
+    PrzygotujSprezyny(sprezyny, uklad, numeracja, potem, dt * dt, dt);
+    ZbudujWarunek(sily, sprezyny, potem.masa, dt, ustawienia);
+    bPelne_ = sila * dt - (dv_.array().rowwise() * potem.masa).matrix();
     poprawka_.setZero(D, dv_.cols());
-    double delta0Poprawki = 0;
-    const auto macierz = [&](const Macierz& x, Macierz& y) { Iloczyn(sprezyny, x, y); };
-    const TRaportNiejawny raport = GradientySprzezone<T, D>(
-        [&](Macierz& m) { Filtruj(m); }, macierz,
-        [&](const Macierz& x, Macierz& z) { Przybliz(macierz, x, z); }, b_, ustawienia.tolerancja,
-        ustawienia.iteracjeNajwyzej, poprawka_, prace_, delta0Poprawki, delta0_);
-    Domknij(macierz, poprawka_);
+    const TRaportNiejawny raport =
+        RozwiazZKontaktami(sprezyny, c, &dv_, poprawka_, promienie, zderzacze, dt, ustawienia);
     dv_ += poprawka_;
     return raport;
   }
@@ -285,6 +254,20 @@ class TNiejawnyEuler {
       skala += skok + S(masa(i)) * S(vPo.col(i).squaredNorm()) / S(2);
     }
     return {zysk, skala};
+  }
+
+  /// The springs' terms of the energy gate from r to koniec.polozenie: their energy's Bregman
+  /// divergence [J] and their dashpots' power at koniec on the points `wolne` counts [W]; from
+  /// the layout of the solve when it had one (TBlokiPasmowe::SkladnikiBramki), else the plain
+  /// loops (TSprezyny::DywergencjaBregmana, TSprezyny::Moc).
+  template <typename S>
+  std::pair<S, S> SkladnikiSprezyn(const TSprezyny<T, D>& sprezyny, const Macierz& r,
+                                   const TChwila<T, D>& koniec, TWyborPunktow wolne) const {
+    if (pasmowe_)
+      return blokiPasm_.template SkladnikiBramki<S>(sprezyny.Materialy().data(), r,
+                                                    koniec.polozenie, koniec.predkosc, wolne);
+    return {sprezyny.template DywergencjaBregmana<S>(r, koniec.polozenie),
+            sprezyny.template Moc<S>(koniec, wolne).rozproszona};
   }
 
   /// After the step's update: each contact's response, relative to its collider's velocity u.
@@ -327,21 +310,61 @@ class TNiejawnyEuler {
   /// zderzacz_ of a point not constrained by a collider in this step.
   static constexpr std::uint32_t kBezZderzacza = (std::numeric_limits<std::uint32_t>::max)();
 
-  /// The contacts' impulses lambda = n . (A x - b) [N s], added up; and, on a set with no
-  /// constraint, the solution x shifted along the uniform shifts, so that the step keeps the
-  /// momentum of the internal forces exactly (their products sum to zero; a residual of CG need
-  /// not).
-  template <typename Iloczyny>
-  void Domknij(Iloczyny& macierz, Macierz& x) {
-    macierz(x, prace_.q);
-    bool ograniczony = false;
-    for (Eigen::Index i = 0; i < x.cols(); ++i) {
-      if (rodzaj_[std::size_t(i)] == kWolny) continue;
-      ograniczony = true;
-      if (rodzaj_[std::size_t(i)] == kKontakt)
-        impuls_(i) += TWektor<T, D>(normalne_.col(i)).dot(prace_.q.col(i) - bPelne_.col(i));
+  /// Solves A x = bPelne_ for the free components of x (its constrained ones stay; to
+  /// TUstawieniaNiejawnegoEulera::TolerancjaZderzen() at most on a set with colliders), then again
+  /// while the contacts change, at most kRozwiazan times: on dv (baza null) a contact that the
+  /// solve has pulling is released (ZwolnijPrzyciagane); a free point that v + baza + x moves onto
+  /// a collider is constrained (OgraniczWnikajace). Adds the contacts' impulses.
+  TRaportNiejawny RozwiazZKontaktami(const TSprezyny<T, D>& sprezyny, const TChwila<T, D>& c,
+                                     const Macierz* baza, Macierz& x,
+                                     const std::vector<T>& promienie,
+                                     const std::vector<TZderzacz<T, D>>& zderzacze, T dt,
+                                     const TUstawieniaNiejawnegoEulera<T>& ustawienia) {
+    const auto macierz = [&](const Macierz& z, Macierz& y) { Iloczyn(sprezyny, z, y); };
+    const T tolerancja = zderzacze.empty()
+                             ? ustawienia.tolerancja
+                             : (std::min)(ustawienia.tolerancja,
+                                          TUstawieniaNiejawnegoEulera<T>::TolerancjaZderzen());
+    TRaportNiejawny raport;
+    for (int rozwiazanie = 0; rozwiazanie < kRozwiazan; ++rozwiazanie) {
+      // Less the pull of the constrained components on the free ones.
+      b_ = bPelne_;
+      prace_.p = x;
+      Filtruj(prace_.p);
+      prace_.r = x - prace_.p;
+      if (!prace_.r.isZero(0)) {
+        macierz(prace_.r, prace_.q);
+        b_ -= prace_.q;
+      }
+      Filtruj(b_);
+      const TRaportNiejawny r =
+          GradientySprzezone<T, D>([&](Macierz& m) { Filtruj(m); }, macierz,
+                                   [&](const Macierz& z, Macierz& y) { Przybliz(macierz, z, y); },
+                                   b_, tolerancja, ustawienia.iteracjeNajwyzej, x, prace_);
+      raport.iteracje += r.iteracje;
+      raport.residuum = r.residuum;
+      raport.zbiezny = r.zbiezny;
+      ZachowajPed(macierz, x);
+      const bool zwolnione = !baza && ZwolnijPrzyciagane(macierz, x);
+      const bool dodane =
+          rozwiazanie + 1 < kRozwiazan && OgraniczWnikajace(c, baza, x, promienie, zderzacze, dt);
+      if (!zwolnione && !dodane) break;
     }
-    if (ograniczony || x.cols() == 0) return;
+    DodajImpulsy(macierz, x);
+    return raport;
+  }
+
+  /// On a set with no constraint, the solution x shifted along the uniform shifts, so that the
+  /// step keeps the momentum of the internal forces exactly (their products sum to zero; a
+  /// residual of CG need not). Done after each solve, before its contacts are looked for: a loose
+  /// solve of a cube bouncing off the floor was shifted 0.17 m/s down after them, and the 3 mm it
+  /// then sank in were projected out, with the springs above compressed (0.8 J became 37 J).
+  template <typename Iloczyny>
+  void ZachowajPed(Iloczyny& macierz, Macierz& x) {
+    for (const Rodzaj r : rodzaj_)
+      if (r != kWolny) return;
+    if (x.cols() == 0) return;
+    macierz(x, prace_.q);
     // The Galerkin correction on the uniform shifts u: (u^T A u) delta = u^T r, where u^T A u is
     // the sum of the diagonal przekatna_ (the springs' products of a shift are exactly 0).
     TWektor<T, D> reszta;
@@ -350,11 +373,24 @@ class TNiejawnyEuler {
     x.colwise() += reszta / T(SumaPoKolei(przekatna_));
   }
 
+  /// The contacts' impulses lambda = n . (A x - b) [N s] of the solution x, added up.
+  template <typename Iloczyny>
+  void DodajImpulsy(Iloczyny& macierz, const Macierz& x) {
+    bool kontakt = false;
+    for (const Eigen::Index i : kontakty_) kontakt = kontakt || rodzaj_[std::size_t(i)] == kKontakt;
+    if (!kontakt) return;
+    macierz(x, prace_.q);
+    for (const Eigen::Index i : kontakty_)
+      if (rodzaj_[std::size_t(i)] == kKontakt)
+        impuls_(i) += TWektor<T, D>(normalne_.col(i)).dot(prace_.q.col(i) - bPelne_.col(i));
+  }
+
   /// Constrains free point i to arrive on the first collider that its sphere reaches within the
   /// step at velocity v: g + dt (v - u) . n <= 0, the gap g = d - rho and the normal n at the
-  /// start, u the collider's velocity. The constraint is v+ . n = u . n - g / dt, and dv's normal
-  /// part is set to it. Returns whether it did.
+  /// start, u the collider's velocity. The constraint is v+ . n = u . n - g / dt with
+  /// v+ = podstawa + x_i, and x_i's normal part is set to it. Returns whether it did.
   bool OgraniczDoZderzacza(Eigen::Index i, const TChwila<T, D>& c, const TWektor<T, D>& v,
+                           const TWektor<T, D>& podstawa, Macierz& x,
                            const std::vector<T>& promienie,
                            const std::vector<TZderzacz<T, D>>& zderzacze, T dt) {
     const T promien = std::size_t(i) < promienie.size() ? promienie[std::size_t(i)] : T(0);
@@ -366,45 +402,51 @@ class TNiejawnyEuler {
       kontakty_.push_back(i);
       zderzacz_[std::size_t(i)] = std::uint32_t(k);
       normalne_.col(i) = styk.normalna;
-      const T vn = (c.predkosc.col(i) - zderzacze[k].predkosc).dot(styk.normalna);
+      const T vn = (podstawa - zderzacze[k].predkosc).dot(styk.normalna);
       const T dvn = -szczelina / dt - vn;
-      dv_.col(i) += (dvn - dv_.col(i).dot(styk.normalna)) * styk.normalna;
+      x.col(i) += (dvn - x.col(i).dot(styk.normalna)) * styk.normalna;
       return true;
     }
     return false;
   }
 
-  /// After a solve: the free points that it moves onto or into a collider, never constrained in
-  /// this step, are constrained to arrive on it (OgraniczDoZderzacza at v+ = v + dv), for the next
-  /// solve. The test at the start sees only a point's own velocity: one resting 1e-12 m above the
-  /// floor under a falling body was left free, pushed 3 cm into the floor by the springs, and
-  /// projected out by the contacts after the step, with the springs above it compressed by as
-  /// much (a jelly cube's landing gained 200 times its energy at k = 10^4 N/m). Returns whether any
-  /// was.
-  bool OgraniczWnikajace(const TChwila<T, D>& c, const std::vector<T>& promienie,
+  /// After a solve of x (dv, or a Newton correction of dv = baza): the free points that it moves
+  /// onto or into a collider, never constrained in this step, are constrained to arrive on it
+  /// (OgraniczDoZderzacza at v+ = v + baza + x), for the next solve. The test at the start sees
+  /// only a point's own velocity: one resting 1e-12 m above the floor under a falling body was left
+  /// free, pushed 3 cm into the floor by the springs, and projected out by the contacts after the
+  /// step, with the springs above it compressed by as much (a jelly cube's landing gained 200 times
+  /// its energy at k = 10^4 N/m). Returns whether any was.
+  bool OgraniczWnikajace(const TChwila<T, D>& c, const Macierz* baza, Macierz& x,
+                         const std::vector<T>& promienie,
                          const std::vector<TZderzacz<T, D>>& zderzacze, T dt) {
     bool dodane = false;
-    for (Eigen::Index i = 0; i < dv_.cols(); ++i)
-      if (rodzaj_[std::size_t(i)] == kWolny && zderzacz_[std::size_t(i)] == kBezZderzacza)
-        dodane = OgraniczDoZderzacza(i, c, TWektor<T, D>(c.predkosc.col(i) + dv_.col(i)), promienie,
-                                     zderzacze, dt) ||
-                 dodane;
+    for (Eigen::Index i = 0; i < x.cols(); ++i) {
+      if (rodzaj_[std::size_t(i)] != kWolny ||
+          (!baza && zderzacz_[std::size_t(i)] != kBezZderzacza))
+        continue;
+      TWektor<T, D> podstawa = c.predkosc.col(i);
+      if (baza) podstawa += baza->col(i);
+      dodane = OgraniczDoZderzacza(i, c, TWektor<T, D>(podstawa + x.col(i)), podstawa, x, promienie,
+                                   zderzacze, dt) ||
+               dodane;
+    }
     return dodane;
   }
 
   /// Frees the contacts whose impulse n . (A dv - b) came out negative (the plane pulling the
   /// point); whether any was freed.
   template <typename Iloczyny>
-  bool ZwolnijPrzyciagane(Iloczyny& macierz) {
+  bool ZwolnijPrzyciagane(Iloczyny& macierz, const Macierz& dv) {
     bool zwolnione = false;
     for (const Rodzaj r : rodzaj_) zwolnione = zwolnione || r == kKontakt;
     if (!zwolnione) return false;
-    macierz(dv_, prace_.q);
+    macierz(dv, prace_.q);
     zwolnione = false;
-    for (Eigen::Index i = 0; i < dv_.cols(); ++i) {
+    for (Eigen::Index i = 0; i < dv.cols(); ++i) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
       const TWektor<T, D> normalna = normalne_.col(i);
-      if (normalna.dot(prace_.q.col(i) - bPelne_.col(i)) < T(0)) {
+      if (impuls_(i) + normalna.dot(prace_.q.col(i) - bPelne_.col(i)) < T(0)) {
         rodzaj_[std::size_t(i)] = kWolny;
         zwolnione = true;
       }
@@ -559,7 +601,6 @@ class TNiejawnyEuler {
   TWielosiatka<T, D> wielosiatka_;
   TBlokiPasmowe<T, D> blokiPasm_;  ///< The springs' blocks when laid out (pasmowe_).
   bool pasmowe_ = false, wielosiatkowy_ = false;
-  double delta0_ = 0;  ///< b^T P^-1 b of the step's first solve: the Newton corrections' scale.
   TWiersz<T> impuls_;  ///< A contact's lambda [N s].
   /// Block Jacobi: point i's inverted D x D block, column-major, in column i; stored row by row,
   /// so that Warunek runs along the points.

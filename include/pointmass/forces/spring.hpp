@@ -159,6 +159,22 @@ T DywergencjaBregmanaSprezyny(const Eigen::MatrixBase<Dd>& d0, const Eigen::Matr
          ((l0 - l1) * (l0 - l1) + (l1 - material.dlugoscSwobodna) * l0 * skret) / T(2);
 }
 
+/// The power [W] that a spring's dashpot takes from its ends a and b (those counted: naA, naB),
+/// -F . v = c (dv . u) (u . v_b) - c (dv . u) (u . v_a), u = d/|d|, d = r_b - r_a, dv = v_b - v_a
+/// (SilaSprezyny's dashpot); 0 for coincident ends.
+template <typename T, typename Dd, typename Dv>
+T MocTlumikaSprezyny(const Eigen::MatrixBase<Dd>& d, const Eigen::MatrixBase<Dv>& va,
+                     const Eigen::MatrixBase<Dv>& vb, T tlumienie, bool naA, bool naB) {
+  const T dlugosc = Dlugosc(d);
+  if (!(dlugosc > T(0))) return T(0);
+  const Eigen::Matrix<T, Dd::RowsAtCompileTime, 1> os = d / dlugosc;
+  const T sila = tlumienie * (vb - va).dot(os);
+  T moc = T(0);
+  if (naA) moc -= sila * os.dot(va);
+  if (naB) moc += sila * os.dot(vb);
+  return moc;
+}
+
 /// Reduced mass of two points, m1 m2 / (m1 + m2) [kg]: the mass that oscillates on their spring.
 template <typename T>
 T MasaZredukowana(T masa1, T masa2) {
@@ -345,13 +361,10 @@ class TSprezyny {
     for (const TSprezyna& s : sprezyny_) {
       const TMaterialSprezyny<T>& m = materialy_[s.material];
       if (!(m.tlumienie > T(0))) continue;
-      const TWektor<T, D> d = c.polozenie.col(s.b) - c.polozenie.col(s.a);
-      const T dlugosc = Dlugosc(d);
-      if (!(dlugosc > T(0))) continue;
-      const TWektor<T, D> os = d / dlugosc;
-      const T sila = m.tlumienie * (c.predkosc.col(s.b) - c.predkosc.col(s.a)).dot(os);
-      if (wolne(s.a)) moc.rozproszona -= S(sila * os.dot(c.predkosc.col(s.a)));
-      if (wolne(s.b)) moc.rozproszona += S(sila * os.dot(c.predkosc.col(s.b)));
+      moc.rozproszona += S(
+          MocTlumikaSprezyny(TWektor<T, D>(c.polozenie.col(s.b) - c.polozenie.col(s.a)),
+                             TWektor<T, D>(c.predkosc.col(s.a)), TWektor<T, D>(c.predkosc.col(s.b)),
+                             m.tlumienie, wolne(s.a), wolne(s.b)));
     }
     return moc;
   }
