@@ -399,7 +399,9 @@ class TNiejawnyEuler {
       const T szczelina = styk.odleglosc - promien;
       if (!(szczelina + dt * (v - zderzacze[k].predkosc).dot(styk.normalna) <= T(0))) continue;
       rodzaj_[std::size_t(i)] = kKontakt;
-      kontakty_.push_back(i);
+      // Once a step: a Newton correction may constrain again a point let go (each contact's
+      // impulse and friction once, and kontakty_ within its n).
+      if (zderzacz_[std::size_t(i)] == kBezZderzacza) kontakty_.push_back(i);
       zderzacz_[std::size_t(i)] = std::uint32_t(k);
       normalne_.col(i) = styk.normalna;
       const T vn = (podstawa - zderzacze[k].predkosc).dot(styk.normalna);
@@ -605,7 +607,7 @@ class TNiejawnyEuler {
   /// Block Jacobi: point i's inverted D x D block, column-major, in column i; stored row by row,
   /// so that Warunek runs along the points.
   Eigen::Array<T, D * D, Eigen::Dynamic, Eigen::RowMajor> odwrotne_;
-  std::vector<Eigen::Index> kontakty_;  ///< The points that were contacts (rodzaj_ tells if still).
+  std::vector<Eigen::Index> kontakty_;  ///< Points constrained this step, each once (rodzaj_).
   std::vector<Rodzaj> rodzaj_;
   std::vector<std::uint32_t> zderzacz_;  ///< A contact's collider.
   TPraceGradientow<T, D> prace_;
