@@ -69,7 +69,7 @@ Przebieg Symuluj(Set set, Algorytm algorithm, double dt, long kroki) {
   const double e0 = set.EnergiaCalkowita();
   double iteracje = 0;
   // The steps alone are timed: Diagnoza below runs Lanczos for the stability limit, which took a
-  // fifth of the cube's implicit run when it was timed with it.
+  // third of the cube's implicit run when it was timed with it (66 ms against 44 at 10^5 N/m).
   const auto start = std::chrono::steady_clock::now();
   for (long s = 0; s < kroki; ++s) {
     set.Krok(dt, algorithm);

@@ -984,9 +984,11 @@ bool TZbiorPunktowMaterialnych<T, D>::KrokBezZyskuEnergii(const TChwila<T, D>& k
   using Suma = detail::TSumaEnergii<T>;
   auto [zysk, skala] = niejawny_.template ZyskPunktow<Suma>(P().masa, koniec.predkosc, sila, dt);
   const TWyborPunktow wolne{przypiecia_.Maska().data(), true};
-  auto [dywergencja, rozproszona] =
+  // Not a structured binding: a lambda below adds to it (C++17 lambdas cannot capture those).
+  const std::pair<Suma, Suma> sprezyny =
       niejawny_.template SkladnikiSprezyn<Suma>(Sprezyny(), P().polozenie, koniec, wolne);
-  zysk -= dywergencja;
+  zysk -= sprezyny.first;
+  Suma rozproszona = sprezyny.second;
   sily_.DlaKazdej([&](const auto& s) {
     if constexpr (!std::is_same_v<std::decay_t<decltype(s)>, TSprezyny<T, D>>) {
       if (s.Aktywna()) rozproszona += s.template Moc<Suma>(koniec, wolne).rozproszona;
