@@ -358,7 +358,7 @@ class TNiejawnyEuler {
   /// step keeps the momentum of the internal forces exactly (their products sum to zero; a
   /// residual of CG need not). Done after each solve, before its contacts are looked for: a loose
   /// solve of a cube bouncing off the floor was shifted 0.17 m/s down after them, and the 3 mm it
-  /// then sank in were projected out, with the springs above compressed (0.8 J became 37 J).
+  /// then sank in were projected out, with the springs above compressed (5.7 J became 41.7 J).
   template <typename Iloczyny>
   void ZachowajPed(Iloczyny& macierz, Macierz& x) {
     for (const Rodzaj r : rodzaj_)
