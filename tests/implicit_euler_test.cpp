@@ -383,6 +383,21 @@ Set<double> HangingCloth(std::size_t n, double k) {
   return set;
 }
 
+/// A cloth of n x n points, its springs k, dropped flat under gravity onto the floor from 0.3 m
+/// at its low edge, tilted by 0.2 m a metre along x.
+Set<double> LandingCloth(std::size_t n, double k) {
+  Set<double> set = HangingCloth(n, k);
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) {
+    Vector<double> r = set.Polozenie(i);
+    r.y() += 0.3 + 0.2 * r.x();
+    set.UstawPolozenie(i, r);
+  }
+  set.OdepnijPunkt(0);
+  set.OdepnijPunkt(n - 1);
+  set.DodajZderzacz({pointmass::TPlaszczyzna<double>{}});
+  return set;
+}
+
 /// Steps `set` with implicit Euler preconditioned by the multigrid V-cycle or by block Jacobi
 /// alone; returns the conjugate-gradient iterations it took.
 std::size_t StepWith(Set<double>& set, bool multigrid, int steps, double tolerance) {
@@ -403,14 +418,27 @@ std::size_t StepWith(Set<double>& set, bool multigrid, int steps, double toleran
 TEST(ImplicitEulerMultigrid, TheVCycleSolvesTheSameSystemAsBlockJacobi) {
   // A preconditioner changes the path of conjugate gradients, not their answer: with a tight
   // tolerance both end on the same dv, through the pin, the anchor, the floor's contacts (the
-  // cube, two levels) and the pinned corners (the cloth, three).
-  for (int scene = 0; scene < 3; ++scene) {
+  // cube, two levels), the pinned corners (the cloth, three) and the first contacts of a tilted
+  // cloth landing, where a contact's block couples its normal to the floor's plane (filtered
+  // naively, the smoother overshot, r^T z went negative and the V-cycle's solve stopped early;
+  // its next frames are left out: which of many touching points hold follows from the sign of
+  // impulses near 0, and the two solves' last bits then pick differently).
+  const auto start = [](int scene) {
+    if (scene == 2) return HangingCloth(40, 1e4);
+    if (scene < 2) return TwinCube(true, scene == 1);
+    Set<double> cloth = LandingCloth(16, 1e6);
+    StepWith(cloth, true, 28, 1e-2);
+    EXPECT_EQ(cloth.LiczbaKontaktow(), 0u) << "the cloth landed before its compared step";
+    return cloth;
+  };
+  for (int scene = 0; scene < 4; ++scene) {
     SCOPED_TRACE(scene);
-    Set<double> multigrid = scene == 2 ? HangingCloth(40, 1e4) : TwinCube(true, scene == 1);
+    Set<double> multigrid = start(scene);
     Set<double> jacobi = multigrid;
-    StepWith(multigrid, true, 3, 1e-12);
-    StepWith(jacobi, false, 3, 1e-12);
-    if (scene < 2) {
+    const int steps = scene == 3 ? 1 : 3;
+    StepWith(multigrid, true, steps, 1e-12);
+    StepWith(jacobi, false, steps, 1e-12);
+    if (scene != 2) {
       EXPECT_GT(multigrid.LiczbaKontaktow(), 0u);
     }
     const double scale = jacobi.Predkosci().cwiseAbs().maxCoeff();
@@ -445,8 +473,8 @@ Set<double> ExpectNoEnergyGained(Set<double> set, int steps) {
   return set;
 }
 
-TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAtAFramesStep) {
-  // From 10^2 to 10^6 N/m (a cloth landing on a floor is open: docs/physics.md).
+TEST(ImplicitEulerStiff, TheCubeTheRopeAndAClothComeToRestOnTheFloorAndAClothHangsAtAFramesStep) {
+  // From 10^2 to 10^6 N/m.
 #ifdef POINTMASS_TEST_TWO_CONFIGS
   const double ks[] = {1e2, 1e6};  // sanitizer builds: the ends of the range
 #else
@@ -488,6 +516,14 @@ TEST(ImplicitEulerStiff, TheCubeAndTheRopeComeToRestOnTheFloorAndTheClothHangsAt
     vCycle.wielosiatkaOd = 0;
     flag.UstawNiejawnyEuler(vCycle);
     ExpectNoEnergyGained(flag, 300);
+
+    // Dropped flat: a landing contact that the floor would have to pull down onto it does work
+    // (up to 1.5e-3 of the energy in the frame at 10^5 N/m before the gate counted it).
+    Set<double> landing = LandingCloth(16, k);
+    landing.UstawNiejawnyEuler(vCycle);
+    landing = ExpectNoEnergyGained(landing, 300);
+    EXPECT_LT(landing.EnergiaKinetyczna(), 1e-4 * 9.81 * landing.Masy().sum()) << "not at rest";
+    EXPECT_LT(landing.Polozenia().row(1).cwiseAbs().maxCoeff(), 1e-9) << "not flat on the floor";
   }
 }
 
@@ -513,6 +549,43 @@ TEST(ImplicitEulerContacts, APointAHairAboveTheFloorUnderAFallingBodyLandsAsOneO
     EXPECT_LT((hair.Polozenia() - touching.Polozenia()).cwiseAbs().maxCoeff(), 1e-9) << s;
     EXPECT_LT((hair.Predkosci() - touching.Predkosci()).cwiseAbs().maxCoeff(), 1e-6) << s;
   }
+}
+
+TEST(ImplicitEulerContacts, TheRecordedImpulsesCloseTheMomentumBalanceThroughNewtonIterations) {
+  // A cube resting on the floor, spinning about the vertical at 2 rad/s, k = 10^5 N/m: one
+  // linearisation's drift gains energy, so Newton iterates, with the floor's contacts held by the
+  // weight. The springs' forces cancel in pairs, so a step changes the momentum by gravity's
+  // impulse and the floor's: the recorded impulses (each contact's at its last iterate, normal
+  // and friction; the iterates' were added up, counting the normal impulse twice).
+  pointmass::sceny::TUstawieniaKostkiNadPodloga<double> scene;
+  scene.kostka.liczbaNaKrawedz = 6;
+  scene.kostka.sztywnosc = 1e5;
+  scene.kostka.srodek = Vector<double>(0, 0.5, 0);
+  Set<double> set = pointmass::sceny::KostkaNadPodloga(scene);
+  for (std::size_t i = 0; i < set.LiczbaPunktow(); ++i) {
+    const Vector<double> r = set.Polozenie(i) - scene.kostka.srodek;
+    set.UstawPredkosc(i, 2.0 * Vector<double>(r.z(), 0, -r.x()));
+  }
+  pointmass::TUstawieniaNiejawnegoEulera<double> tight;
+  tight.tolerancja = 1e-10;
+  tight.iteracjeNajwyzej = 2000;
+  set.UstawNiejawnyEuler(tight);
+  set.UstawZapisKontaktow(true);
+  const double mass = set.Masy().sum();
+  const Vector<double> weightImpulse = kKlatka * mass * scene.grawitacja;
+  for (int s = 0; s < 10; ++s) {
+    SCOPED_TRACE(s);
+    const Vector<double> before = set.Ped();
+    set.Krok(kKlatka, Algorytm::NiejawnyEuler);
+    const Vector<double> after = set.Ped();
+    ASSERT_GT(set.Kontakty().size(), 0u);
+    Vector<double> floor = Vector<double>::Zero();
+    for (const auto& contact : set.Kontakty()) floor += contact.impuls;
+    EXPECT_LT((after - before - weightImpulse - floor).norm(), 1e-6 * weightImpulse.norm())
+        << "the floor's recorded impulse " << floor.transpose() << " against the weight's "
+        << weightImpulse.transpose();
+  }
+  EXPECT_EQ(set.Status().krokNiezbiezny, 0u);
 }
 
 TEST(ImplicitEulerLedger, ClosesWithTheNumericalDissipationAsItsOwnTerm) {

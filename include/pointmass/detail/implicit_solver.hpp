@@ -238,7 +238,8 @@ class TNiejawnyEuler {
   /// The points' terms of the energy gate (TZbiorPunktowMaterialnych::KrokBezZyskuEnergii) for
   /// the iterate dv = Przyrost(), v+ = vPo = v + dv, F+ = sila at its end: over the free points
   /// v+ . S (M dv - dt F+) - dv^T M dv / 2 [J], S the solve's filter (a contact's normal impulse
-  /// is left out: the contacts' energy is booked apart), and the kinetic scale
+  /// lambda = n . (M dv - dt F+) is booked apart: its work lambda v+ . n is not positive while it
+  /// pushes, and where it pulls, max(0, lambda v+ . n) is added), and the kinetic scale
   /// K+ + dv^T M dv / 2 [J].
   template <typename S>
   std::pair<S, S> ZyskPunktow(const TWiersz<T>& masa, const Macierz& vPo, const Macierz& sila,
@@ -248,7 +249,14 @@ class TNiejawnyEuler {
       const unsigned char rodzaj = rodzaj_[std::size_t(i)];
       if (rodzaj == kKinematyczny) continue;
       TWektor<T, D> reszta = masa(i) * dv_.col(i) - dt * sila.col(i);
-      if (rodzaj == kKontakt) reszta -= normalne_.col(i).dot(reszta) * normalne_.col(i);
+      if (rodzaj == kKontakt) {
+        const T impuls = normalne_.col(i).dot(reszta);
+        reszta -= impuls * normalne_.col(i);
+        // A landing point that the collider pulls down onto it gains work that nothing put in
+        // (a tilted cloth at 10^5 N/m gained 1.5e-3 of its energy in its landing frame).
+        if (impuls < T(0))
+          zysk += (std::max)(S(0), S(impuls) * S(vPo.col(i).dot(normalne_.col(i))));
+      }
       const S skok = S(masa(i)) * S(dv_.col(i).squaredNorm()) / S(2);
       zysk += S(vPo.col(i).dot(reszta)) - skok;
       skala += skok + S(masa(i)) * S(vPo.col(i).squaredNorm()) / S(2);
@@ -314,7 +322,7 @@ class TNiejawnyEuler {
   /// TUstawieniaNiejawnegoEulera::TolerancjaZderzen() at most on a set with colliders), then again
   /// while the contacts change, at most kRozwiazan times: on dv (baza null) a contact that the
   /// solve has pulling is released (ZwolnijPrzyciagane); a free point that v + baza + x moves onto
-  /// a collider is constrained (OgraniczWnikajace). Adds the contacts' impulses.
+  /// a collider is constrained (OgraniczWnikajace). Sets the contacts' impulses.
   TRaportNiejawny RozwiazZKontaktami(const TSprezyny<T, D>& sprezyny, const TChwila<T, D>& c,
                                      const Macierz* baza, Macierz& x,
                                      const std::vector<T>& promienie,
@@ -350,7 +358,7 @@ class TNiejawnyEuler {
           rozwiazanie + 1 < kRozwiazan && OgraniczWnikajace(c, baza, x, promienie, zderzacze, dt);
       if (!zwolnione && !dodane) break;
     }
-    DodajImpulsy(macierz, x);
+    UstawImpulsy(macierz, x);
     return raport;
   }
 
@@ -373,16 +381,18 @@ class TNiejawnyEuler {
     x.colwise() += reszta / T(SumaPoKolei(przekatna_));
   }
 
-  /// The contacts' impulses lambda = n . (A x - b) [N s] of the solution x, added up.
+  /// The contacts' impulses lambda = n . (A x - b) [N s] of the solution x. In a Newton
+  /// correction b = dt F+ - M dv, so lambda is the whole impulse at the iterate's end, not an
+  /// increment (added to the earlier solve's, a resting contact's came out twice the weight's).
   template <typename Iloczyny>
-  void DodajImpulsy(Iloczyny& macierz, const Macierz& x) {
+  void UstawImpulsy(Iloczyny& macierz, const Macierz& x) {
     bool kontakt = false;
     for (const Eigen::Index i : kontakty_) kontakt = kontakt || rodzaj_[std::size_t(i)] == kKontakt;
     if (!kontakt) return;
     macierz(x, prace_.q);
     for (const Eigen::Index i : kontakty_)
       if (rodzaj_[std::size_t(i)] == kKontakt)
-        impuls_(i) += TWektor<T, D>(normalne_.col(i)).dot(prace_.q.col(i) - bPelne_.col(i));
+        impuls_(i) = TWektor<T, D>(normalne_.col(i)).dot(prace_.q.col(i) - bPelne_.col(i));
   }
 
   /// Constrains free point i to arrive on the first collider that its sphere reaches within the
@@ -448,7 +458,7 @@ class TNiejawnyEuler {
     for (Eigen::Index i = 0; i < dv.cols(); ++i) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
       const TWektor<T, D> normalna = normalne_.col(i);
-      if (impuls_(i) + normalna.dot(prace_.q.col(i) - bPelne_.col(i)) < T(0)) {
+      if (normalna.dot(prace_.q.col(i) - bPelne_.col(i)) < T(0)) {
         rodzaj_[std::size_t(i)] = kWolny;
         zwolnione = true;
       }
@@ -574,8 +584,8 @@ class TNiejawnyEuler {
       }
     }
   }
-  /// z = S P^-1 S r: every point's block at once, coefficient row by coefficient row (a
-  /// kinematic point's is zero), then a contact's with its normal part taken out before and after.
+  /// z = block Jacobi on r: every point's block inverse at once, coefficient row by coefficient
+  /// row (a kinematic point's is zero), then a contact's replaced by its filtered block's.
   void Warunek(const Macierz& r, Macierz& z) const {
     // One pass a row (D passes of a product and a sum each took 12 % of a 10^4-point cloth's
     // step).
@@ -592,8 +602,13 @@ class TNiejawnyEuler {
     for (const Eigen::Index i : kontakty_) {
       if (rodzaj_[std::size_t(i)] != kKontakt) continue;
       const TWektor<T, D> normalna = normalne_.col(i);
-      TWektor<T, D> wynik = r.col(i) - normalna.dot(r.col(i)) * normalna;
-      wynik = RazyBlok<T, D>(Odwrotny(i).data(), wynik);
+      // S (S D S)^+ S, the filtered block's own inverse: with H = D^-1 and u = H n, it is
+      // H - u u^T / (n . u) (the Schur complement). S H S overstates the tangential block
+      // where D couples the normal to it: the V-cycle's smoother then overshot, and the cycle
+      // was no longer positive definite (r^T z < 0 on a landing cloth).
+      const TWektor<T, D> u = RazyBlok<T, D>(Odwrotny(i).data(), normalna);
+      TWektor<T, D> wynik = z.col(i);
+      wynik -= (u.dot(r.col(i)) / u.dot(normalna)) * u;
       z.col(i) = wynik - normalna.dot(wynik) * normalna;
     }
   }
