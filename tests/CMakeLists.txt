@@ -92,3 +92,19 @@ if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=thread")
   gtest_discover_tests(threaded_tests TEST_PREFIX "threaded." DISCOVERY_TIMEOUT 60)
   set_target_properties(allocation_test PROPERTIES EXCLUDE_FROM_ALL ON)
 endif()
+
+# Implicit Euler's tests built for this CPU (preset native, -march=native: FMA contractions where
+# it has them), header-only so that the library's code gets the flag. A jelly cube landing at
+# 10^4 N/m gained 200 times its energy only when so built (docs/physics.md); the test command's
+# portable build never sees such a bug.
+if(CMAKE_CXX_FLAGS MATCHES "-march=native")
+  add_executable(implicit_euler_native_test implicit_euler_test.cpp)
+  target_link_libraries(implicit_euler_native_test PRIVATE pointmass_test_headers)
+  pointmass_strict_warnings(implicit_euler_native_test)
+  # GCC 12's own AVX-512 intrinsics trip -Wmaybe-uninitialized falsely, as in bench/speed.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(implicit_euler_native_test PRIVATE -Wno-uninitialized
+                           -Wno-maybe-uninitialized)
+  endif()
+  gtest_discover_tests(implicit_euler_native_test TEST_PREFIX "native." DISCOVERY_TIMEOUT 60)
+endif()

@@ -13,6 +13,10 @@
 ///
 /// A layout in a numbering of the sweep's own (point_numbering.hpp) works on x and r scattered
 /// into it, and y gathers its products back.
+///
+/// The energy gate's spring terms (SkladnikiBramki: the Bregman divergence of the springs'
+/// energy and their dashpots' power) come from the same packets, with a lane whose |d|^2 is not a
+/// normal number sent to the plain forms; their twin is TSprezyny::DywergencjaBregmana and Moc.
 
 #ifndef POINTMASS_INCLUDING_PUBLIC_HEADER
 #error "pointmass/detail headers are internal: include <pointmass/pointmass.hpp>"
@@ -23,7 +27,6 @@
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -206,7 +209,7 @@ class TBlokiPasmowe {
       for (int j = 0; j < kTory; ++j) {
         if (!((bity >> j) & 1u)) {
           dywergencja(j) = moc(j) = T(0);
-        } else if (!(Normalny(q0(j)) && Normalny(q1(j)))) {
+        } else if (!(KwadratNormalny(q0(j)) && KwadratNormalny(q1(j)))) {
           std::tie(dywergencja(j), moc(j)) = plaskie(a + std::size_t(j), b + std::size_t(j), m);
         }
       }
@@ -243,11 +246,6 @@ class TBlokiPasmowe {
   }
 
  private:
-  /// |d|^2 a normal number: Dlugosc is then its plain square root.
-  static bool Normalny(T kwadrat) {
-    return kwadrat >= (std::numeric_limits<T>::min)() && kwadrat <= (std::numeric_limits<T>::max)();
-  }
-
   /// z in the layout's numbering: itself, or scattered into kopia.
   const TMacierz<T, D>& WNumeracji(const TMacierz<T, D>& z, TMacierz<T, D>& kopia) const {
     if (!numeracja_) return z;

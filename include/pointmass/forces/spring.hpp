@@ -54,15 +54,20 @@ struct TOpisSprezyny {
   TMaterialSprezyny<T> material;  ///< k [N/m], c [N s/m], L [m].
 };
 
+/// Whether a squared length d . d is a normal number, where sqrt(d . d) is |d| to rounding
+/// (Dlugosc; the SIMD kernels send the other lanes to the plain forms).
+template <typename T>
+bool KwadratNormalny(T kwadrat) {
+  return kwadrat >= (std::numeric_limits<T>::min)() && kwadrat <= (std::numeric_limits<T>::max)();
+}
+
 /// Length |d| [m] of a spring's axis d without overflow or underflow: sqrt(d . d), the bits of
 /// d.norm(), while d . d is a normal number; Eigen's scaled stableNorm() where it is not (ends
 /// more than 1.3e154 m or less than 1.5e-154 m apart in double).
 template <typename Dd>
 typename Dd::Scalar Dlugosc(const Eigen::MatrixBase<Dd>& d) {
-  using T = typename Dd::Scalar;
-  const T kwadrat = d.squaredNorm();
-  if (kwadrat >= (std::numeric_limits<T>::min)() && kwadrat <= (std::numeric_limits<T>::max)())
-    return std::sqrt(kwadrat);
+  const typename Dd::Scalar kwadrat = d.squaredNorm();
+  if (KwadratNormalny(kwadrat)) return std::sqrt(kwadrat);
   return d.stableNorm();
 }
 
