@@ -518,7 +518,8 @@ TEST(ImplicitEulerStiff, TheCubeTheRopeAndAClothComeToRestOnTheFloorAndAClothHan
     ExpectNoEnergyGained(flag, 300);
 
     // Dropped flat: a landing contact that the floor would have to pull down onto it does work
-    // (up to 1.5e-3 of the energy in the frame at 10^5 N/m before the gate counted it).
+    // (1.2e-5 to 6.3e-5 of the energy in the frame at 10^4 to 10^6 N/m before the gate counted it;
+    // up to 2e-3 under the V-cycle before its contact blocks were the filtered blocks' inverses).
     Set<double> landing = LandingCloth(16, k);
     landing.UstawNiejawnyEuler(vCycle);
     landing = ExpectNoEnergyGained(landing, 300);

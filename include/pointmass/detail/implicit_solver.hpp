@@ -253,7 +253,7 @@ class TNiejawnyEuler {
         const T impuls = normalne_.col(i).dot(reszta);
         reszta -= impuls * normalne_.col(i);
         // A landing point that the collider pulls down onto it gains work that nothing put in
-        // (a tilted cloth at 10^5 N/m gained 1.5e-3 of its energy in its landing frame).
+        // (a tilted cloth gained up to 6e-5 of its energy in its landing frame, 10^4-10^6 N/m).
         if (impuls < T(0))
           zysk += (std::max)(S(0), S(impuls) * S(vPo.col(i).dot(normalne_.col(i))));
       }
