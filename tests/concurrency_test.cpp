@@ -558,6 +558,31 @@ TYPED_TEST(ConcurrencySteppingTest, TwoSetsSteppedAtOnceGiveTheBitsOfEachStepped
   EXPECT_GT(touches, 0u) << "the cube was meant to land on the floor";
 }
 
+TYPED_TEST(ConcurrencySteppingTest, TheStatusNamesTheLeastFastPointOnOneThreadOrTwo) {
+  // Two free points far apart in the numbering (in the two threads' parts) pass the speed bound
+  // in the first step: the status names the lower, on one thread or two, under every algorithm.
+  // The blocks note what they find from both threads at once, and the least is kept.
+  using T = TypeParam;
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(NazwaAlgorytmu(algorithm)));
+    for (std::size_t threads : {std::size_t(1), std::size_t(2)}) {
+      Set<T> set = LargeCube<T>();
+      ASSERT_TRUE(UsesItsThreads(set));
+      set.UstawLiczbeWatkow(threads);
+      // No pin and no contact in this step: what the blocks note is the status.
+      for (std::size_t i : set.PunktyPrzypiete()) set.OdepnijPunkt(i);
+      const std::size_t low = 7, high = set.LiczbaPunktow() - 7;
+      set.UstawGranicePredkosci(T(100));
+      set.UstawPredkosc(low, Vector<T>(T(400), T(0), T(0)));
+      set.UstawPredkosc(high, Vector<T>(T(0), T(0), T(400)));
+      set.Krok(SafeStep(set), algorithm);
+      ASSERT_EQ(set.LiczbaKontaktow(), 0u);
+      EXPECT_EQ(set.Status().krokPonadGranica, 1u) << threads << " threads";
+      EXPECT_EQ(set.Status().punktPonadGranica, low) << threads << " threads";
+    }
+  }
+}
+
 TYPED_TEST(ConcurrencySteppingTest, ASetQueriedWhileAnotherIsSteppedGivesTheQuietResults) {
   // Different sets share nothing: queries on one while another steps on its pool.
   using T = TypeParam;

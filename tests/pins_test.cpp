@@ -1,5 +1,6 @@
 // Kinematic points (pins.hpp): fixed or on a path, whatever the forces and the algorithm.
 #include <cmath>
+#include <limits>
 
 #include "test_support.hpp"
 
@@ -30,6 +31,35 @@ TYPED_TEST(PinTest, PinnedPointsHoldOrFollowTheirPath) {
   set.OdepnijPunkt(0);
   set.Krok(this->dt, Algorytm::EulerCromer);
   EXPECT_LT(set.Polozenie(0)(1), fixed(1));  // free again: it falls
+}
+
+TYPED_TEST(PinTest, APinsPointIsCheckedAsThePinLeavesIt) {
+  // A NaN force on a pinned point moves nothing (the pin sets the point), nor its neighbour on a
+  // damped spring, so the step's state is finite; a path whose velocity (r(t + dt) - r(t)) / dt
+  // overflows is reported, with its point. Under every algorithm: a first-order step checks its
+  // blocks before its pins set their points, the Verlets' half kicks come after them.
+  using T = typename TypeParam::Scalar;
+  using V = typename TestFixture::Vector;
+  for (Algorytm algorithm : WszystkieAlgorytmy) {
+    SCOPED_TRACE(NazwaAlgorytmu(algorithm));
+    auto set = this->FallingPair();
+    set.DodajSprezyne(0, 1, T(20), T(0.5));
+    set.PrzypnijPunkt(0);
+    set.UstawSileUzytkownika([](std::size_t i, const V&, const V&, T) -> V {
+      return i == 0 ? V::Constant(std::numeric_limits<T>::quiet_NaN()) : V::Zero();
+    });
+    for (int k = 0; k < 3; ++k) set.Krok(this->dt, algorithm);
+    EXPECT_EQ(set.Status().krokNieskonczony, 0u);
+    EXPECT_TRUE(set.Diagnoza().stanSkonczony);
+
+    auto far = this->FallingPair();
+    const T big = std::numeric_limits<T>::max() / T(2);
+    far.UstawPolozenie(1, V::Constant(-big));
+    far.PrzypnijPunkt(1, [big](T t) -> V { return V::Constant(t > T(0) ? big : -big); });
+    far.Krok(this->dt, algorithm);
+    EXPECT_EQ(far.Status().krokNieskonczony, 1u);
+    EXPECT_EQ(far.Status().punktNieskonczony, 1u);
+  }
 }
 
 TYPED_TEST(PinTest, MovingAPinnedPointMovesItsPinAndTheStepTakesItThere) {

@@ -32,6 +32,7 @@
 #include <numeric>
 #include <random>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -363,6 +364,67 @@ std::string Fixed(double x, int digits) {
 /// A peer's ratio, empty where the peer did not run (n = 46).
 std::string Ratio(double x) { return std::isnan(x) ? "" : Fixed(x, 1) + "x"; }
 
+/// Issue 11's targets, each met or not in this run: a mesh's ns a spring against the lattice's
+/// (1.3x for the lattice from coordinates and the shuffled one, 1.5x for the irregular meshes)
+/// on one thread and two at every size, against the article's design and Odeint (2.5x, one
+/// thread, where they ran), two threads against one from n = 22 (1.85x), the edit (5 % of a
+/// step) and 10^6 points added one by one (2 s). A row holds the worst case over the sizes.
+template <typename Ns>
+std::string Targets(const std::vector<std::size_t>& sizes, const Ns& ns,
+                    const std::map<std::size_t, double>& editCost,
+                    const std::vector<std::pair<std::size_t, double>>& building) {
+  std::string out = "| target | needed | worst measured | at n | |\n|---|---|---|---|---|\n";
+  const auto row = [&](const std::string& what, double needed, double worst, std::size_t at,
+                       bool atMost) {
+    const bool met = atMost ? worst <= needed : worst >= needed;
+    out += "| " + what + " | " + (atMost ? "<= " : ">= ") + Fixed(needed, 2) + " | " +
+           Fixed(worst, 2) + " | " + std::to_string(at) + " | " + (met ? "met" : "NOT MET") +
+           " |\n";
+  };
+  for (const std::string& mesh : kMeshes) {
+    if (mesh == "lattice") continue;
+    const double needed = mesh == "coords" || mesh == "shuffled" ? 1.3 : 1.5;
+    for (const std::string threads : {"1t", "2t"}) {
+      double worst = 0;
+      std::size_t at = 0;
+      for (std::size_t n : sizes) {
+        const double x =
+            ns("pointmass_" + threads, mesh, n) / ns("pointmass_" + threads, "lattice", n);
+        if (x > worst) std::tie(worst, at) = std::pair(x, n);
+      }
+      row(mesh + " / lattice, ns a spring, " + threads, needed, worst, at, true);
+    }
+  }
+  for (const std::string& mesh : kMeshes) {
+    if (mesh == "lattice") continue;
+    double worst = INFINITY;
+    std::size_t at = 0;
+    for (std::size_t n : sizes)
+      for (const std::string peer : {"article", "odeint"}) {
+        const double x = ns(peer, mesh, n) / ns("pointmass_1t", mesh, n);
+        if (!std::isnan(x) && x < worst) std::tie(worst, at) = std::pair(x, n);
+      }
+    if (at != 0) row(mesh + ": article's design and Odeint / pointmass, 1t", 2.5, worst, at, false);
+  }
+  for (const std::string& mesh : kMeshes) {
+    double worst = INFINITY;
+    std::size_t at = 0;
+    for (std::size_t n : sizes) {
+      const double x = ns("pointmass_1t", mesh, n) / ns("pointmass_2t", mesh, n);
+      if (n >= 22 && x < worst) std::tie(worst, at) = std::pair(x, n);
+    }
+    if (at != 0) row(mesh + ": 2 threads / 1 thread", 1.85, worst, at, false);
+  }
+  double worstEdit = -INFINITY;
+  std::size_t editAt = 0;
+  for (const auto& [n, cost] : editCost)
+    if (cost > worstEdit) std::tie(worstEdit, editAt) = std::pair(cost, n);
+  row("a one-point edit, fraction of a velocity Verlet step", 0.05, worstEdit, editAt, true);
+  const auto& [most, seconds] = building.back();
+  if (most == 1000000) row("10^6 points added one by one, s", 2, seconds, 0, true);
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -459,19 +521,22 @@ int main(int argc, char** argv) {
   std::string edits =
       "| n | velocity Verlet step [us] | one-point edit and the step [us] | edit's cost |\n"
       "|---|---|---|---|\n";
+  std::map<std::size_t, double> editCost;
   for (std::size_t n : sizes) {
     const double step = g_seconds[Name("step_velocity-verlet", "lattice", n)];
     const double both = g_seconds[Name("edit_and_step", "lattice", n)];
+    editCost[n] = (both - step) / step;
     edits += "| " + std::to_string(n) + " | " + Fixed(step * 1e6, 1) + " | " +
-             Fixed(both * 1e6, 1) + " | " + Fixed(100 * (both - step) / step, 1) +
-             "% of a step |\n";
+             Fixed(both * 1e6, 1) + " | " + Fixed(100 * editCost[n], 1) + "% of a step |\n";
   }
   std::string build = "| points added one by one | seconds |\n|---|---|\n";
   for (const auto& [count, seconds] : building)
     build += "| " + std::to_string(count) + " | " + Fixed(seconds, 4) + " |\n";
-  std::printf("\nEuler-Cromer, double, median of the repetitions:\n%s\n%s\n%s\n", table.c_str(),
-              edits.c_str(), build.c_str());
-  if (!markdownPath.empty()) std::ofstream(markdownPath) << table << "\n" << edits << "\n" << build;
+  const std::string summary = Targets(sizes, ns, editCost, building);
+  std::printf("\nEuler-Cromer, double, median of the repetitions:\n%s\n%s\n%s\n%s\n", table.c_str(),
+              edits.c_str(), build.c_str(), summary.c_str());
+  if (!markdownPath.empty())
+    std::ofstream(markdownPath) << table << "\n" << edits << "\n" << build << "\n" << summary;
   benchmark::Shutdown();
   return finite ? 0 : 1;
 }

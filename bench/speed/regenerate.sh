@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regenerates the results in docs/performance.md and docs/images/performance.png (issue 5):
-#   bench/speed/regenerate.sh [build-dir]        (default /tmp/build-speed; about 15 minutes)
+#   bench/speed/regenerate.sh [build-dir]        (default /tmp/build-speed; about 25 minutes)
 # Builds the benchmark in Release, runs it, then the 10^7-point check (--huge-only), then plots
 # and splices (a failing verification stops it: set -e with pipefail, through the tee).
 set -euo pipefail

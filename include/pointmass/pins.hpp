@@ -12,7 +12,6 @@
 #include "forces/force.hpp"
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER
-#include "detail/finite.hpp"
 #include "detail/validation.hpp"
 
 namespace pointmass {
@@ -38,9 +37,23 @@ class TPrzypiecia {
   /// The free points, and the pinned ones, as selections for sums over points.
   TWyborPunktow Wolne() const { return {przypiety_.data(), true}; }
   TWyborPunktow Przypiete() const { return {przypiety_.data(), false}; }
+  /// Each pinned point's velocity over the step, (r(t + dt) - r(t)) / dt, into predkosc: the
+  /// bits UstawNastepne gave it.
+  template <typename M>
+  void UstawPredkosci(T dt, const M& polozenie, const M& nastepnePolozenie, M& predkosc) const {
+    for (const Przypiecie& p : lista_) {
+      const Eigen::Index i = Eigen::Index(p.indeks);
+      predkosc.col(i) = (nastepnePolozenie.col(i) - polozenie.col(i)) / dt;
+    }
+  }
+  /// f(i) for each pinned point i, in the order pinned.
+  template <typename F>
+  void DlaKazdego(F&& f) const {
+    for (const Przypiecie& p : lista_) f(p.indeks);
+  }
   std::vector<std::size_t> Indeksy() const {
     std::vector<std::size_t> indeksy;
-    for (const Przypiecie& p : lista_) indeksy.push_back(p.indeks);
+    DlaKazdego([&](std::size_t i) { indeksy.push_back(i); });
     return indeksy;
   }
 
@@ -130,20 +143,17 @@ class TPrzypiecia {
   }
 
   /// The kinematic points' part of a prepared step to time czasNastepny = t + dt [s]: each takes
-  /// r(t + dt) on its path and the velocity (r(t + dt) - r(t)) / dt. Returns a point whose path
-  /// gave a non-finite position, or -1.
+  /// r(t + dt) on its path and the velocity (r(t + dt) - r(t)) / dt (the set's check of the
+  /// prepared state sees them).
   template <typename M>
-  Eigen::Index UstawNastepne(T czasNastepny, T dt, const M& polozenie, M& nastepnePolozenie,
-                             M& nastepnaPredkosc) const {
-    Eigen::Index zly = -1;
+  void UstawNastepne(T czasNastepny, T dt, const M& polozenie, M& nastepnePolozenie,
+                     M& nastepnaPredkosc) const {
     for (const Przypiecie& p : lista_) {
       const Eigen::Index i = Eigen::Index(p.indeks);
       const Wektor cel = p.sciezka ? p.sciezka(czasNastepny) : p.polozenie;
       nastepnePolozenie.col(i) = cel;
-      nastepnaPredkosc.col(i) = (cel - polozenie.col(i)) / dt;
-      if (!detail::WszystkieSkonczone(cel)) zly = i;
     }
-    return zly;
+    UstawPredkosci(dt, polozenie, nastepnePolozenie, nastepnaPredkosc);
   }
 
  private:

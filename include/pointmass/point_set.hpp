@@ -310,9 +310,13 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     template <typename Dalej>
     void PrzyspieszeniaTeraz(Dalej&& dalej) {
       // Into nastepnaSila: a discarded first-order step leaves the Verlets' F(t) untouched.
+      // Each block checked while in cache, on its thread: a pass over the whole state after
+      // the sweep was serial (on two threads it took a 10^5-point cube's gain from 1.96x to
+      // 1.24x, reading the other core's half). SprawdzPoKinematyceIKontaktach completes it.
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().nastepnaSila,
                              [&](Eigen::Index q0, Eigen::Index n) {
                                z.PrzyspieszenieBloku(z.P().nastepnaSila, q0, n, dalej);
+                               z.SprawdzBlok(q0, n);
                              });
     }
     void PrzygotujPrzyspieszenieTeraz() {
@@ -341,9 +345,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
                              });
     }
     void Kinematyka(T dt) {
-      const Eigen::Index zly = z.przypiecia_.UstawNastepne(
-          z.czas_ + dt, dt, z.P().polozenie, z.P().nastepnePolozenie, z.P().nastepnaPredkosc);
-      if (zly >= 0) z.nieskonczonyPrzygotowany_.punkt = std::size_t(zly) + 1;
+      z.przypiecia_.UstawNastepne(z.czas_ + dt, dt, z.P().polozenie, z.P().nastepnePolozenie,
+                                  z.P().nastepnaPredkosc);
+    }
+    void PredkosciKinematyczne(Macierz& v, T dt) {
+      z.przypiecia_.UstawPredkosci(dt, z.P().polozenie, z.P().nastepnePolozenie, v);
     }
     void KrokNiejawny(T dt) {
       z.przemiatanie_.Oblicz(z.sily_, z.Teraz(), z.P().nastepnaSila,
@@ -415,14 +421,6 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
                                                    z.P().kontakt, zapis);
         if (zapis) ScalKontakty(*zapis, przedNiejawnymi);
       }
-      // The Verlets checked their blocks before this: a contact's push (a collider or radius
-      // near the largest number) is checked here.
-      if (z.liczbaKontaktow_ == 0) return;
-      for (Eigen::Index i = 0; i < z.P().nastepnePolozenie.cols(); ++i)
-        if (z.P().kontakt[std::size_t(i)] &&
-            !(detail::WszystkieSkonczone(z.P().nastepnePolozenie.col(i)) &&
-              detail::WszystkieSkonczone(z.P().nastepnaPredkosc.col(i))))
-          z.nieskonczonyPrzygotowany_.punkt = std::size_t(i) + 1;
     }
   };
 
@@ -472,6 +470,11 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   /// The fused check of a finished block of the prepared state (from several threads at once):
   /// non-finite coefficients and the speed bound, noted for WykonajRuch.
   void SprawdzBlok(Eigen::Index q0, Eigen::Index n);
+  /// After an explicit step, whose blocks SprawdzBlok checked as they were finished: the points
+  /// the pins and the contacts set after that (a first-order step's pins and contacts, the
+  /// Verlets' pinned velocities), checked again. When a block noted a point, the whole state is
+  /// checked again: that point may since have been overwritten.
+  void SprawdzPoKinematyceIKontaktach();
   /// The first step a marker was set becomes the status's.
   void Zanotuj(const typename Stan::TZnacznik& znacznik, std::size_t& krok, std::size_t& punkt);
 
@@ -1002,15 +1005,29 @@ template <typename T, int D>
 void TZbiorPunktowMaterialnych<T, D>::SprawdzBlok(Eigen::Index q0, Eigen::Index n) {
   Eigen::Index zly = detail::PierwszaNieskonczona(P().nastepnePolozenie, q0, n);
   if (zly < 0) zly = detail::PierwszaNieskonczona(P().nastepnaPredkosc, q0, n);
-  if (zly >= 0)
-    nieskonczonyPrzygotowany_.punkt.store(std::size_t(zly) + 1, std::memory_order_relaxed);
+  if (zly >= 0) nieskonczonyPrzygotowany_.Zglos(std::size_t(zly));
   if (granicaPredkosci_ == std::numeric_limits<T>::infinity()) return;
   const T v2 = granicaPredkosci_ * granicaPredkosci_;
   for (Eigen::Index i = q0; i < q0 + n; ++i)
     if (P().nastepnaPredkosc.col(i).squaredNorm() > v2) {
-      ponadGranicaPrzygotowany_.punkt.store(std::size_t(i) + 1, std::memory_order_relaxed);
+      ponadGranicaPrzygotowany_.Zglos(std::size_t(i));
       return;
     }
+}
+
+template <typename T, int D>
+void TZbiorPunktowMaterialnych<T, D>::SprawdzPoKinematyceIKontaktach() {
+  if (przypiecia_.Puste() && liczbaKontaktow_ == 0) return;
+  if (nieskonczonyPrzygotowany_.punkt.load() != 0 || ponadGranicaPrzygotowany_.punkt.load() != 0) {
+    nieskonczonyPrzygotowany_.punkt = 0;
+    ponadGranicaPrzygotowany_.punkt = 0;
+    SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
+    return;
+  }
+  przypiecia_.DlaKazdego([&](std::size_t i) { SprawdzBlok(Eigen::Index(i), 1); });
+  if (liczbaKontaktow_ == 0) return;
+  for (std::size_t i = 0; i < LiczbaPunktow(); ++i)
+    if (P().kontakt[i]) SprawdzBlok(Eigen::Index(i), 1);
 }
 
 template <typename T, int D>
@@ -1226,7 +1243,11 @@ bool TZbiorPunktowMaterialnych<T, D>::Przygotuj(T krokCzasowy, Algorytm algorytm
   krok(u);
   // A first-order or implicit step's pins and contacts come after its forces: its state is
   // checked whole.
-  if (!CzyDrugiegoRzedu(algorytm)) SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
+  if (algorytm == Algorytm::NiejawnyEuler) {
+    SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
+  } else {
+    SprawdzPoKinematyceIKontaktach();
+  }
   zrywane_.clear();
   if (rozrywanie_.Aktywne()) ZnajdzZerwane();
   przygotowany_ = true;

@@ -260,6 +260,13 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// A point index + 1 written by the step's blocks (from several threads: atomic), 0 when none.
   struct TZnacznik {
     std::atomic<std::size_t> punkt{0};
+    /// Notes point i, keeping the least noted: the same point on any number of threads.
+    void Zglos(std::size_t i) noexcept {
+      std::size_t byl = punkt.load(std::memory_order_relaxed);
+      while ((byl == 0 || i + 1 < byl) &&
+             !punkt.compare_exchange_weak(byl, i + 1, std::memory_order_relaxed)) {
+      }
+    }
     TZnacznik() = default;
     TZnacznik(const TZnacznik& z) noexcept : punkt(z.punkt.load()) {}
     TZnacznik& operator=(const TZnacznik& z) noexcept {

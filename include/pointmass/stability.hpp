@@ -70,6 +70,7 @@ struct TOscylatorTestowy {
     dalej(0, 3, a);
   }
   void Kinematyka(double) {}
+  void PredkosciKinematyczne(M&, double) {}
   void Kontakty(double) {}
   /// Implicit Euler on the oscillator, where the linearisation is exact: (1 + dt gamma +
   /// dt^2 w2) dv = dt (a - dt w2 v), a = -w2 x - gamma v.

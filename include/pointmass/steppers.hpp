@@ -107,6 +107,8 @@ bool ZostawiaHistorieVerleta(T dt, T& krokHistorii) {
 ///    lambda = 1/2), block by block as above;
 ///  - Kinematyka(dt): kinematic points (pins, paths) take r(t+dt) and their velocity over the
 ///    step, the one place they are moved; they have zero inverse mass, so no formula moves them;
+///  - PredkosciKinematyczne(v, dt): their velocity over the step again in v after a half kick (a
+///    non-finite force on such a point, times its zero inverse mass, is NaN, not 0);
 ///  - Kontakty(dt): contact resolution on the prepared state, the colliders moved over dt;
 ///  - KrokNiejawny(dt): implicit Euler's solve for dv = v(t+dt) - v(t) (implicit_euler.hpp),
 ///    with the kinematic points' v(t+dt) as its constraints, and calkowanie::NiejawnyEuler on the
@@ -133,11 +135,13 @@ void PrzygotujKrokJawny(Uklad& u, Algorytm algorytm, T dt) {
       [&] { u.Kinematyka(dt); });
   u.Kontakty(dt);
   calkowanie::PolKopniecie(s.nastepnaPredkosc, u.PrzyspieszenieTeraz(), dt, s.schowek);
+  u.PredkosciKinematyczne(s.schowek, dt);
   u.PrzyspieszeniaPotem(s.nastepnePolozenie, s.schowek, dt,
                         [&](Eigen::Index q0, Eigen::Index n, const auto& aNastepne) {
                           auto vN = s.nastepnaPredkosc.middleCols(q0, n);
                           calkowanie::PolKopniecie(vN, aNastepne, dt, vN);
                         });
+  u.PredkosciKinematyczne(s.nastepnaPredkosc, dt);
 }
 
 /// One step of algorithm A, known at compile time: implicit Euler's solve (most of a step's
