@@ -1241,8 +1241,8 @@ bool TZbiorPunktowMaterialnych<T, D>::Przygotuj(T krokCzasowy, Algorytm algorytm
   const Odblokuj odblokuj{wKroku_.tak};
   UkladKroku u{*this};
   krok(u);
-  // A first-order or implicit step's pins and contacts come after its forces: its state is
-  // checked whole.
+  // Implicit Euler's solve has no blocks: its state is checked whole. An explicit step checked
+  // its blocks as they were finished, then what its pins and contacts set after them.
   if (algorytm == Algorytm::NiejawnyEuler) {
     SprawdzBlok(0, Eigen::Index(LiczbaPunktow()));
   } else {

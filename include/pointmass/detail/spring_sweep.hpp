@@ -56,9 +56,11 @@ const std::array<std::array<T, 8>, 256>& TablicaTorow() {
 /// A wider register (float on AVX-512: 16 lanes) would be assembled from two rows through the
 /// stack, whose load then stalls (store-to-load forwarding fails: 27 % of a float n = 10 cube's
 /// profile samples sat after it), so it is computed: bit j of a 16-bit chunk h is floor(h 2^-j) mod
-/// 2, exact in float.
+/// 2, exact in float. Always inlined: GCC 12 made the float one a call returning its 32 lanes
+/// through memory (a float step of the n = 22 lattice took 128 us with it, 108 us inlined; double
+/// within noise).
 template <typename T>
-TPakiet<T> TorySprezyn(std::uint64_t bity) {
+EIGEN_ALWAYS_INLINE TPakiet<T> TorySprezyn(std::uint64_t bity) {
   constexpr int kTory = TPasmaSprezyn<T>::kTory;
   TPakiet<T> tory;
   if constexpr (EIGEN_IDEAL_MAX_ALIGN_BYTES / int(sizeof(T)) <= 8) {
