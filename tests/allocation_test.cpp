@@ -334,6 +334,60 @@ TYPED_TEST(AllocationTest, ARenumberingThatRunsOutOfMemoryLeavesTheSetAsItWas) {
   EXPECT_GE(failed, 4);  // the numbering, its springs, its layout, the gathered state
 }
 
+TYPED_TEST(AllocationTest, ACollidingStepThatRunsOutOfMemoryLeavesTheSetAsItWas) {
+  // A pile of balls on a floor, colliding with each other, its contacts recorded, warm-started
+  // from the steps before: every allocation of a copy's first step (the grid, its pairs and
+  // their states, the copies of the points, the records) fails in turn, under each algorithm.
+  // The step throws std::bad_alloc, and the set (the kept impulses and the last step's contact
+  // records too) is as an untouched copy.
+  using T = TypeParam;
+  if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns malloc";
+  Set<T> pile;
+  for (int i = 0; i < 64; ++i)
+    pile.UstawPromien(
+        pile.DodajPunkt(T(0.01), Vector<T>(T(0.019) * T(i % 4), T(0.01) + T(0.019) * T(i / 16),
+                                           T(0.019) * T(i / 4 % 4))),
+        T(0.01));
+  pile.UstawGrawitacje(Vector<T>(T(0), T(-9.81), T(0)));
+  pile.DodajZderzacz({pointmass::TPlaszczyzna<T>{}});
+  pointmass::TZderzeniaPunktow<T> collisions;
+  collisions.wlaczone = true;
+  pile.UstawZderzeniaPunktow(collisions);
+  pile.UstawZapisKontaktow(true);
+  for (int k = 0; k < 10; ++k) pile.Krok(T(1e-3), Algorytm::VelocityVerlet);
+  ASSERT_GT(pile.LiczbaKontaktow(), std::size_t(16));
+  for (Algorytm algorithm : pointmass::WszystkieAlgorytmy) {
+    SCOPED_TRACE(std::string(pointmass::NazwaAlgorytmu(algorithm)));
+    long failed = 0;
+    for (long n = 1;; ++n) {
+      Set<T> set = pile;
+      pointmass_test::FailNthAllocation(n);
+      bool threw = false;
+      try {
+        set.Krok(T(1e-3), algorithm);
+      } catch (const std::bad_alloc&) {
+        threw = true;
+      }
+      pointmass_test::FailNthAllocation(0);
+      if (!threw) break;
+      ++failed;
+      EXPECT_EQ(set.LiczbaKontaktow(), pile.LiczbaKontaktow());
+      ASSERT_EQ(set.Kontakty().size(), pile.Kontakty().size());
+      for (std::size_t k = 0; k < set.Kontakty().size(); ++k)
+        EXPECT_EQ(set.Kontakty()[k].impuls, pile.Kontakty()[k].impuls);
+      // The same state, and the same impulses kept: the next step gives the same bits.
+      Set<T> untouched = pile;
+      EXPECT_EQ(set.Polozenia(), untouched.Polozenia());
+      EXPECT_EQ(set.Predkosci(), untouched.Predkosci());
+      set.Krok(T(1e-3), Algorytm::VelocityVerlet);
+      untouched.Krok(T(1e-3), Algorytm::VelocityVerlet);
+      EXPECT_EQ(set.Polozenia(), untouched.Polozenia());
+      EXPECT_EQ(set.Predkosci(), untouched.Predkosci());
+    }
+    EXPECT_GE(failed, 5);  // the step does allocate: the loop tried something
+  }
+}
+
 TEST(ThreadStart, AThreadThatCannotStartLeavesTheOldThreadsAndDoesNotHang) {
   if (!pointmass_test::CanInjectFailures()) GTEST_SKIP() << "the sanitizer runtime owns threads";
   Set<double> set = BusyCube<double>(16), single = set;

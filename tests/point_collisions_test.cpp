@@ -305,6 +305,27 @@ TEST(PointCollisionsPile, ComesToRestWhateverTheOrderTheBallsWereAddedIn) {
 // exactly the pairs that overlap, so the step's contact records must name exactly those. Spread
 // over a few metres the grid's cells pack into a 64-bit key; spread over 10^9 m they do not, and
 // the grid sorts them by comparison: both must find the same pairs.
+/// One step of the set with one relaxation pass, without restitution or friction: the pairs
+/// (lower point first, sorted) its contact records name.
+template <int D>
+std::vector<std::pair<std::size_t, std::size_t>> PairsPushedApartInOnePass(
+    TZbiorPunktowMaterialnych<double, D>& set) {
+  TZderzeniaPunktow<double> collisions;
+  collisions.wlaczone = true;
+  collisions.restytucja = 0;
+  collisions.tarcie = 0;
+  collisions.iteracje = 1;
+  set.UstawZderzeniaPunktow(collisions);
+  set.UstawZapisKontaktow(true);
+  set.Krok(1e-3, Algorytm::VelocityVerlet);
+  std::vector<std::pair<std::size_t, std::size_t>> found;
+  for (const auto& contact : set.Kontakty())
+    if (contact.innyPunkt != TKontakt<double, D>::kZadnego && contact.punkt < contact.innyPunkt)
+      found.emplace_back(contact.punkt, contact.innyPunkt);
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 void ExpectTheOverlappingPairsFound(double spread) {
   using Set = TZbiorPunktowMaterialnych<double, 3>;
   using V = TWektor<double, 3>;
@@ -334,19 +355,7 @@ void ExpectTheOverlappingPairsFound(double spread) {
   }
   Set set;
   for (std::size_t i = 0; i < r.size(); ++i) set.UstawPromien(set.DodajPunkt(1, r[i]), radius[i]);
-  TZderzeniaPunktow<double> collisions;
-  collisions.wlaczone = true;
-  collisions.restytucja = 0;
-  collisions.tarcie = 0;
-  collisions.iteracje = 1;
-  set.UstawZderzeniaPunktow(collisions);
-  set.UstawZapisKontaktow(true);
-  set.Krok(1e-3, Algorytm::VelocityVerlet);
-  std::vector<std::pair<std::size_t, std::size_t>> found;
-  for (const auto& contact : set.Kontakty())
-    if (contact.innyPunkt != TKontakt<double, 3>::kZadnego && contact.punkt < contact.innyPunkt)
-      found.emplace_back(contact.punkt, contact.innyPunkt);
-  std::sort(found.begin(), found.end());
+  const std::vector<std::pair<std::size_t, std::size_t>> found = PairsPushedApartInOnePass(set);
   std::sort(overlapping.begin(), overlapping.end());
   ASSERT_GT(overlapping.size(), std::size_t(pairs / 3));
   EXPECT_EQ(found, overlapping);
@@ -362,6 +371,40 @@ TEST(PointCollisionsBroadphase, FindsExactlyTheOverlappingPairsABruteForceCheckF
 
 TEST(PointCollisionsBroadphase, FindsThemToOverASpreadTooWideToPackItsCellsIn64Bits) {
   ExpectTheOverlappingPairsFound(7e9);
+}
+
+// The packed key at its widest: in a 2-D set, a lone ball 1.3 * 10^17 m left of the origin
+// spreads the cells over 61 bits along x, and the pairs near the origin take 3 along y, so the
+// key needs all 64 bits. The pairs lie across the cell whose offset from the least is 2^60, so
+// that a key one bit short along x would sort half of them into the wrong rows. They must be
+// found as a brute-force check finds them, and the lone ball left alone.
+TEST(PointCollisionsBroadphase, FindsThemWhenTheSpreadTakesAllOfTheKeysBits) {
+  using Set = TZbiorPunktowMaterialnych<double, 2>;
+  using V = TWektor<double, 2>;
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> unit(0, 1), radii(0.01, 0.05), angle(0, 6.283185307179586);
+  Set set;
+  std::vector<std::pair<std::size_t, std::size_t>> overlapping;
+  for (int p = 0; p < 100; ++p) {
+    const double ra = radii(random), rb = radii(random), turn = angle(random);
+    const double gap = (ra + rb) * (p % 2 == 0 ? -0.2 : 0.2) * unit(random);
+    const V centre(0.5 * p, 0.3 * unit(random));
+    const std::size_t a = set.DodajPunkt(1, centre);
+    const std::size_t b =
+        set.DodajPunkt(1, V(centre + V(std::cos(turn), std::sin(turn)) * (ra + rb + gap)));
+    set.UstawPromien(a, ra);
+    set.UstawPromien(b, rb);
+    if (gap < 0) overlapping.emplace_back(a, b);
+  }
+  // Cells of 2.2 times the largest radius, 0.05 m: the lone ball's is 2^60 cells left of the one
+  // at x = 25 m, give or take the 16 m between doubles there.
+  const double cell = 0.11, far = 25 - cell * std::ldexp(1.0, 60);
+  const std::size_t lone = set.DodajPunkt(1, V(far, 0));
+  set.UstawPromien(lone, 0.05);
+  const std::vector<std::pair<std::size_t, std::size_t>> found = PairsPushedApartInOnePass(set);
+  ASSERT_GT(overlapping.size(), std::size_t(30));
+  EXPECT_EQ(found, overlapping);
+  EXPECT_EQ(set.Polozenie(lone), V(far, 0));
 }
 
 }  // namespace point_collisions_test

@@ -50,7 +50,7 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
   using Stan::P, Stan::punkty_, Stan::sily_, Stan::zewnetrzna_, Stan::przypiecia_, Stan::zderzacze_,
       Stan::promienie_;
   using Stan::pracaZewnetrznaKroku_, Stan::zapisKontaktow_, Stan::kontakty_,
-      Stan::obslugaKontaktow_;
+      Stan::kontaktyPrzygotowane_, Stan::liczbaKontaktowPrzygotowana_, Stan::obslugaKontaktow_;
   using Stan::przemiatanie_, Stan::czas_, Stan::krokPoprzedni_, Stan::przygotowanyKrok_;
   using Stan::przyrostAktualny_, Stan::ustawieniaNiejawne_, Stan::niejawny_;
   using Stan::raportPrzygotowany_, Stan::niejawnyKontakt_;
@@ -400,25 +400,25 @@ class TZbiorPunktowMaterialnych : public TStanZbioru<T, D> {
     }
     void Kontakty(T dt) {
       std::vector<TKontakt<T, D>>* zapis =
-          z.zapisKontaktow_ || z.obslugaKontaktow_ ? &z.kontakty_ : nullptr;
+          z.zapisKontaktow_ || z.obslugaKontaktow_ ? &z.kontaktyPrzygotowane_ : nullptr;
       if (zapis) zapis->clear();
       std::fill(z.P().kontakt.begin(), z.P().kontakt.end(), 0);
       // The colliders bounce what arrives at them; then each pass of collisions between points
       // is followed by the colliders on the points it moved: no point is left inside one.
       const bool punkty = z.zderzeniaPunktow_.wlaczone;
-      z.liczbaKontaktow_ = RozwiazKontakty(
+      z.liczbaKontaktowPrzygotowana_ = RozwiazKontakty(
           z.zderzacze_, z.promienie_, z.przypiecia_.Maska(), z.P().masa, dt,
           z.P().nastepnePolozenie, z.P().nastepnaPredkosc, z.P().kontakt, zapis,
           punkty ? z.siatka_.Bliskie() : nullptr, detail::TSiatkaZderzen<T, D>::kBliskie);
       if (punkty)
-        z.liczbaKontaktow_ += z.ZderzeniaPunktowKroku(dt, zapis);
+        z.liczbaKontaktowPrzygotowana_ += z.ZderzeniaPunktowKroku(dt, zapis);
       else
         z.siatka_.BezZderzen();
       if (z.niejawnyKontakt_) {
         z.niejawnyKontakt_ = false;
         const std::size_t przedNiejawnymi = zapis ? zapis->size() : 0;
-        z.liczbaKontaktow_ += z.niejawny_.Kontakty(z.zderzacze_, z.P().masa, z.P().nastepnaPredkosc,
-                                                   z.P().kontakt, zapis);
+        z.liczbaKontaktowPrzygotowana_ += z.niejawny_.Kontakty(
+            z.zderzacze_, z.P().masa, z.P().nastepnaPredkosc, z.P().kontakt, zapis);
         if (zapis) ScalKontakty(*zapis, przedNiejawnymi);
       }
     }
@@ -927,21 +927,21 @@ std::size_t TZbiorPunktowMaterialnych<T, D>::ZderzeniaPunktowKroku(
   ZnajdzZderzeniaPunktow();
   const std::size_t poPierwszym = zapis ? zapis->size() : 0;
   const auto& pomin = przypiecia_.Maska();
-  if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia();
+  if (!zderzacze_.empty()) siatka_.ZapamietajPolozenia(pomin);
   // On the grid's copies of the points (k), of which siatka_.Punkt(k) is the set's.
   const auto zderzacze = [&] {
     std::size_t nowe = 0;
     if (!zderzacze_.empty())
       for (const std::uint32_t k : siatka_.Ruszone()) {
-        const std::uint32_t i = siatka_.Punkt(k);
-        if (pomin[i]) continue;
-        const TWyborZderzaczy wybor = siatka_.Wybor(k, promienie_[i]);
+        const TWyborZderzaczy wybor = siatka_.Wybor(k);
         // Most of a pile is far from every collider.
         if (wybor.sprawdzane == 0 && zderzacze_.size() <= 64) continue;
+        const std::uint32_t i = siatka_.Punkt(k);
+        if (pomin[i]) continue;
         nowe += RozwiazKontaktyPunktu(
-            zderzacze_, Eigen::Index(k), i, promienie_[i], P().masa(i), dt, siatka_.Polozenia(),
-            siatka_.Predkosci(), P().kontakt, zapis,
-            T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * promienie_[i], wybor);
+            zderzacze_, Eigen::Index(k), i, siatka_.Promien(k), P().masa(i), dt,
+            siatka_.Polozenia(), siatka_.Predkosci(), P().kontakt, zapis,
+            T(detail::TSiatkaZderzen<T, D>::kSpekulacja) * siatka_.Promien(k), wybor);
       }
     return nowe;
   };
@@ -949,7 +949,7 @@ std::size_t TZbiorPunktowMaterialnych<T, D>::ZderzeniaPunktowKroku(
                                         P().kontakt, zapis != nullptr);
   liczba += zderzacze();
   for (std::size_t k = 0; k < zderzeniaPunktow_.iteracje; ++k) {
-    liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().kontakt);
+    liczba += siatka_.Przebieg(zderzeniaPunktow_, k, dt, P().kontakt, zapis != nullptr);
     if (siatka_.Ruszone().empty()) break;
     liczba += zderzacze();
   }
@@ -1017,7 +1017,7 @@ void TZbiorPunktowMaterialnych<T, D>::SprawdzBlok(Eigen::Index q0, Eigen::Index 
 
 template <typename T, int D>
 void TZbiorPunktowMaterialnych<T, D>::SprawdzPoKinematyceIKontaktach() {
-  if (przypiecia_.Puste() && liczbaKontaktow_ == 0) return;
+  if (przypiecia_.Puste() && liczbaKontaktowPrzygotowana_ == 0) return;
   if (nieskonczonyPrzygotowany_.punkt.load() != 0 || ponadGranicaPrzygotowany_.punkt.load() != 0) {
     nieskonczonyPrzygotowany_.punkt = 0;
     ponadGranicaPrzygotowany_.punkt = 0;
@@ -1025,7 +1025,7 @@ void TZbiorPunktowMaterialnych<T, D>::SprawdzPoKinematyceIKontaktach() {
     return;
   }
   przypiecia_.DlaKazdego([&](std::size_t i) { SprawdzBlok(Eigen::Index(i), 1); });
-  if (liczbaKontaktow_ == 0) return;
+  if (liczbaKontaktowPrzygotowana_ == 0) return;
   for (std::size_t i = 0; i < LiczbaPunktow(); ++i)
     if (P().kontakt[i]) SprawdzBlok(Eigen::Index(i), 1);
 }
@@ -1286,6 +1286,8 @@ void TZbiorPunktowMaterialnych<T, D>::WykonajRuch() {
   zerwane_.swap(zrywane_);
   if (!zerwane_.empty()) Zerwij();
   siatka_.Zatwierdz();
+  liczbaKontaktow_ = liczbaKontaktowPrzygotowana_;
+  kontakty_.swap(kontaktyPrzygotowane_);
   if (historiaVerleta_ && (liczbaKontaktow_ > 0 || zewnetrzna_.Aktywna()))
     kroki::OdnowHistorieVerleta(P().polozenie, P().predkosc, P().sila, P().odwrotnaMasa,
                                 przygotowanyKrok_, P().poprzedniePolozenie, [&](Eigen::Index i) {

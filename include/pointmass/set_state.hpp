@@ -107,7 +107,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   const SilaUzytkownika& FunkcjaSilyUzytkownika() const { return Sila<TSilaUzytkownika>().funkcja; }
   std::size_t LiczbaKotwic() const { return Sila<TKotwice>().kotwice.size(); }
   TKotwica<T, D> OpisKotwicy(std::size_t k) const;
-  /// Points that touched a collider in the last step.
+  /// Points that touched a collider or another point in the last committed step (a step that
+  /// failed part way leaves the count, and Kontakty(), of the one before).
   std::size_t LiczbaKontaktow() const { return liczbaKontaktow_; }
   /// Indices of the pinned points (fixed or on a path).
   std::vector<std::size_t> PunktyPrzypiete() const { return przypiecia_.Indeksy(); }
@@ -118,9 +119,10 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   /// default: then a step does no extra work. On, a step allocates only when it has more
   /// contacts than any step before.
   void UstawZapisKontaktow(bool zapisuj);
-  /// The contacts of the last step (when recorded): one record a point and collider that
-  /// touched, and one for each point of a colliding pair (point-point first, in the order
-  /// resolved; then the colliders', by point; an implicit Euler step sorts them all by point).
+  /// The contacts of the last committed step (when recorded): one record a point and collider
+  /// that touched, and one for each point of a colliding pair, each summed over the step's
+  /// passes: the colliders' by point and collider, then the pairs' in the order they took part
+  /// (an implicit Euler step sorts them all by point).
   const std::vector<TKontakt<T, D>>& Kontakty() const { return kontakty_; }
   /// The colliders, in the order added (their positions as of Czas()).
   const std::vector<TZderzacz<T, D>>& Zderzacze() const { return zderzacze_; }
@@ -249,7 +251,8 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   detail::TPrzemiatanie<T, D> przemiatanie_;  ///< Layout, threads, fast or reference sweep.
   T czas_ = T(0), krokPoprzedni_ = T(0), przygotowanyKrok_ = T(0);
   T krokHistorii_ = T(0);  ///< dt of the step that made Verlet's last history [s].
-  std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0;
+  /// Points in contact in the last committed step, and in the prepared one.
+  std::size_t numerKroku_ = 0, liczbaKontaktow_ = 0, liczbaKontaktowPrzygotowana_ = 0;
   Algorytm przygotowanyAlgorytm_ = Algorytm::EulerCromer, ostatniAlgorytm_ = Algorytm::EulerCromer;
   bool silaAktualna_ = false, historiaVerleta_ = false, przygotowany_ = false;
   bool przyrostAktualny_ = false;  ///< P().przyrostPredkosci holds an implicit step's dv.
@@ -287,7 +290,9 @@ class TStanZbioru : private detail::TScalPrzedKopia<TStanZbioru<T, D>> {
   // The energy ledger's hooks: read by diagnostics, never by the step itself.
   T pracaZewnetrznaKroku_ = T(0);
   bool zapisKontaktow_ = false;
-  std::vector<TKontakt<T, D>> kontakty_;
+  /// The contact records of the last committed step, and of the prepared one (so that a step
+  /// that fails part way leaves the last step's).
+  std::vector<TKontakt<T, D>> kontakty_, kontaktyPrzygotowane_;
   ObslugaKontaktow obslugaKontaktow_;  ///< Empty: none.
 };
 

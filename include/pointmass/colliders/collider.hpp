@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <tuple>
 #include <variant>
 #include <vector>
 
@@ -111,22 +112,21 @@ TWektor<T, D> PoUderzeniu(const TWektor<T, D>& vWzgledna, const TWektor<T, D>& n
   return vt * zostaje + odbicie * normalna;
 }
 
-/// Resolves a point of radius `promien` at r, moving at v, against collider z displaced by
-/// `przesuniecie` (its motion over the step). Position: a point whose sphere overlaps the shape
-/// is moved out along the normal, onto the surface to rounding. Velocity: PoUderzeniu relative to
-/// the collider's. With `zasieg` = 0 (the first pass of a step) only an overlapping point is
-/// resolved, with the collider's restitution. With `zasieg` > 0 (a relaxation pass after it,
-/// which follows a push or an impulse of collisions between points) there is no bounce, and a
-/// point apart from the surface by a gap g < zasieg may approach it at no more than g / dt: what
-/// approaches faster is slowed to that (an inelastic speculative contact), so that a point a pass
-/// left on the surface is not pressed into it by the next. Returns the distance query.
+/// Resolves a point of radius `promien` at r, moving at v, against collider z, whose shape
+/// answered `styk` for the point (its distance query, the collider displaced by its motion over
+/// the step). Position: a point whose sphere overlaps the shape is moved out along the normal,
+/// onto the surface to rounding. Velocity: PoUderzeniu relative to the collider's. With `zasieg` =
+/// 0 (the first pass of a step) only an overlapping point is resolved, with the collider's
+/// restitution. With `zasieg` > 0 (a relaxation pass after it, which follows a push or an impulse
+/// of collisions between points) there is no bounce, and a point apart from the surface by a gap g
+/// < zasieg may approach it at no more than g / dt: what approaches faster is slowed to that (an
+/// inelastic speculative contact), so that a point a pass left on the surface is not pressed into
+/// it by the next.
 template <typename T, int D>
-TOdleglosc<T, D> RozwiazKontakt(const TZderzacz<T, D>& z, const TWektor<T, D>& przesuniecie,
-                                T promien, TWektor<T, D>& r, TWektor<T, D>& v, T dt = T(0),
-                                T zasieg = T(0)) {
-  const TOdleglosc<T, D> styk = z.Odleglosc(r - przesuniecie);
+void RozwiazKontakt(const TZderzacz<T, D>& z, const TOdleglosc<T, D>& styk, T promien,
+                    TWektor<T, D>& r, TWektor<T, D>& v, T dt = T(0), T zasieg = T(0)) {
   const T szczelina = styk.odleglosc - promien;
-  if (!(szczelina < zasieg)) return styk;
+  if (!(szczelina < zasieg)) return;
   if (szczelina < T(0)) r -= szczelina * styk.normalna;
   const bool pierwszy = !(zasieg > T(0));
   // The closing speed allowed, as a shift of the relative velocity's frame.
@@ -135,8 +135,52 @@ TOdleglosc<T, D> RozwiazKontakt(const TZderzacz<T, D>& z, const TWektor<T, D>& p
   v = z.predkosc - zblizenie +
       PoUderzeniu<T, D>(TWektor<T, D>(v - z.predkosc + zblizenie), styk.normalna,
                         pierwszy ? z.restytucja : T(0), z.tarcie);
-  return styk;
 }
+
+namespace detail {
+
+/// The resolution of RozwiazKontaktZKsztaltem for a point its query found within `zasieg` of
+/// collider k's surface: kept out of line, as few points of a step reach it.
+template <typename T, int D>
+EIGEN_DONT_INLINE void RozwiazBliskiKontakt(const TZderzacz<T, D>& z, const TOdleglosc<T, D>& styk,
+                                            std::size_t k, Eigen::Index i, std::size_t punkt,
+                                            T promien, T masa, T dt, TMacierz<T, D>& r,
+                                            TMacierz<T, D>& v, std::vector<unsigned char>& kontakt,
+                                            std::vector<TKontakt<T, D>>* zapis, T zasieg) {
+  const TWektor<T, D> rPrzed = r.col(i), vPrzed = v.col(i);
+  TWektor<T, D> ri = rPrzed, vi = vPrzed;
+  RozwiazKontakt(z, styk, promien, ri, vi, dt, zasieg);
+  if (!(styk.odleglosc < promien) && vi == vPrzed) return;
+  kontakt[punkt] = 1;
+  r.col(i) = ri;
+  v.col(i) = vi;
+  if (zapis)
+    zapis->push_back({punkt, k, styk.normalna, (std::max)(T(0), promien - styk.odleglosc),
+                      TWektor<T, D>(masa * (vi - vPrzed)), TWektor<T, D>(ri - rPrzed),
+                      TWektor<T, D>(vi - vPrzed)});
+}
+
+/// Point `punkt` at column i of r and v against collider k (z, of shape `ksztalt`: the query is
+/// the concrete shape's, so that a loop over the points inlines it), displaced by `przesuniecie`
+/// (its motion over the step dt): notes the collider in `*bliskie` when given and the point's
+/// sphere is within `zasiegBliskich` radii of it; RozwiazKontakt, then marks kontakt[punkt] when
+/// the point touched (overlapped, or its velocity changed), and appends a record to `zapis`
+/// when given.
+template <typename T, int D, typename Ksztalt>
+EIGEN_ALWAYS_INLINE void RozwiazKontaktZKsztaltem(
+    const TZderzacz<T, D>& z, const Ksztalt& ksztalt, std::size_t k,
+    const TWektor<T, D>& przesuniecie, Eigen::Index i, std::size_t punkt, T promien, T masa, T dt,
+    TMacierz<T, D>& r, TMacierz<T, D>& v, std::vector<unsigned char>& kontakt,
+    std::vector<TKontakt<T, D>>* zapis, T zasieg, std::uint64_t* bliskie, double zasiegBliskich) {
+  const TOdleglosc<T, D> styk = ksztalt.Odleglosc(r.col(i) - przesuniecie);
+  if (bliskie && k < 64 && !(styk.odleglosc - promien >= T(zasiegBliskich) * promien))
+    *bliskie |= std::uint64_t(1) << k;
+  // What RozwiazKontakt leaves alone (a NaN distance included).
+  if (styk.odleglosc - promien < zasieg)
+    RozwiazBliskiKontakt(z, styk, k, i, punkt, promien, masa, dt, r, v, kontakt, zapis, zasieg);
+}
+
+}  // namespace detail
 
 /// Which colliders a call of RozwiazKontaktyPunktu resolves a point against, and what it notes.
 struct TWyborZderzaczy {
@@ -162,20 +206,13 @@ bool RozwiazKontaktyPunktu(const std::vector<TZderzacz<T, D>>& zderzacze, Eigen:
   const bool byl = kontakt[punkt];
   for (std::size_t k = 0; k < zderzacze.size(); ++k) {
     if (k < 64 && !((wybor.sprawdzane >> k) & 1u)) continue;
-    const TWektor<T, D> rPrzed = r.col(i), vPrzed = v.col(i);
-    TWektor<T, D> ri = rPrzed, vi = vPrzed;
-    const TOdleglosc<T, D> styk = RozwiazKontakt(
-        zderzacze[k], TWektor<T, D>(zderzacze[k].predkosc * dt), promien, ri, vi, dt, zasieg);
-    if (wybor.bliskie && k < 64 && !(styk.odleglosc - promien >= T(wybor.zasiegBliskich) * promien))
-      *wybor.bliskie |= std::uint64_t(1) << k;
-    if (!(styk.odleglosc < promien) && vi == vPrzed) continue;
-    kontakt[punkt] = 1;
-    r.col(i) = ri;
-    v.col(i) = vi;
-    if (zapis)
-      zapis->push_back({punkt, k, styk.normalna, (std::max)(T(0), promien - styk.odleglosc),
-                        TWektor<T, D>(masa * (vi - vPrzed)), TWektor<T, D>(ri - rPrzed),
-                        TWektor<T, D>(vi - vPrzed)});
+    std::visit(
+        [&](const auto& ksztalt) {
+          detail::RozwiazKontaktZKsztaltem(
+              zderzacze[k], ksztalt, k, TWektor<T, D>(zderzacze[k].predkosc * dt), i, punkt,
+              promien, masa, dt, r, v, kontakt, zapis, zasieg, wybor.bliskie, wybor.zasiegBliskich);
+        },
+        zderzacze[k].ksztalt);
   }
   return !byl && kontakt[punkt];
 }
@@ -183,7 +220,9 @@ bool RozwiazKontaktyPunktu(const std::vector<TZderzacz<T, D>>& zderzacze, Eigen:
 /// RozwiazKontaktyPunktu for every point not marked in `pomin` (the kinematic points, which their
 /// path moves); returns how many it newly marked. promienie: the points' radii [m], 0 past its
 /// end. With `bliskie` given, each point's TWyborZderzaczy::bliskie mask (within
-/// `zasiegBliskich` radii) goes to bliskie[i].
+/// `zasiegBliskich` radii) goes to bliskie[i]. A point's contacts depend on no other point's, so
+/// the loop runs collider by collider, each over every point with its shape's query inlined; the
+/// records are then put in the order of point and collider, as RozwiazKontaktyPunktu's.
 template <typename T, int D>
 std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
                             const std::vector<T>& promienie,
@@ -194,19 +233,30 @@ std::size_t RozwiazKontakty(const std::vector<TZderzacz<T, D>>& zderzacze,
                             double zasiegBliskich = 0) {
   if (zderzacze.empty()) return 0;
   if (bliskie) bliskie->assign(std::size_t(r.cols()), 0);
+  const std::size_t przed = zapis ? zapis->size() : 0;
   std::size_t liczba = 0;
-  for (Eigen::Index i = 0; i < r.cols(); ++i) {
-    const std::size_t punkt = std::size_t(i);
-    if (pomin[punkt]) continue;
-    const T promien = punkt < promienie.size() ? promienie[punkt] : T(0);
-    TWyborZderzaczy wybor;
-    if (bliskie) {
-      wybor.bliskie = &(*bliskie)[punkt];
-      wybor.zasiegBliskich = zasiegBliskich;
-    }
-    liczba += RozwiazKontaktyPunktu(zderzacze, i, punkt, promien, masa(i), dt, r, v, kontakt, zapis,
-                                    T(0), wybor);
+  for (std::size_t k = 0; k < zderzacze.size(); ++k) {
+    const TWektor<T, D> przesuniecie = zderzacze[k].predkosc * dt;
+    std::visit(
+        [&](const auto& ksztalt) {
+          for (Eigen::Index i = 0; i < r.cols(); ++i) {
+            const std::size_t punkt = std::size_t(i);
+            if (pomin[punkt]) continue;
+            const T promien = punkt < promienie.size() ? promienie[punkt] : T(0);
+            const bool byl = kontakt[punkt];
+            detail::RozwiazKontaktZKsztaltem(
+                zderzacze[k], ksztalt, k, przesuniecie, i, punkt, promien, masa(i), dt, r, v,
+                kontakt, zapis, T(0), bliskie ? &(*bliskie)[punkt] : nullptr, zasiegBliskich);
+            liczba += !byl && kontakt[punkt];
+          }
+        },
+        zderzacze[k].ksztalt);
   }
+  if (zapis)
+    std::sort(zapis->begin() + std::ptrdiff_t(przed), zapis->end(),
+              [](const TKontakt<T, D>& x, const TKontakt<T, D>& y) {
+                return std::tie(x.punkt, x.zderzacz) < std::tie(y.punkt, y.zderzacz);
+              });
   return liczba;
 }
 

@@ -27,7 +27,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <vector>
 
 #include "../colliders/collider.hpp"
@@ -68,12 +67,10 @@ class TSiatkaZderzen {
     if (!Posortuj(promienie, r)) return;
     IndeksujPamiec(std::size_t(r.cols()));
     const std::size_t n = sKomorki_.size();
-    const auto sprawdz = [&](std::size_t a, std::size_t b) {
+    // A pair within the margin: listed unless skipped, with its warm start.
+    const auto dodaj = [&](std::size_t a, std::size_t b) {
       const std::uint32_t i = sPunkty_[a], j = sPunkty_[b];
-      const T suma = sPromienie_[a] + sPromienie_[b], zasieg = suma + zapas_;
-      if (!((r_.col(Eigen::Index(a)) - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) ||
-          pomin(i, j))
-        return;
+      if (pomin(i, j)) return;
       const T W = w(i) + w(j);
       if (!(W > T(0))) return;  // two pinned points
       // The grid's copies, in the order of the set's indices.
@@ -81,48 +78,57 @@ class TSiatkaZderzen {
       para.i = std::uint32_t(i < j ? a : b);
       para.j = std::uint32_t(i < j ? b : a);
       if (const TImpulsPary<T, D>* z = Zapamietany((std::min)(i, j), (std::max)(i, j))) {
-        para.stan = std::uint32_t(stany_.size());
-        TStanPary stan;
-        stan.para = std::uint32_t(pary_.size());
-        stan.odwrotnaW = T(1) / W;
+        TStanPary stan = NowyStan(para, W);
         stan.normalny = z->normalny;
         stan.styczny = z->styczny;
         stany_.push_back(stan);
+      } else {
+        czekajace_.push_back(para);
       }
-      pary_.push_back(para);
     };
     // Each pair of cells once: the own cell's later points and the next cell along the first
     // axis (one run), then the rows of three cells that follow the own row lexicographically.
     // The runs are found once a cell, and a row's start by a cursor that only moves forward.
     std::array<std::size_t, kRzedow> kursor{}, koniecRzedu{};
+    // The runs of a cell's points: the own and the next cell's, then each row's.
+    std::array<std::size_t, kRzedow + 1> od{}, dokad{};
     for (std::size_t a = 0; a < n;) {
       const Komorki& c = sKomorki_[a];
       std::size_t koniecKomorki = a + 1;
       while (koniecKomorki < n && sKomorki_[koniecKomorki] == c) ++koniecKomorki;
       Komorki nastepna = c;
       nastepna(0) += 1;
-      std::size_t koniecWlasnego = koniecKomorki;
+      std::size_t& koniecWlasnego = dokad[0];
+      koniecWlasnego = koniecKomorki;
       while (koniecWlasnego < n && !Przed(nastepna, sKomorki_[koniecWlasnego])) ++koniecWlasnego;
       for (std::size_t rzad = 0; rzad < kRzedow; ++rzad) {
-        Komorki od = c;
+        Komorki poczatekRzedu = c;
         for (int d = 1, reszta = int(rzad + kRzedow + 1); d < D; ++d, reszta /= 3)
-          od(d) += reszta % 3 - 1;
-        od(0) -= 1;
-        Komorki dokad = od;
-        dokad(0) += 2;
+          poczatekRzedu(d) += reszta % 3 - 1;
+        poczatekRzedu(0) -= 1;
+        Komorki koniec = poczatekRzedu;
+        koniec(0) += 2;
         std::size_t& b = kursor[rzad];
-        while (b < n && Przed(sKomorki_[b], od)) ++b;
+        while (b < n && Przed(sKomorki_[b], poczatekRzedu)) ++b;
         std::size_t& e = koniecRzedu[rzad];
         e = (std::max)(e, b);
-        while (e < n && !Przed(dokad, sKomorki_[e])) ++e;
+        while (e < n && !Przed(koniec, sKomorki_[e])) ++e;
+        od[rzad + 1] = b;
+        dokad[rzad + 1] = e;
       }
       for (; a < koniecKomorki; ++a) {
-        for (std::size_t b = a + 1; b < koniecWlasnego; ++b) sprawdz(a, b);
-        for (std::size_t rzad = 0; rzad < kRzedow; ++rzad)
-          for (std::size_t b = kursor[rzad]; b < koniecRzedu[rzad]; ++b) sprawdz(a, b);
+        od[0] = a + 1;
+        const TWektor<T, D> ra = r_.col(Eigen::Index(a));
+        const T promienA = sPromienie_[a];
+        for (std::size_t run = 0; run <= kRzedow; ++run)
+          for (std::size_t b = od[run]; b < dokad[run]; ++b) {
+            const T zasieg = promienA + sPromienie_[b] + zapas_;
+            if ((ra - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) dodaj(a, b);
+          }
       }
     }
     cieplych_ = stany_.size();
+    listowane_ = stany_.size() + czekajace_.size();
   }
 
   /// Before the passes: each listed pair that touched at the end of the last committed step (all
@@ -145,22 +151,21 @@ class TSiatkaZderzen {
     TMacierz<T, D>& v = v_;
     const TWiersz<T>& w = w_;
     Wyczysc(kopie);
-    zapisuj_ = zapisuj;
     zapisPar_.clear();
     if (zapisuj) zapisPar_.resize(cieplych_);
-    const auto normalna = [&](const TPara& para) {
-      const TWektor<T, D> d = r.col(para.i) - r.col(para.j);
-      return Normalna(d, d.norm());
-    };
+    // The normals, kept for the impulses: positions do not change here.
+    Rosnij(normalne_, cieplych_);
     for (std::size_t s = 0; s < cieplych_; ++s) {
-      const TPara& para = pary_[stany_[s].para];
-      stany_[s].odbicie = Odbicie(u, normalna(para), v.col(para.i) - v.col(para.j));
+      const TStanPary& para = stany_[s];
+      const TWektor<T, D> d = r.col(para.i) - r.col(para.j);
+      normalne_.col(Eigen::Index(s)) = Normalna(d, d.norm());
+      stany_[s].odbicie = Odbicie(u, normalne_.col(Eigen::Index(s)), v.col(para.i) - v.col(para.j));
     }
     std::size_t liczba = 0;
     for (std::size_t s = 0; s < cieplych_; ++s) {
       TStanPary& stan = stany_[s];
-      const TPara& para = pary_[stan.para];
-      const TWektor<T, D> n = normalna(para);
+      const TStanPary& para = stan;
+      const TWektor<T, D> n = normalne_.col(Eigen::Index(s));
       stan.zmienil = true;
       stan.styczny = Styczna(stan.styczny, n, u.tarcie * stan.normalny);
       const TWektor<T, D> impuls = stan.normalny * n + stan.styczny;
@@ -173,40 +178,45 @@ class TSiatkaZderzen {
     return liczba;
   }
 
-  /// Relaxation pass `przebieg` (0, 1, ...) over the listed pairs, forwards on even passes and
-  /// backwards on odd ones, so that a push travels through a stack both ways. Positions: a pair
-  /// whose spheres overlap is pushed apart along the normal n, each point by its share
-  /// w_i / (w_i + w_j) of the overlap (w = 1/m, 0 for a pinned point), which keeps the pair's
-  /// centre of mass. Velocities: sequential impulses with accumulated clamping (Catto, "Iterative
-  /// dynamics with temporal coherence", GDC 2005) on the reduced mass 1 / (w_i + w_j): the normal
-  /// impulse, >= 0 in sum, brings the relative normal velocity to -e times the approach the pair
-  /// came in with (to a closing speed of gap / dt for a pair still apart), the tangential one
-  /// stops the sliding within the Coulomb cone mu times the normal one. A pair Rozgrzej did not
-  /// start takes part once its spheres overlap. Equal and opposite, so momentum is kept. Marks
-  /// kontakt for the points it changes; returns the points newly marked. Ruszone() then lists them.
+  /// Relaxation pass `przebieg` (0, 1, ...): first the pairs taking part, in the order they
+  /// joined, forwards on even passes and backwards on odd ones, so that a push travels through a
+  /// stack both ways; then the listed pairs not taking part yet, of which those whose spheres now
+  /// overlap join. Positions: a pair whose spheres overlap is pushed apart along the normal n,
+  /// each point by its share w_i / (w_i + w_j) of the overlap (w = 1/m, 0 for a pinned point),
+  /// which keeps the pair's centre of mass. Velocities: sequential impulses with accumulated
+  /// clamping (Catto, "Iterative dynamics with temporal coherence", GDC 2005) on the reduced mass
+  /// 1 / (w_i + w_j): the normal impulse, >= 0 in sum, brings the relative normal velocity to -e
+  /// times the approach the pair came in with (to a closing speed of gap / dt for a pair still
+  /// apart), the tangential one stops the sliding within the Coulomb cone mu times the normal
+  /// one. Equal and opposite, so momentum is kept. Marks kontakt for the points it changes;
+  /// returns the points newly marked. Ruszone() then lists them. With `zapisuj` (as given to
+  /// Rozgrzej), each pair adds its part to its contact records. The pairs taking part are kept
+  /// apart from the others so that neither loop branches on which a pair is (a branch the
+  /// processor could not predict, pair after pair).
   std::size_t Przebieg(const TZderzeniaPunktow<T>& u, std::size_t przebieg, T dt,
-                       std::vector<unsigned char>& kontakt) {
+                       std::vector<unsigned char>& kontakt, bool zapisuj) {
     const TMacierz<T, D>& r = r_;
     Wyczysc(sPunkty_.size());
     std::size_t liczba = 0;
-    for (std::size_t k = 0; k < pary_.size(); ++k) {
-      const std::size_t p = przebieg % 2 == 0 ? k : pary_.size() - 1 - k;
-      TPara& para = pary_[p];
-      const bool nowa = para.stan == kPusty;
-      if (nowa) {
-        // A pair takes part from the pass its spheres first overlap in.
-        const T suma = Suma(para);
-        if (!((r.col(para.i) - r.col(para.j)).squaredNorm() < suma * suma)) continue;
-        para.stan = std::uint32_t(stany_.size());
-        TStanPary stan;
-        stan.para = std::uint32_t(p);
-        stan.odwrotnaW = T(1) / (w_(para.i) + w_(para.j));
-        stany_.push_back(stan);
-        if (zapisuj_) zapisPar_.emplace_back();
-      }
-      liczba += Para(para, stany_[para.stan], nowa, u, dt, kontakt,
-                     zapisuj_ ? &zapisPar_[para.stan] : nullptr);
+    const std::size_t biorace = stany_.size();
+    for (std::size_t k = 0; k < biorace; ++k) {
+      const std::size_t s = przebieg % 2 == 0 ? k : biorace - 1 - k;
+      liczba += Para(stany_[s], false, u, dt, kontakt, zapisuj ? &zapisPar_[s] : nullptr);
     }
+    // A pair takes part from the pass its spheres first overlap in.
+    std::size_t czeka = 0;
+    for (std::size_t k = 0; k < czekajace_.size(); ++k) {
+      const TPara para = czekajace_[k];
+      const T suma = Suma(para);
+      if (!((r.col(para.i) - r.col(para.j)).squaredNorm() < suma * suma)) {
+        czekajace_[czeka++] = para;
+        continue;
+      }
+      stany_.push_back(NowyStan(para, w_(para.i) + w_(para.j)));
+      if (zapisuj) zapisPar_.emplace_back();
+      liczba += Para(stany_.back(), true, u, dt, kontakt, zapisuj ? &zapisPar_.back() : nullptr);
+    }
+    czekajace_.resize(czeka);
     return liczba;
   }
   const std::vector<std::uint32_t>& Ruszone() const { return ruszone_; }
@@ -219,7 +229,7 @@ class TSiatkaZderzen {
                TMacierz<T, D>& predkosc) {
     for (std::size_t s = 0; s < stany_.size(); ++s) {
       const TStanPary& stan = stany_[s];
-      const std::uint32_t i = sPunkty_[pary_[stan.para].i], j = sPunkty_[pary_[stan.para].j];
+      const std::uint32_t i = sPunkty_[stan.i], j = sPunkty_[stan.j];
       if (stan.normalny > T(0)) nowaPamiec_.push_back({i, j, stan.normalny, stan.styczny});
       if (!zapis || !stan.zmienil) continue;
       const TZapisPary& z = zapisPar_[s];
@@ -228,7 +238,7 @@ class TSiatkaZderzen {
       zapis->push_back({j, kZadnego, TWektor<T, D>(-z.normalna), z.glebokosc,
                         TWektor<T, D>(-z.impuls), z.skokJ, z.skokPredkosciJ, i});
     }
-    if (pary_.empty()) return;  // the copies of velocities were not taken
+    if (listowane_ == 0) return;  // the copies of velocities were not taken
     for (std::size_t k = 0; k < sPunkty_.size(); ++k) {
       polozenie.col(sPunkty_[k]) = r_.col(Eigen::Index(k));
       predkosc.col(sPunkty_[k]) = v_.col(Eigen::Index(k));
@@ -241,22 +251,31 @@ class TSiatkaZderzen {
   /// Each point's colliders within kBliskie radii, filled by the colliders' pass before the
   /// passes; then ZapamietajPolozenia.
   std::vector<std::uint64_t>* Bliskie() { return &bliskie_; }
-  void ZapamietajPolozenia() {
-    Rosnij(polozenia_, sPunkty_.size());
-    polozenia_.leftCols(Eigen::Index(sPunkty_.size())) = r_.leftCols(Eigen::Index(sPunkty_.size()));
+  /// Takes the copies' positions and their colliders near (Bliskie), none for a point marked in
+  /// `pomin` (a kinematic one, which the colliders leave alone), in the grid's order.
+  void ZapamietajPolozenia(const std::vector<unsigned char>& pomin) {
+    const std::size_t n = sPunkty_.size();
+    Rosnij(polozenia_, n);
+    polozenia_.leftCols(Eigen::Index(n)) = r_.leftCols(Eigen::Index(n));
+    sBliskie_.resize(n);
+    for (std::size_t k = 0; k < n; ++k) {
+      const std::uint32_t i = sPunkty_[k];
+      sBliskie_[k] = i < bliskie_.size() && !pomin[i] ? bliskie_[i] : 0;
+    }
   }
-  /// The colliders point i (radius `promien`) is resolved against after a pass: those near it
-  /// before the passes while it has moved less than a radius since (a collider beyond kBliskie
-  /// radii is then still beyond kSpekulacja: signed distances are 1-Lipschitz), or all.
-  TWyborZderzaczy Wybor(std::uint32_t k, T promien) const {
+  /// The colliders copy k is resolved against after a pass: those near it before the passes
+  /// while it has moved less than its radius since (a collider beyond kBliskie radii is then
+  /// still beyond kSpekulacja: signed distances are 1-Lipschitz), or all.
+  TWyborZderzaczy Wybor(std::uint32_t k) const {
     TWyborZderzaczy wybor;
-    const std::uint32_t i = sPunkty_[k];
-    if (i < bliskie_.size() &&
-        (r_.col(Eigen::Index(k)) - polozenia_.col(Eigen::Index(k))).squaredNorm() <
-            promien * promien)
-      wybor.sprawdzane = bliskie_[i];
+    const T promien = sPromienie_[k];
+    if ((r_.col(Eigen::Index(k)) - polozenia_.col(Eigen::Index(k))).squaredNorm() <
+        promien * promien)
+      wybor.sprawdzane = sBliskie_[k];
     return wybor;
   }
+  /// Copy k's radius [m].
+  T Promien(std::uint32_t k) const { return sPromienie_[k]; }
   /// The points of the passes: the grid's copy k is the set's point Punkt(k).
   std::uint32_t Punkt(std::uint32_t k) const { return sPunkty_[k]; }
   TMacierz<T, D>& Polozenia() { return r_; }
@@ -264,9 +283,9 @@ class TSiatkaZderzen {
 
   /// A step without collisions between points: it keeps no impulse.
   void BezZderzen() {
-    pary_.clear();
+    czekajace_.clear();
     stany_.clear();
-    cieplych_ = 0;
+    cieplych_ = listowane_ = 0;
     nowaPamiec_.clear();
   }
   /// The step is committed: its pairs' impulses warm-start the next.
@@ -290,28 +309,32 @@ class TSiatkaZderzen {
   /// half of the other 3^(D-1) - 1.
   static constexpr std::size_t kRzedow = D == 1 ? 0 : D == 2 ? 1 : 4;
   using Komorki = Eigen::Matrix<std::int64_t, D, 1, Eigen::DontAlign>;
-  /// A listed pair: the grid's copies i and j of two points, the set's index of i's the lower,
-  /// and its state once it takes part in the step.
+  /// A listed pair: the grid's copies i and j of two points, the set's index of i's the lower.
   struct TPara {
     std::uint32_t i = 0, j = 0;
-    std::uint32_t stan = kPusty;  ///< Into stany_; kPusty while it takes no part.
   };
   /// r_i + r_j [m]: read from the copies' radii (at hand in the grid's order) rather than kept,
-  /// so that a listed pair is 12 bytes.
+  /// so that a pair waiting to take part is 8 bytes.
   T Suma(const TPara& para) const { return sPromienie_[para.i] + sPromienie_[para.j]; }
-  /// A pair taking part in the step's passes (warm-started or touched): apart from the listed
-  /// pairs, which most passes only check, so that those stay small.
-  struct TStanPary {
-    std::uint32_t para = 0;  ///< Into pary_.
-    bool dotknela = false;   ///< Its spheres overlapped in one of this step's passes.
-    bool zmienil = false;    ///< Changed a position or a velocity in this step.
-    T odwrotnaW = T(0);      ///< The reduced mass 1 / (w_i + w_j) [kg].
+  /// A pair taking part in the step's passes (warm-started or touched), apart from the listed
+  /// pairs waiting to, which most passes only check, so that those stay small.
+  struct TStanPary : TPara {
+    bool dotknela = false;  ///< Its spheres overlapped in one of this step's passes.
+    bool zmienil = false;   ///< Changed a position or a velocity in this step.
+    T odwrotnaW = T(0);     ///< The reduced mass 1 / (w_i + w_j) [kg].
     /// Accumulated impulse on i this step [N s] (on j: minus it); a warm-started pair's starts as
     /// the last committed step's.
     T normalny = T(0);
     TWektor<T, D> styczny = TWektor<T, D>::Zero();
     T odbicie = T(0);  ///< Target relative normal velocity of a touching pair [m/s].
   };
+  /// Pair `para` taking part, from no impulse; W = w_i + w_j [1/kg].
+  static TStanPary NowyStan(const TPara& para, T W) {
+    TStanPary stan;
+    static_cast<TPara&>(stan) = para;
+    stan.odwrotnaW = T(1) / W;
+    return stan;
+  }
   /// A pair's part of the contact records, summed over the passes.
   struct TZapisPary {
     TWektor<T, D> normalna = TWektor<T, D>::Zero();
@@ -420,8 +443,9 @@ class TSiatkaZderzen {
     return false;
   }
   /// One pair in one pass (`nowa`: its first); returns how many of its points were newly marked.
-  std::size_t Para(const TPara& para, TStanPary& stan, bool nowa, const TZderzeniaPunktow<T>& u,
-                   T dt, std::vector<unsigned char>& kontakt, TZapisPary* zapis) {
+  std::size_t Para(TStanPary& stan, bool nowa, const TZderzeniaPunktow<T>& u, T dt,
+                   std::vector<unsigned char>& kontakt, TZapisPary* zapis) {
+    const TPara& para = stan;
     TMacierz<T, D>& r = r_;
     TMacierz<T, D>& v = v_;
     const TWiersz<T>& w = w_;
@@ -531,7 +555,6 @@ class TSiatkaZderzen {
   }
 
   static constexpr std::size_t kZadnego = TKontakt<T, D>::kZadnego;
-  static constexpr std::uint32_t kPusty = (std::numeric_limits<std::uint32_t>::max)();
   T bok_ = T(1), zapas_ = T(0);
   std::vector<std::uint32_t> punkty_;                      ///< The points with a radius.
   std::vector<Komorki> komorka_;                           ///< Of each listed point.
@@ -546,10 +569,11 @@ class TSiatkaZderzen {
   TMacierz<T, D> r_;
   TMacierz<T, D> v_;
   TWiersz<T> w_;
-  std::vector<TPara> pary_;                    ///< The step's pairs, in the broadphase's order.
-  std::vector<TStanPary> stany_;               ///< The pairs taking part: the warm-started first.
-  std::size_t cieplych_ = 0;                   ///< Of stany_, warm-started.
-  bool zapisuj_ = false;                       ///< Contacts are recorded this step.
+  TMacierz<T, D> normalne_;       ///< Rozgrzej's: of each warm-started pair, its normal.
+  std::vector<TStanPary> stany_;  ///< The pairs taking part: the warm-started first.
+  std::vector<TPara> czekajace_;  ///< The listed pairs not taking part yet, in the listed order.
+  std::size_t cieplych_ = 0;      ///< Of stany_, warm-started.
+  std::size_t listowane_ = 0;     ///< The pairs the broadphase listed.
   std::vector<TZapisPary> zapisPar_;           ///< Of each of stany_, when contacts are recorded.
   std::vector<std::uint32_t> ruszone_;         ///< The copies the last pass changed.
   std::vector<unsigned char> ruszony_;         ///< Of each copy: listed in ruszone_.
@@ -558,6 +582,7 @@ class TSiatkaZderzen {
   std::vector<TImpulsPary<T, D>> pamiecPunktow_;  ///< pamiec_ grouped by lower point.
   std::vector<std::uint32_t> pierwszaPamieci_;    ///< Of each point: its first in pamiecPunktow_.
   std::vector<std::uint64_t> bliskie_;            ///< Of each point: the colliders near it.
+  std::vector<std::uint64_t> sBliskie_;           ///< bliskie_ of each copy (Wybor).
   TMacierz<T, D> polozenia_;                      ///< The positions bliskie_ was taken at.
 };
 
