@@ -191,8 +191,7 @@ class TSiatkaZderzen {
   /// one. Equal and opposite, so momentum is kept. Marks kontakt for the points it changes;
   /// returns the points newly marked. Ruszone() then lists them. With `zapisuj` (as given to
   /// Rozgrzej), each pair adds its part to its contact records. The pairs taking part are kept
-  /// apart from the others so that neither loop branches on which a pair is (a branch the
-  /// processor could not predict, pair after pair).
+  /// apart from the others so that neither loop branches on which a pair is.
   std::size_t Przebieg(const TZderzeniaPunktow<T>& u, std::size_t przebieg, T dt,
                        std::vector<unsigned char>& kontakt, bool zapisuj) {
     const TMacierz<T, D>& r = r_;
