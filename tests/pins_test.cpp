@@ -10,7 +10,17 @@ using namespace pointmass;
 using pointmass_test::Vec;
 
 template <typename C>
-class PinTest : public pointmass_test::SetTest<C> {};
+class PinTest : public pointmass_test::SetTest<C> {
+ protected:
+  /// The falling pair joined by a damped spring, point 0 pinned where it starts.
+  typename pointmass_test::SetTest<C>::Set PinnedSpringPair() const {
+    using T = typename C::Scalar;
+    auto set = this->FallingPair();
+    set.DodajSprezyne(0, 1, T(20), T(0.5));
+    set.PrzypnijPunkt(0);
+    return set;
+  }
+};
 TYPED_TEST_SUITE(PinTest, pointmass_test::AllConfigs);
 
 TYPED_TEST(PinTest, PinnedPointsHoldOrFollowTheirPath) {
@@ -42,9 +52,7 @@ TYPED_TEST(PinTest, APinsPointIsCheckedAsThePinLeavesIt) {
   using V = typename TestFixture::Vector;
   for (Algorytm algorithm : WszystkieAlgorytmy) {
     SCOPED_TRACE(NazwaAlgorytmu(algorithm));
-    auto set = this->FallingPair();
-    set.DodajSprezyne(0, 1, T(20), T(0.5));
-    set.PrzypnijPunkt(0);
+    auto set = this->PinnedSpringPair();
     set.UstawSileUzytkownika([](std::size_t i, const V&, const V&, T) -> V {
       return i == 0 ? V::Constant(std::numeric_limits<T>::quiet_NaN()) : V::Zero();
     });
@@ -69,9 +77,7 @@ TYPED_TEST(PinTest, MovingAPinnedPointMovesItsPinAndTheStepTakesItThere) {
   using V = typename TestFixture::Vector;
   for (Algorytm algorithm : WszystkieAlgorytmy) {
     SCOPED_TRACE(NazwaAlgorytmu(algorithm));
-    auto set = this->FallingPair();
-    set.DodajSprezyne(0, 1, T(20), T(0.5));
-    set.PrzypnijPunkt(0);
+    auto set = this->PinnedSpringPair();
     const V start = set.Polozenie(0), target = start + Vec<T, TestFixture::D>(0.02, -0.01, 0.03);
     set.UstawPolozenie(0, target);
     EXPECT_EQ(set.Polozenie(0), start);  // until the step

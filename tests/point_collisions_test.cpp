@@ -373,6 +373,49 @@ TEST(PointCollisionsBroadphase, FindsThemToOverASpreadTooWideToPackItsCellsIn64B
   ExpectTheOverlappingPairsFound(7e9);
 }
 
+// Radii over three orders of magnitude, as a boulder among a game's pebbles: each level of radius
+// of the grid (detail/point_collision_grid.hpp) must find its pairs with the others. Clusters far
+// apart, each a pinned ball of 0.5 to 2 m with 12 balls of 10^-3 to 0.1 times its radius around
+// it in directions about a radian apart, each overlapping the big one or not by up to 20 % of
+// their radii's sum: one pass must push apart exactly the overlapping pairs a brute-force check
+// finds, and each of them must then touch to rounding.
+TEST(PointCollisionsBroadphase, FindsThemBetweenBallsOfRadiiAThousandTimesApart) {
+  using Set = TZbiorPunktowMaterialnych<double, 3>;
+  using V = TWektor<double, 3>;
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> unit(0, 1);
+  Set set;
+  std::vector<std::pair<std::size_t, std::size_t>> overlapping;
+  std::vector<double> radius;
+  const auto add = [&](const V& r, double rho) {
+    const std::size_t i = set.DodajPunkt(1, r);
+    set.UstawPromien(i, rho);
+    radius.push_back(rho);
+    return i;
+  };
+  for (int c = 0; c < 40; ++c) {
+    const V centre = V(c % 4, c / 4 % 4, c / 16) * 10.0 + V(unit(random), unit(random), 0);
+    const double big = 0.5 + 1.5 * unit(random);
+    const std::size_t b = add(centre, big);
+    set.PrzypnijPunkt(b);
+    for (int k = 0; k < 12; ++k) {
+      // Directions on a spiral over the sphere, about 1 radian apart.
+      const double z = 1 - (2 * k + 1) / 12.0, turn = 2.399963 * k, across = std::sqrt(1 - z * z);
+      const V direction(across * std::cos(turn), across * std::sin(turn), z);
+      const double small = big * std::pow(10.0, -3 + 2 * unit(random));
+      const double gap = (big + small) * (k % 2 == 0 ? -0.2 : 0.2) * unit(random);
+      const std::size_t s = add(centre + direction * (big + small + gap), small);
+      if (gap < 0) overlapping.emplace_back(std::min(b, s), std::max(b, s));
+    }
+  }
+  const std::vector<std::pair<std::size_t, std::size_t>> found = PairsPushedApartInOnePass(set);
+  std::sort(overlapping.begin(), overlapping.end());
+  ASSERT_GT(overlapping.size(), std::size_t(150));
+  EXPECT_EQ(found, overlapping);
+  for (const auto& [a, b] : overlapping)
+    EXPECT_GE((set.Polozenie(a) - set.Polozenie(b)).norm(), (radius[a] + radius[b]) * (1 - 1e-12));
+}
+
 // The packed key at its widest: in a 2-D set, a lone ball 1.3 * 10^17 m left of the origin
 // spreads the cells over 61 bits along x, and the pairs near the origin take 3 along y, so the
 // key needs all 64 bits. The pairs lie across the cell whose offset from the least is 2^60, so

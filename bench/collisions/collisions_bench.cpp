@@ -11,6 +11,8 @@
 // the contacts of the step (the pile really collides). Printed after the table: ns a point-step,
 // and a point in contact, the ratio of the largest to the smallest, and the 10^5 step time
 // against the 10 ms.
+// Then 10^4 of them with a ball of 10 radii lying on top (the grid's levels of radius): printed,
+// its step against the pile's alone.
 // Then the cost of tearing's check (tearing.hpp): a 100 x 100 cloth hanging from its corners,
 // a velocity Verlet step of half its stability limit without limits and with a strain limit it
 // never reaches; printed: the check's ns a spring.
@@ -91,9 +93,9 @@ std::map<std::size_t, double>& ContactsAStep() {
   return contacts;
 }
 
-void BM_Pile(benchmark::State& state) {
-  const std::size_t count = std::size_t(state.range(0));
-  Set set = Pile(count, std::size_t(state.range(1)));
+/// Times the set's steps, after and before checking it stays in its box and finite; counts its
+/// contacts a step.
+void TimeSteps(benchmark::State& state, Set& set) {
   if (!Contained(set)) {
     state.SkipWithError("the pile left its box or went non-finite");
     return;
@@ -105,7 +107,36 @@ void BM_Pile(benchmark::State& state) {
   }
   if (!Contained(set)) state.SkipWithError("the pile left its box or went non-finite");
   state.counters["contacts a step"] = double(contacts) / double(state.iterations());
+}
+
+void BM_Pile(benchmark::State& state) {
+  const std::size_t count = std::size_t(state.range(0));
+  Set set = Pile(count, std::size_t(state.range(1)));
+  TimeSteps(state, set);
   state.SetItemsProcessed(std::int64_t(state.iterations()) * std::int64_t(count));
+}
+
+/// The pile with a ball of 10 radii (and 1000 times the mass) dropped on its top from a radius
+/// above at 0.5 m/s, timed from 0.01 s later: the grid must not grow every cell to the big
+/// ball's size (levels of radius, detail/point_collision_grid.hpp).
+void BM_PileAndBoulder(benchmark::State& state) {
+  Set set = Pile(std::size_t(state.range(0)), kPasses);
+  double top = 0, width = 0;
+  for (Eigen::Index i = 0; i < set.Polozenia().cols(); ++i) {
+    top = std::max(top, set.Polozenia()(1, i));
+    width = std::max(width, set.Polozenia()(0, i));
+  }
+  const double radius = 10 * kRadius;
+  const std::size_t boulder =
+      set.DodajPunkt(1.0, Vec(width / 2, top + radius + kRadius, width / 2), Vec(0, -0.5, 0));
+  set.UstawPromien(boulder, radius);
+  for (int i = 0; i < 20; ++i) set.Krok(kStep, Algorytm::VelocityVerlet);
+  TimeSteps(state, set);
+}
+
+std::map<std::string, double>& Milliseconds() {
+  static std::map<std::string, double> ms;
+  return ms;
 }
 
 /// The cloth of the tearing runs, hung for 100 steps; with a strain limit of 10 when tearing is on.
@@ -144,10 +175,12 @@ class Summary : public benchmark::ConsoleReporter {
       if (run.run_type == Run::RT_Aggregate && run.aggregate_name != "median") continue;
       const double ns =
           run.GetAdjustedRealTime() * 1e9 / benchmark::GetTimeUnitMultiplier(run.time_unit);
+      Milliseconds()[run.run_name.str()] = ns * 1e-6;
       if (run.run_name.function_name == "cloth tearing check") {
         ClothStepNanoseconds()[std::stoi(run.run_name.args)] = ns;
         continue;
       }
+      if (run.run_name.function_name == "pile and boulder") continue;
       const std::size_t slash = run.run_name.args.find('/');
       const std::size_t count = std::size_t(std::stoull(run.run_name.args.substr(0, slash)));
       if (std::stoull(run.run_name.args.substr(slash + 1)) != kPasses) continue;
@@ -176,6 +209,9 @@ int main(int argc, char** argv) {
                                        : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
     bench->Args({std::int64_t(count), std::int64_t(kPasses)});
   if (!smoke) bench->Args({10000, 1});
+  benchmark::RegisterBenchmark("pile and boulder", BM_PileAndBoulder)
+      ->Unit(benchmark::kMillisecond)
+      ->Arg(smoke ? 1000 : 10000);
   benchmark::RegisterBenchmark("cloth tearing check", BM_ClothTearingCheck)
       ->Unit(benchmark::kMillisecond)
       ->Arg(0)
@@ -201,6 +237,11 @@ int main(int argc, char** argv) {
   if (ns.count(100000))
     std::printf("10^5 points: %.2f ms a step (the issue's bound: 10 ms)\n",
                 ns.at(100000) * 1e5 * 1e-6);
+  const std::string alone = smoke ? "pile/1000/8" : "pile/10000/8",
+                    boulder = smoke ? "pile and boulder/1000" : "pile and boulder/10000";
+  if (Milliseconds().count(alone) && Milliseconds().count(boulder))
+    std::printf("with a ball of 10 radii on it: %.2f ms a step, %.2fx the pile alone\n",
+                Milliseconds().at(boulder), Milliseconds().at(boulder) / Milliseconds().at(alone));
   const auto& cloth = ClothStepNanoseconds();
   if (cloth.count(0) && cloth.count(1)) {
     Set springs = pointmass::sceny::Tkanina([] {

@@ -4,8 +4,9 @@
 /// overlap at the end of a step are pushed apart and given equal and opposite impulses, with
 /// restitution and Coulomb friction, relaxed over several passes so that a pile stands; points
 /// joined by a spring never collide, and points of one body (UstawCialo) collide only when asked (a
-/// cloth with itself). The broadphase is a sorted uniform grid (detail/point_collision_grid.hpp):
-/// linear in the points, allocation-free once sized, and as fast in any numbering of the points.
+/// cloth with itself). The broadphase is a sorted uniform grid a level of radius
+/// (detail/point_collision_grid.hpp): linear in the points, allocation-free once sized, as fast in
+/// any numbering of the points, and as fast with a few balls far larger than the rest.
 
 #include "types.hpp"
 #define POINTMASS_INCLUDING_PUBLIC_HEADER

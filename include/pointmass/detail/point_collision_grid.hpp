@@ -1,14 +1,20 @@
 #pragma once
 /// \file
 /// The resolution of point-point collisions (point_collisions.hpp) on a step's prepared state.
-/// Broadphase: a sorted uniform grid. Every point with a radius goes into the cell floor(r / h),
-/// h = 2.2 times the largest radius, so that two points within a tenth of the largest diameter
-/// of touching lie in the same or adjacent cells. The points are sorted by cell, lexicographically
+/// Broadphase: sorted uniform grids, one a level of radius (the radii 4^l to 4^(l + 1) times
+/// smaller than the largest; a level of few points merges into the next coarser one, Scal), so
+/// that one boulder among a pile's grains does not give the grains cells of the boulder's size
+/// (hierarchical grids: Ericson, "Real-Time Collision Detection", 2005, 7.2). Every point with a
+/// radius goes into the cell floor(r / h) of its level, h = 2.2 times the level's largest radius,
+/// so that two of its points within a tenth of that diameter of touching lie in the same or
+/// adjacent cells, and a finer point's partners in a coarser level lie in the cells around the
+/// one it falls in there. The points are sorted by level and cell, lexicographically
 /// with the last axis major (a radix sort of the cells packed into 64 bits, as in Green, "Particle
 /// simulation using CUDA", NVIDIA 2010; a comparison sort when they do not fit), and their
 /// positions and radii copied in that order. A row of three cells along the first axis is then
 /// one contiguous run of the sorted points, and the run that a neighbouring row starts at only
-/// moves forward as the sweep does: one cursor a row finds it, with no hash table and no search.
+/// moves forward as the sweep does: one cursor a row finds it, with no hash table and no search
+/// (a finer level's points are sorted by their cells in the coarser level for the same sweep).
 /// O(N) a step and no allocation once the arrays have grown to the points. Narrowphase and
 /// response: the pairs in a fixed order (the same bits on any thread count), relaxed by
 /// TZderzeniaPunktow::iteracje Gauss-Seidel passes, each followed by the colliders'
@@ -27,6 +33,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <numeric>
 #include <vector>
 
 #include "../colliders/collider.hpp"
@@ -57,16 +64,16 @@ template <typename T, int D>
 class TSiatkaZderzen {
  public:
   /// The broadphase of a step: lists, in a fixed order, every pair of points whose spheres lie
-  /// within a margin (a tenth of the largest diameter) of touching, unless `pomin(i, j)` (joined
-  /// by a spring, or one body's when those do not collide). A pair that touched at the end of the
-  /// last committed step starts this one's passes from the impulse it had then (Rozgrzej).
+  /// within a margin of touching (a tenth of the largest diameter of the coarser of their two
+  /// levels, Posortuj), unless `pomin(i, j)` (joined by a spring, or one body's when those do not
+  /// collide). A pair that touched at the end of the last committed step starts this one's passes
+  /// from the impulse it had then (Rozgrzej).
   template <typename Pomin>
   void Znajdz(const std::vector<T>& promienie, const TWiersz<T>& w, const TMacierz<T, D>& r,
               Pomin&& pomin) {
     BezZderzen();
     if (!Posortuj(promienie, r)) return;
     IndeksujPamiec(std::size_t(r.cols()));
-    const std::size_t n = sKomorki_.size();
     // A pair within the margin: listed unless skipped, with its warm start.
     const auto dodaj = [&](std::size_t a, std::size_t b) {
       const std::uint32_t i = sPunkty_[a], j = sPunkty_[b];
@@ -86,47 +93,10 @@ class TSiatkaZderzen {
         czekajace_.push_back(para);
       }
     };
-    // Each pair of cells once: the own cell's later points and the next cell along the first
-    // axis (one run), then the rows of three cells that follow the own row lexicographically.
-    // The runs are found once a cell, and a row's start by a cursor that only moves forward.
-    std::array<std::size_t, kRzedow> kursor{}, koniecRzedu{};
-    // The runs of a cell's points: the own and the next cell's, then each row's.
-    std::array<std::size_t, kRzedow + 1> od{}, dokad{};
-    for (std::size_t a = 0; a < n;) {
-      const Komorki& c = sKomorki_[a];
-      std::size_t koniecKomorki = a + 1;
-      while (koniecKomorki < n && sKomorki_[koniecKomorki] == c) ++koniecKomorki;
-      Komorki nastepna = c;
-      nastepna(0) += 1;
-      std::size_t& koniecWlasnego = dokad[0];
-      koniecWlasnego = koniecKomorki;
-      while (koniecWlasnego < n && !Przed(nastepna, sKomorki_[koniecWlasnego])) ++koniecWlasnego;
-      for (std::size_t rzad = 0; rzad < kRzedow; ++rzad) {
-        Komorki poczatekRzedu = c;
-        for (int d = 1, reszta = int(rzad + kRzedow + 1); d < D; ++d, reszta /= 3)
-          poczatekRzedu(d) += reszta % 3 - 1;
-        poczatekRzedu(0) -= 1;
-        Komorki koniec = poczatekRzedu;
-        koniec(0) += 2;
-        std::size_t& b = kursor[rzad];
-        while (b < n && Przed(sKomorki_[b], poczatekRzedu)) ++b;
-        std::size_t& e = koniecRzedu[rzad];
-        e = (std::max)(e, b);
-        while (e < n && !Przed(koniec, sKomorki_[e])) ++e;
-        od[rzad + 1] = b;
-        dokad[rzad + 1] = e;
-      }
-      for (; a < koniecKomorki; ++a) {
-        od[0] = a + 1;
-        const TWektor<T, D> ra = r_.col(Eigen::Index(a));
-        const T promienA = sPromienie_[a];
-        for (std::size_t run = 0; run <= kRzedow; ++run)
-          for (std::size_t b = od[run]; b < dokad[run]; ++b) {
-            const T zasieg = promienA + sPromienie_[b] + zapas_;
-            if ((ra - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) dodaj(a, b);
-          }
-      }
-    }
+    for (const TPoziom& poziom : poziomy_) ZnajdzWPoziomie(poziom, dodaj);
+    for (std::size_t drobny = 1; drobny < poziomy_.size(); ++drobny)
+      for (std::size_t gruby = 0; gruby < drobny; ++gruby)
+        ZnajdzMiedzyPoziomami(poziomy_[drobny], poziomy_[gruby], dodaj);
     cieplych_ = stany_.size();
     listowane_ = stany_.size() + czekajace_.size();
   }
@@ -307,6 +277,9 @@ class TSiatkaZderzen {
   /// The rows of three cells along the first axis that follow a cell's own lexicographically:
   /// half of the other 3^(D-1) - 1.
   static constexpr std::size_t kRzedow = D == 1 ? 0 : D == 2 ? 1 : 4;
+  /// Levels of radius (Posortuj): a ratio to the largest of 4^l to 4^(l + 1), the last one's
+  /// from there on.
+  static constexpr std::size_t kPoziomow = 16;
   using Komorki = Eigen::Matrix<std::int64_t, D, 1, Eigen::DontAlign>;
   /// A listed pair: the grid's copies i and j of two points, the set's index of i's the lower.
   struct TPara {
@@ -343,11 +316,123 @@ class TSiatkaZderzen {
     TWektor<T, D> skokPredkosciI = TWektor<T, D>::Zero(), skokPredkosciJ = TWektor<T, D>::Zero();
   };
 
-  /// Lists the points with a radius and a finite cell, and sorts them by cell into the s*_
-  /// arrays; false when fewer than two.
+  /// The points of one level, [od, dokad) of the grid's order, in cells of side bok [m]; the
+  /// least and the greatest cell any of them is in.
+  struct TPoziom {
+    std::size_t od = 0, dokad = 0;
+    T bok = T(1), zapas = T(0);  ///< 2.2 and 0.2 times the level's largest radius [m].
+    Komorki najmniejsza, najwieksza;
+  };
+  /// Each pair of one level's points within its margin, each pair of cells once: the own cell's
+  /// later points and the next cell along the first axis (one run), then the rows of three cells
+  /// that follow the own row lexicographically. The runs are found once a cell, and a row's start
+  /// by a cursor that only moves forward.
+  template <typename Dodaj>
+  void ZnajdzWPoziomie(const TPoziom& poziom, Dodaj& dodaj) const {
+    const std::size_t n = poziom.dokad;
+    const T zapas = poziom.zapas;
+    std::array<std::size_t, kRzedow> kursor, koniecRzedu;
+    kursor.fill(poziom.od);
+    koniecRzedu.fill(poziom.od);
+    // The runs of a cell's points: the own and the next cell's, then each row's.
+    std::array<std::size_t, kRzedow + 1> od{}, dokad{};
+    for (std::size_t a = poziom.od; a < n;) {
+      const Komorki& c = sKomorki_[a];
+      std::size_t koniecKomorki = a + 1;
+      while (koniecKomorki < n && sKomorki_[koniecKomorki] == c) ++koniecKomorki;
+      Komorki nastepna = c;
+      nastepna(0) += 1;
+      std::size_t koniecWlasnego = koniecKomorki;
+      while (koniecWlasnego < n && !Przed(nastepna, sKomorki_[koniecWlasnego])) ++koniecWlasnego;
+      dokad[0] = koniecWlasnego;
+      for (std::size_t rzad = 0; rzad < kRzedow; ++rzad) {
+        Komorki poczatekRzedu, koniec;
+        Rzad(c, rzad + kRzedow + 1, poczatekRzedu, koniec);
+        std::size_t b = kursor[rzad];
+        while (b < n && Przed(sKomorki_[b], poczatekRzedu)) ++b;
+        std::size_t e = (std::max)(koniecRzedu[rzad], b);
+        while (e < n && !Przed(koniec, sKomorki_[e])) ++e;
+        kursor[rzad] = od[rzad + 1] = b;
+        koniecRzedu[rzad] = dokad[rzad + 1] = e;
+      }
+      for (; a < koniecKomorki; ++a) {
+        od[0] = a + 1;
+        const TWektor<T, D> ra = r_.col(Eigen::Index(a));
+        const T promienA = sPromienie_[a];
+        for (std::size_t run = 0; run <= kRzedow; ++run)
+          for (std::size_t b = od[run]; b < dokad[run]; ++b) {
+            const T zasieg = promienA + sPromienie_[b] + zapas;
+            if ((ra - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) dodaj(a, b);
+          }
+      }
+    }
+  }
+  /// Each pair of a point of level `drobny` and one of the coarser level `gruby` within the
+  /// coarser level's margin. A finer point's radius is below the coarser level's, so its partners
+  /// lie in the 3^D cells of the coarser grid around the cell it falls in there: the finer points
+  /// that fall near the coarser level's cells (probes) are sorted by that cell, and each row of
+  /// three cells around them is then found by a cursor that only moves forward, as in
+  /// ZnajdzWPoziomie.
+  template <typename Dodaj>
+  void ZnajdzMiedzyPoziomami(const TPoziom& drobny, const TPoziom& gruby, Dodaj& dodaj) {
+    sondy_.clear();
+    komorkiSond_.clear();
+    for (std::size_t a = drobny.od; a < drobny.dokad; ++a) {
+      const Komorki c =
+          (r_.col(Eigen::Index(a)).array() / gruby.bok).floor().template cast<std::int64_t>();
+      if (((c.array() + 1) < gruby.najmniejsza.array()).any() ||
+          ((c.array() - 1) > gruby.najwieksza.array()).any())
+        continue;
+      sondy_.push_back(std::uint32_t(a));
+      komorkiSond_.push_back(c);
+    }
+    if (sondy_.empty()) return;
+    kolejnoscSond_.resize(sondy_.size());
+    std::iota(kolejnoscSond_.begin(), kolejnoscSond_.end(), 0u);
+    Komorki najmniejsza, najwieksza;
+    Sortuj(kolejnoscSond_.data(), kolejnoscSond_.size(), komorkiSond_, najmniejsza, najwieksza);
+    constexpr std::size_t kWszystkichRzedow = 2 * kRzedow + 1;
+    std::array<std::size_t, kWszystkichRzedow> kursor;
+    kursor.fill(gruby.od);
+    const std::size_t n = gruby.dokad;
+    for (const std::uint32_t sonda : kolejnoscSond_) {
+      const std::size_t a = sondy_[sonda];
+      const Komorki& c = komorkiSond_[sonda];
+      const TWektor<T, D> ra = r_.col(Eigen::Index(a));
+      for (std::size_t rzad = 0; rzad < kWszystkichRzedow; ++rzad) {
+        Komorki poczatekRzedu, koniec;
+        Rzad(c, rzad, poczatekRzedu, koniec);
+        std::size_t b = kursor[rzad];
+        while (b < n && Przed(sKomorki_[b], poczatekRzedu)) ++b;
+        kursor[rzad] = b;
+        for (; b < n && !Przed(koniec, sKomorki_[b]); ++b) {
+          const T zasieg = sPromienie_[a] + sPromienie_[b] + gruby.zapas;
+          if ((ra - r_.col(Eigen::Index(b))).squaredNorm() < zasieg * zasieg) dodaj(a, b);
+        }
+      }
+    }
+  }
+
+  /// The first and the last cell of row `rzad` (0 to 3^(D-1) - 1, lexicographically) of the rows
+  /// of three cells along the first axis around c. Both are set from c a coordinate at a time:
+  /// Eigen copies a vector changed a coordinate at a time with a 16-byte load of two 8-byte
+  /// stores, which the core cannot forward (10^4 balls apart stepped in 0.84 ms with such a copy,
+  /// 0.72 ms without).
+  static void Rzad(const Komorki& c, std::size_t rzad, Komorki& poczatek, Komorki& koniec) {
+    poczatek(0) = c(0) - 1;
+    koniec(0) = c(0) + 1;
+    for (int d = 1, reszta = int(rzad); d < D; ++d, reszta /= 3)
+      poczatek(d) = koniec(d) = c(d) + reszta % 3 - 1;
+  }
+
+  /// Lists the points with a radius and a finite cell, and sorts them into the s*_ arrays by
+  /// level and, within a level, by cell; false when fewer than two. A point's level is how many
+  /// times its radius is 4 times smaller than the largest (below kPoziomow), merged as Scal says,
+  /// and each level's cells are 2.2 times its own largest radius.
   bool Posortuj(const std::vector<T>& promienie, const TMacierz<T, D>& r) {
     punkty_.clear();
     sPunkty_.clear();
+    poziomy_.clear();
     T najwiekszy = T(0);
     for (std::size_t i = 0; i < promienie.size() && i < std::size_t(r.cols()); ++i)
       if (promienie[i] > T(0) && WszystkieSkonczone(r.col(Eigen::Index(i)))) {
@@ -355,20 +440,70 @@ class TSiatkaZderzen {
         najwiekszy = (std::max)(najwiekszy, promienie[i]);
       }
     if (punkty_.size() < 2) return false;
-    zapas_ = T(0.2) * najwiekszy;
-    bok_ = T(2) * najwiekszy + zapas_;
+    std::array<T, kPoziomow> najwiekszyPoziomu{};
+    najwiekszyPoziomu[0] = najwiekszy;
+    // Most sets are one level (the finer ones, together under a quarter of the largest radius's
+    // level, merge into it): then no radius needs its level worked out.
+    std::size_t drobnych = 0;
+    for (const std::uint32_t i : punkty_) drobnych += promienie[i] <= najwiekszy / 4;
+    bool jedenPoziom = 4 * drobnych < punkty_.size() - drobnych;
+    if (!jedenPoziom) {
+      std::array<std::size_t, kPoziomow> liczba{};
+      poziom_.resize(punkty_.size());
+      for (std::size_t a = 0; a < punkty_.size(); ++a) {
+        // Divisions by 4 are exact: the levels' bounds are R / 4^l exactly.
+        std::size_t l = 0;
+        for (T granica = najwiekszy / 4; l + 1 < kPoziomow && promienie[punkty_[a]] <= granica;
+             granica /= 4)
+          ++l;
+        poziom_[a] = std::uint8_t(l);
+        ++liczba[l];
+      }
+      jedenPoziom = Scal(liczba, promienie, najwiekszyPoziomu);
+    }
+    std::array<T, kPoziomow> boki{};
+    for (std::size_t l = 0; l < kPoziomow; ++l)
+      boki[l] = T(2) * najwiekszyPoziomu[l] + T(0.2) * najwiekszyPoziomu[l];
     // A cell index must fit in 62 bits: points beyond that collide with nothing.
     const T granica = T(std::int64_t(1) << 62);
+    const auto bok = [&](std::size_t a) { return boki[jedenPoziom ? 0 : poziom_[a]]; };
     std::size_t zostaje = 0;
-    for (const std::uint32_t i : punkty_)
-      if ((r.col(i).array().abs() / bok_ < granica).all()) punkty_[zostaje++] = i;
+    for (std::size_t a = 0; a < punkty_.size(); ++a)
+      if ((r.col(punkty_[a]).array().abs() / bok(a) < granica).all()) {
+        if (!jedenPoziom) poziom_[zostaje] = poziom_[a];
+        punkty_[zostaje++] = punkty_[a];
+      }
     punkty_.resize(zostaje);
     if (punkty_.size() < 2) return false;
     const std::size_t n = punkty_.size();
     komorka_.resize(n);
     for (std::size_t a = 0; a < n; ++a)
-      komorka_[a] = (r.col(punkty_[a]).array() / bok_).floor().template cast<std::int64_t>();
-    UstawKolejnosc();
+      komorka_[a] = (r.col(punkty_[a]).array() / bok(a)).floor().template cast<std::int64_t>();
+    // By level (a counting sort, stable), then each level by cell.
+    std::array<std::size_t, kPoziomow + 1> poczatek{};
+    kolejnosc_.resize(n);
+    if (jedenPoziom) {
+      poczatek.fill(n);
+      poczatek[0] = 0;
+      std::iota(kolejnosc_.begin(), kolejnosc_.end(), 0u);
+    } else {
+      for (std::size_t a = 0; a < n; ++a) ++poczatek[poziom_[a] + 1];
+      for (std::size_t l = 0; l < kPoziomow; ++l) poczatek[l + 1] += poczatek[l];
+      std::array<std::size_t, kPoziomow> wpis{};
+      std::copy(poczatek.begin(), poczatek.end() - 1, wpis.begin());
+      for (std::size_t a = 0; a < n; ++a) kolejnosc_[wpis[poziom_[a]]++] = std::uint32_t(a);
+    }
+    for (std::size_t l = 0; l < kPoziomow; ++l) {
+      if (poczatek[l + 1] == poczatek[l]) continue;
+      TPoziom poziom;
+      poziom.od = poczatek[l];
+      poziom.dokad = poczatek[l + 1];
+      poziom.bok = boki[l];
+      poziom.zapas = T(0.2) * najwiekszyPoziomu[l];
+      Sortuj(kolejnosc_.data() + poziom.od, poziom.dokad - poziom.od, komorka_, poziom.najmniejsza,
+             poziom.najwieksza);
+      poziomy_.push_back(poziom);
+    }
     sKomorki_.resize(n);
     sPunkty_.resize(n);
     sPromienie_.resize(n);
@@ -382,16 +517,46 @@ class TSiatkaZderzen {
     }
     return true;
   }
-  /// kolejnosc_: the listed points by cell (Przed), a cell's by index. The cells, offset by one
-  /// past their least so that a neighbour's stays in range, are packed into one 64-bit key (the
-  /// first axis in the low bits) and sorted by 11 bits at a time (LSD radix, stable), as many
-  /// passes as the spread needs; a spread beyond 64 bits sorts by comparison.
-  void UstawKolejnosc() {
-    const std::size_t n = komorka_.size();
-    Komorki najmniejsza = komorka_[0], najwieksza = komorka_[0];
-    for (const Komorki& c : komorka_) {
-      najmniejsza = najmniejsza.cwiseMin(c);
-      najwieksza = najwieksza.cwiseMax(c);
+  /// Each level into the next coarser one present when it holds under a quarter of that one's
+  /// points (finest first, so that merged levels count together; all the finer ones into the
+  /// largest radius's, Posortuj, when together they are): a few grains among boulders
+  /// cost less in the boulders' cells than a grid of their own, whose pairs with the boulders
+  /// each grain then looks for (a pile of radii from 2 to 10 mm, 6 % of them below 2.5 mm,
+  /// stepped in 2.7 ms as one level and 4.4 ms as two). True when one level is left; else each
+  /// point's level (poziom_) is its merged one's and each level's largest radius is set.
+  bool Scal(std::array<std::size_t, kPoziomow> liczba, const std::vector<T>& promienie,
+            std::array<T, kPoziomow>& najwiekszyPoziomu) {
+    std::array<std::uint8_t, kPoziomow> cel;
+    for (std::size_t l = 0; l < kPoziomow; ++l) cel[l] = std::uint8_t(l);
+    for (std::size_t l = kPoziomow - 1; l > 0; --l) {
+      if (liczba[l] == 0) continue;
+      std::size_t grubszy = l - 1;
+      while (grubszy > 0 && liczba[grubszy] == 0) --grubszy;
+      if (4 * liczba[l] >= liczba[grubszy]) continue;
+      liczba[grubszy] += liczba[l];
+      liczba[l] = 0;
+      for (std::uint8_t& c : cel)
+        if (c == l) c = std::uint8_t(grubszy);
+    }
+    if (liczba[0] == punkty_.size()) return true;
+    najwiekszyPoziomu.fill(T(0));
+    for (std::size_t a = 0; a < poziom_.size(); ++a) {
+      const std::uint8_t l = poziom_[a] = cel[poziom_[a]];
+      najwiekszyPoziomu[l] = (std::max)(najwiekszyPoziomu[l], promienie[punkty_[a]]);
+    }
+    return false;
+  }
+  /// Sorts kolejnosc[0, n), indices into komorki, by cell (Przed), a cell's by index, and gives
+  /// their least and greatest cell. The cells, offset by one past their least so that a
+  /// neighbour's stays in range, are packed into one 64-bit key (the first axis in the low bits)
+  /// and sorted by 11 bits at a time (LSD radix, stable), as many passes as the spread needs; a
+  /// spread beyond 64 bits sorts by comparison.
+  void Sortuj(std::uint32_t* kolejnosc, std::size_t n, const std::vector<Komorki>& komorki,
+              Komorki& najmniejsza, Komorki& najwieksza) {
+    najmniejsza = najwieksza = komorki[kolejnosc[0]];
+    for (std::size_t k = 0; k < n; ++k) {
+      najmniejsza = najmniejsza.cwiseMin(komorki[kolejnosc[k]]);
+      najwieksza = najwieksza.cwiseMax(komorki[kolejnosc[k]]);
     }
     std::array<int, std::size_t(D)> przesuniecie{};
     int bity = 0;
@@ -400,40 +565,40 @@ class TSiatkaZderzen {
       const std::uint64_t zakres = std::uint64_t(najwieksza(d) - najmniejsza(d)) + 2;
       for (std::uint64_t z = zakres; z > 0; z >>= 1) ++bity;
     }
-    kolejnosc_.resize(n);
-    for (std::size_t a = 0; a < n; ++a) kolejnosc_[a] = std::uint32_t(a);
     if (bity > 64) {
-      std::sort(kolejnosc_.begin(), kolejnosc_.end(), [&](std::uint32_t a, std::uint32_t b) {
-        return Przed(komorka_[a], komorka_[b]) || (komorka_[a] == komorka_[b] && a < b);
+      std::sort(kolejnosc, kolejnosc + n, [&](std::uint32_t a, std::uint32_t b) {
+        return Przed(komorki[a], komorki[b]) || (komorki[a] == komorki[b] && a < b);
       });
       return;
     }
     klucze_.resize(n);
-    for (std::size_t a = 0; a < n; ++a) {
+    for (std::size_t k = 0; k < n; ++k) {
+      const Komorki& c = komorki[kolejnosc[k]];
       std::uint64_t klucz = 0;
       for (int d = 0; d < D; ++d)
-        klucz |= (std::uint64_t(komorka_[a](d) - najmniejsza(d)) + 1)
-                 << przesuniecie[std::size_t(d)];
-      klucze_[a] = klucz;
+        klucz |= (std::uint64_t(c(d) - najmniejsza(d)) + 1) << przesuniecie[std::size_t(d)];
+      klucze_[k] = klucz;
     }
     constexpr int kCyfra = 11;
     kluczeBufor_.resize(n);
     kolejnoscBufor_.resize(n);
+    std::uint32_t *z = kolejnosc, *cel = kolejnoscBufor_.data();
     for (int przes = 0; przes < bity; przes += kCyfra) {
-      std::array<std::uint32_t, (1u << kCyfra) + 1> poczatek{};
+      std::array<std::uint32_t, (1u << kCyfra) + 1> wpis{};
       const auto cyfra = [&](std::uint64_t k) {
         return std::size_t((k >> przes) & ((1u << kCyfra) - 1));
       };
-      for (std::size_t k = 0; k < n; ++k) ++poczatek[cyfra(klucze_[k]) + 1];
-      for (std::size_t c = 1; c < poczatek.size(); ++c) poczatek[c] += poczatek[c - 1];
+      for (std::size_t k = 0; k < n; ++k) ++wpis[cyfra(klucze_[k]) + 1];
+      for (std::size_t c = 1; c < wpis.size(); ++c) wpis[c] += wpis[c - 1];
       for (std::size_t k = 0; k < n; ++k) {
-        const std::uint32_t cel = poczatek[cyfra(klucze_[k])]++;
-        kluczeBufor_[cel] = klucze_[k];
-        kolejnoscBufor_[cel] = kolejnosc_[k];
+        const std::uint32_t miejsce = wpis[cyfra(klucze_[k])]++;
+        kluczeBufor_[miejsce] = klucze_[k];
+        cel[miejsce] = z[k];
       }
       klucze_.swap(kluczeBufor_);
-      kolejnosc_.swap(kolejnoscBufor_);
+      std::swap(z, cel);
     }
+    if (z != kolejnosc) std::copy_n(z, n, kolejnosc);
   }
   /// The grid's order: lexicographic, the last axis major.
   static bool Przed(const Komorki& a, const Komorki& b) {
@@ -554,11 +719,15 @@ class TSiatkaZderzen {
   }
 
   static constexpr std::size_t kZadnego = TKontakt<T, D>::kZadnego;
-  T bok_ = T(1), zapas_ = T(0);
+  std::vector<TPoziom> poziomy_;                           ///< The levels present, coarsest first.
+  std::vector<std::uint8_t> poziom_;                       ///< Of each listed point.
   std::vector<std::uint32_t> punkty_;                      ///< The points with a radius.
   std::vector<Komorki> komorka_;                           ///< Of each listed point.
   std::vector<std::uint32_t> kolejnosc_, kolejnoscBufor_;  ///< Sorted, as indices into punkty_.
-  std::vector<std::uint64_t> klucze_, kluczeBufor_;        ///< The packed cells being sorted.
+  // ZnajdzMiedzyPoziomami's finer points near the coarser level: copy, cell there, order.
+  std::vector<std::uint32_t> sondy_, kolejnoscSond_;
+  std::vector<Komorki> komorkiSond_;
+  std::vector<std::uint64_t> klucze_, kluczeBufor_;  ///< The packed cells being sorted.
   // The listed points in the grid's order: cell, index, radius, position.
   std::vector<Komorki> sKomorki_;
   std::vector<std::uint32_t> sPunkty_;
