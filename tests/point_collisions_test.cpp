@@ -375,13 +375,15 @@ TEST(PointCollisionsBroadphase, FindsThemToOverASpreadTooWideToPackItsCellsIn64B
 
 // Radii over three orders of magnitude, as a boulder among a game's pebbles: each level of radius
 // of the grid (detail/point_collision_grid.hpp) must find its pairs with the others. Clusters far
-// apart, each a pinned ball of 0.5 to 2 m with 12 balls of 10^-3 to 0.1 times its radius around
-// it in directions about a radian apart, each overlapping the big one or not by up to 20 % of
-// their radii's sum: one pass must push apart exactly the overlapping pairs a brute-force check
-// finds, and each of them must then touch to rounding.
-TEST(PointCollisionsBroadphase, FindsThemBetweenBallsOfRadiiAThousandTimesApart) {
-  using Set = TZbiorPunktowMaterialnych<double, 3>;
-  using V = TWektor<double, 3>;
+// apart, each a pinned ball of 0.5 to 2 m with 12 balls (6 disks in 2-D) of 10^-3 to 0.1 times its
+// radius around it in directions about a radian apart, each overlapping the big one or not by up to
+// 20 % of their radii's sum, and one pair across the edge of the big balls' cells: one pass must
+// push apart exactly the overlapping pairs a brute-force check finds, and each must then touch to
+// rounding.
+template <int D>
+void ExpectThePairsFoundAcrossLevelsOfRadius() {
+  using Set = TZbiorPunktowMaterialnych<double, D>;
+  using V = TWektor<double, D>;
   std::mt19937 random(9);
   std::uniform_real_distribution<double> unit(0, 1);
   Set set;
@@ -394,26 +396,46 @@ TEST(PointCollisionsBroadphase, FindsThemBetweenBallsOfRadiiAThousandTimesApart)
     return i;
   };
   for (int c = 0; c < 40; ++c) {
-    const V centre = V(c % 4, c / 4 % 4, c / 16) * 10.0 + V(unit(random), unit(random), 0);
+    const V cell =
+        D == 3 ? Vec<double, D>(c % 4, c / 4 % 4, c / 16) : Vec<double, D>(c % 8, c / 8, 0);
+    const V centre = cell * 10.0 + Vec<double, D>(unit(random), unit(random), 0);
     const double big = 0.5 + 1.5 * unit(random);
     const std::size_t b = add(centre, big);
     set.PrzypnijPunkt(b);
-    for (int k = 0; k < 12; ++k) {
-      // Directions on a spiral over the sphere, about 1 radian apart.
-      const double z = 1 - (2 * k + 1) / 12.0, turn = 2.399963 * k, across = std::sqrt(1 - z * z);
-      const V direction(across * std::cos(turn), across * std::sin(turn), z);
+    // Directions a radian apart or more: on a spiral over the sphere, or around the circle.
+    const int around = D == 3 ? 12 : 6;
+    for (int k = 0; k < around; ++k) {
+      const double z = D == 3 ? 1 - (2 * k + 1) / 12.0 : 0, across = std::sqrt(1 - z * z),
+                   turn = D == 3 ? 2.399963 * k : 6.283185307179586 * k / around;
+      const V direction = Vec<double, D>(across * std::cos(turn), across * std::sin(turn), z);
       const double small = big * std::pow(10.0, -3 + 2 * unit(random));
       const double gap = (big + small) * (k % 2 == 0 ? -0.2 : 0.2) * unit(random);
       const std::size_t s = add(centre + direction * (big + small + gap), small);
       if (gap < 0) overlapping.emplace_back(std::min(b, s), std::max(b, s));
     }
   }
+  // And one past the big balls' last cell along x (cells of 2.2 times the largest big radius): a
+  // big ball just inside its cell, overlapped by a small one that lies in the next cell.
+  const double cell = 2.2 * std::max(1.0, *std::max_element(radius.begin(), radius.end()));
+  const double edge = (std::ceil(100 / cell) + 1) * cell;
+  const std::size_t last = add(Vec<double, D>(edge - 0.01, 1, 1), 1);
+  set.PrzypnijPunkt(last);
+  const std::size_t beyond = add(Vec<double, D>(edge - 0.01 + 1.09 * 0.9, 1, 1), 0.09);
+  overlapping.emplace_back(last, beyond);
   const std::vector<std::pair<std::size_t, std::size_t>> found = PairsPushedApartInOnePass(set);
   std::sort(overlapping.begin(), overlapping.end());
-  ASSERT_GT(overlapping.size(), std::size_t(150));
+  ASSERT_GT(overlapping.size(), std::size_t(D == 3 ? 150 : 70));
   EXPECT_EQ(found, overlapping);
   for (const auto& [a, b] : overlapping)
     EXPECT_GE((set.Polozenie(a) - set.Polozenie(b)).norm(), (radius[a] + radius[b]) * (1 - 1e-12));
+}
+
+TEST(PointCollisionsBroadphase, FindsThemBetweenBallsOfRadiiAThousandTimesApart) {
+  ExpectThePairsFoundAcrossLevelsOfRadius<3>();
+}
+
+TEST(PointCollisionsBroadphase, FindsThemBetweenDisksOfRadiiAThousandTimesApart) {
+  ExpectThePairsFoundAcrossLevelsOfRadius<2>();
 }
 
 // The packed key at its widest: in a 2-D set, a lone ball 1.3 * 10^17 m left of the origin

@@ -16,7 +16,7 @@
 // Then the cost of tearing's check (tearing.hpp): a 100 x 100 cloth hanging from its corners,
 // a velocity Verlet step of half its stability limit without limits and with a strain limit it
 // never reaches; printed: the check's ns a spring.
-// --smoke: N = 1000, token timings.
+// --smoke: N = 1000 and 10^4 (the boulder's box), token timings.
 
 #include <benchmark/benchmark.h>
 
@@ -205,13 +205,13 @@ int main(int argc, char** argv) {
   static char tokenTime[] = "--benchmark_min_time=0.01";
   if (smoke) rest.push_back(tokenTime);
   auto* bench = benchmark::RegisterBenchmark("pile", BM_Pile)->Unit(benchmark::kMillisecond);
-  for (const std::size_t count : smoke ? std::vector<std::size_t>{1000}
+  for (const std::size_t count : smoke ? std::vector<std::size_t>{1000, 10000}
                                        : std::vector<std::size_t>{1000, 10000, 100000, 1000000})
     bench->Args({std::int64_t(count), std::int64_t(kPasses)});
   if (!smoke) bench->Args({10000, 1});
   benchmark::RegisterBenchmark("pile and boulder", BM_PileAndBoulder)
       ->Unit(benchmark::kMillisecond)
-      ->Arg(smoke ? 1000 : 10000);
+      ->Arg(10000);
   benchmark::RegisterBenchmark("cloth tearing check", BM_ClothTearingCheck)
       ->Unit(benchmark::kMillisecond)
       ->Arg(0)
@@ -237,8 +237,7 @@ int main(int argc, char** argv) {
   if (ns.count(100000))
     std::printf("10^5 points: %.2f ms a step (the issue's bound: 10 ms)\n",
                 ns.at(100000) * 1e5 * 1e-6);
-  const std::string alone = smoke ? "pile/1000/8" : "pile/10000/8",
-                    boulder = smoke ? "pile and boulder/1000" : "pile and boulder/10000";
+  const std::string alone = "pile/10000/8", boulder = "pile and boulder/10000";
   if (Milliseconds().count(alone) && Milliseconds().count(boulder))
     std::printf("with a ball of 10 radii on it: %.2f ms a step, %.2fx the pile alone\n",
                 Milliseconds().at(boulder), Milliseconds().at(boulder) / Milliseconds().at(alone));
